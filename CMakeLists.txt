@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(edmc VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(EDMC_BUILD_STUDIO "Build edmc-studio and the render library" ON)
+option(EDMC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(EDMC_BUILD_BENCH "Build the benchmark program" ON)
+set(EDMC_SANITIZE "" CACHE STRING "Sanitizers for our targets, e.g. address,undefined or thread")
+
+# Flags for our own targets only (third-party headers are system includes).
+add_library(edmc_warnings INTERFACE)
+target_compile_options(edmc_warnings INTERFACE -Wall -Wextra)
+if(EDMC_SANITIZE)
+  target_compile_options(edmc_warnings INTERFACE -fsanitize=${EDMC_SANITIZE} -fno-omit-frame-pointer)
+  target_link_options(edmc_warnings INTERFACE -fsanitize=${EDMC_SANITIZE})
+endif()
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(draco REQUIRED)
+find_package(tinyobjloader REQUIRED)
+
+# Where tests and benchmarks find data; ../shared sits beside the project root.
+set(EDMC_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Research sequences (optional)")
+set(EDMC_ASSETS_DIR "${CMAKE_SOURCE_DIR}/assets")
+
+add_subdirectory(codec)
+if(EDMC_BUILD_STUDIO)
+  add_subdirectory(render)
+endif()
+add_subdirectory(app)
+if(EDMC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(EDMC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# edmc-studio (issue 4).

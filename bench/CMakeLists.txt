@@ -1,0 +1,1 @@
+# bench: the benchmark program (issue 3); filled in later.

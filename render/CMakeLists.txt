@@ -1,0 +1,1 @@
+# render: plain-array mesh drawing (issue 4).

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs every Debian package edmc needs to build, test and run (idempotent).
+# Used by README.md's two commands and by .ci/run.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake pkg-config git
+  libdraco-dev draco libeigen3-dev libtinyobjloader-dev libnanoflann-dev
+  libmeshoptimizer-dev libstb-dev libglm-dev
+  libglfw3-dev libimgui-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  echo "setup: installing ${missing[*]}" >&2
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
+else
+  echo "setup: all packages present" >&2
+fi

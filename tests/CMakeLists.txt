@@ -1,0 +1,37 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared helpers for tests: generated meshes and sequences, data locations.
+file(GLOB EDMC_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(edmc_test_support STATIC ${EDMC_TEST_SUPPORT})
+target_link_libraries(edmc_test_support PUBLIC edmc_codec GTest::gtest PRIVATE edmc_warnings)
+target_include_directories(edmc_test_support PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(edmc_test_support PUBLIC
+  EDMC_SHARED_DATA_DIR="${EDMC_SHARED_DATA_DIR}"
+  EDMC_ASSETS_DIR="${EDMC_ASSETS_DIR}"
+  EDMC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+
+# One executable per tests/<group>/test_*.cpp, each test discovered by ctest.
+function(edmc_add_test_group group)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${group}/test_*.cpp)
+  foreach(src ${sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE edmc_test_support ${ARGN} GTest::gtest_main edmc_warnings)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 LABELS ${group})
+  endforeach()
+endfunction()
+
+edmc_add_test_group(codec)
+edmc_add_test_group(cli)
+# CLI tests run the real binary.
+file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)
+foreach(src ${cli_tests})
+  get_filename_component(name ${src} NAME_WE)
+  target_compile_definitions(${name} PRIVATE EDMC_CLI_PATH="$<TARGET_FILE:edmc>")
+  add_dependencies(${name} edmc)
+endforeach()
+if(EDMC_BUILD_STUDIO)
+  edmc_add_test_group(studio edmc_studio_core)
+endif()

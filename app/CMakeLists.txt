@@ -1,7 +1,12 @@
+# Pieces both front ends share: flag parsing, encoder flags, exit codes.
+file(GLOB EDMC_APP_COMMON CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
+add_library(edmc_app_common STATIC ${EDMC_APP_COMMON})
+target_link_libraries(edmc_app_common PUBLIC edmc_codec PRIVATE edmc_warnings)
+
 # edmc: the command-line tool.
 file(GLOB EDMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(edmc ${EDMC_CLI_SOURCES})
-target_link_libraries(edmc PRIVATE edmc_codec edmc_warnings)
+target_link_libraries(edmc PRIVATE edmc_app_common edmc_codec edmc_warnings)
 
 if(EDMC_BUILD_STUDIO)
   add_subdirectory(studio)

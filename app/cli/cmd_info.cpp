@@ -1,0 +1,84 @@
+// edmc info IN.edm
+#include <cstdio>
+
+#include "app/cli/commands.h"
+#include "app/common/exit_codes.h"
+#include "codec/decoder.h"
+#include "codec/file_util.h"
+
+namespace edmc::cli {
+
+namespace {
+
+CommandSpec InfoSpec() {
+  return {"info", "IN.edm", "Prints the sequence header, the GoF index and every frame's type and size.", 1, {}};
+}
+
+const char* CodingName(format::RtCoding c) {
+  return c == format::RtCoding::kHuffmanFloat ? "huffman (float32, paper mode)" : "adaptive (quantised)";
+}
+
+void PrintHeader(const StreamContent& s, uint64_t bytes) {
+  const SequenceHeader& h = s.header;
+  std::printf("stream      %llu bytes, format %u.%u\n", (unsigned long long)bytes, format::kVersionMajor,
+              format::kVersionMinor);
+  std::printf("frames      %u in %zu GoFs (nominal GoF %u)\n", h.frame_count, s.gofs.size(), h.gof_size);
+  std::printf("I-frames    Draco qp %u, level %u\n", h.qp, h.level);
+  std::printf("P-frames    binding q %u, R/T coding %s", h.binding_q, CodingName(h.rt_coding));
+  if (h.rt_coding == format::RtCoding::kQuantizedAdaptive)
+    std::printf(", steps %.3g rad / %.3g", h.rotation_step, h.translation_step);
+  std::printf("\nvertices    %llu source vertices in all, bpvf %.4f\n", (unsigned long long)h.source_vertices,
+              h.source_vertices ? 8.0 * double(bytes) / double(h.source_vertices) : 0.0);
+  std::printf("bbox        [%.4g %.4g %.4g] - [%.4g %.4g %.4g], diagonal %.4g\n", h.bbox.min.x(), h.bbox.min.y(),
+              h.bbox.min.z(), h.bbox.max.x(), h.bbox.max.y(), h.bbox.max.z(), h.bbox.diagonal());
+  if (!s.tables.empty()) std::printf("tables      %zu bytes\n", s.tables.size());
+}
+
+void PrintGofs(const StreamContent& s) {
+  std::printf("\n  gof  first  frames      offset  node set (nodes)\n");
+  for (size_t g = 0; g < s.gofs.size(); ++g) {
+    const GofEntry& e = s.gofs[g];
+    std::string nodes = "-";
+    if (e.frame_count > 1) {
+      uint32_t id = s.frames[e.first_frame + 1].node_set;
+      for (const NodeSet& n : s.node_sets)
+        if (n.id == id) nodes = std::to_string(id) + " (" + std::to_string(n.vertices.size()) + ")";
+    }
+    std::printf("%5zu %6u %7u %11llu  %s\n", g, e.first_frame, e.frame_count, (unsigned long long)e.offset,
+                nodes.c_str());
+  }
+}
+
+void PrintFrames(const StreamContent& s) {
+  std::printf("\nframe type  gof      bytes  src_verts    bpvf\n");
+  for (const FrameInfo& f : DescribeFrames(s))
+    std::printf("%5u    %c %4u %10llu %10u %7.3f\n", f.index, FrameTypeLetter(f.type), f.gof,
+                (unsigned long long)(f.bits / 8), f.source_vertices,
+                f.source_vertices ? double(f.bits) / f.source_vertices : 0.0);
+}
+
+}  // namespace
+
+int RunInfo(int argc, char** argv) {
+  CommandSpec spec = InfoSpec();
+  Expected<Args> args = ParseArgs(spec, argc, argv);
+  if (!args.ok()) return Fail(args.status());
+  if (args->help) return std::fputs(HelpText(spec).c_str(), stdout), kExitOk;
+  const std::string& path = args->positionals()[0];
+  Expected<std::vector<uint8_t>> bytes = ReadFileBytes(path);
+  if (!bytes.ok()) return Fail(CorruptStream(bytes.status().message()));
+  Expected<ParsedStream> s = ParseStream(bytes->data(), bytes->size());
+  if (!s.ok()) return Fail(s.status().WithContext(path));
+  PrintHeader(s->content, bytes->size());
+  PrintGofs(s->content);
+  PrintFrames(s->content);
+  return kExitOk;
+}
+
+int RunBench(int argc, char** argv) {
+  (void)argc;
+  (void)argv;
+  return Fail(UsageError("edmc bench: use the edmc-bench program (see docs/results.md)"));
+}
+
+}  // namespace edmc::cli

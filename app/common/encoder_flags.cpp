@@ -1,0 +1,29 @@
+#include "app/common/encoder_flags.h"
+
+namespace edmc::cli {
+
+std::vector<FlagSpec> EncoderFlagSpecs() {
+  return {
+      {"--gof", "", "N", "frames per group of frames: 1 I-frame + N-1 P-frames (default 10)"},
+      {"--intra", "", "", "all frames as Draco I-frames (the all-intra baseline)"},
+      {"--nodes", "", "N", "key nodes per GoF (default 150)"},
+      {"--qp", "", "BITS", "I-frame position quantisation bits (default 11)"},
+      {"--level", "", "L", "Draco compression level 0..10 (default 7)"},
+      {"--rt", "", "MODE", "R/T coding: huffman (paper, float32) or adaptive (quantised) (default huffman)"},
+  };
+}
+
+Status ApplyEncoderFlags(const Args& args, EncoderSettings* s) {
+  EDMC_ASSIGN_OR_RETURN(s->gof_size, args.GetInt("--gof", s->gof_size));
+  EDMC_ASSIGN_OR_RETURN(s->nodes, args.GetInt("--nodes", s->nodes));
+  EDMC_ASSIGN_OR_RETURN(s->iframe.qp, args.GetInt("--qp", s->iframe.qp));
+  EDMC_ASSIGN_OR_RETURN(s->iframe.level, args.GetInt("--level", s->iframe.level));
+  if (args.has("--intra")) s->intra_only = true;
+  std::string rt = args.get("--rt", "");
+  if (rt == "huffman") s->rt_coding = format::RtCoding::kHuffmanFloat;
+  else if (rt == "adaptive") s->rt_coding = format::RtCoding::kQuantizedAdaptive;
+  else if (!rt.empty()) return UsageError("--rt must be huffman or adaptive (got '" + rt + "')");
+  return ValidateSettings(*s);
+}
+
+}  // namespace edmc::cli

@@ -1,0 +1,113 @@
+#include "codec/decoder.h"
+
+#include <chrono>
+
+#include "codec/iframe_codec.h"
+
+namespace edmc {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+const NodeSet* FindNodeSet(const StreamContent& s, uint32_t id) {
+  for (const NodeSet& n : s.node_sets)
+    if (n.id == id) return &n;
+  return nullptr;
+}
+
+// Draco may split non-manifold vertices, so the decoded count can exceed the source's a little.
+size_t MaxDecodedVertices(uint32_t source_vertices) { return size_t(source_vertices) * 4 + 1024; }
+
+Expected<ReconstructedFrame> DecodeIntra(const FrameChunk& chunk) {
+  ReconstructedFrame f;
+  EDMC_ASSIGN_OR_RETURN(f.mesh, DecodeIFrame(chunk.payload.data(), chunk.payload.size(),
+                                             MaxDecodedVertices(chunk.source_vertices)));
+  return f;
+}
+
+// The GoF model is rebuilt from the decoded I-frame exactly as the encoder built it.
+Expected<std::shared_ptr<const GofModel>> ModelFor(const ParsedStream& s, const FrameChunk& chunk,
+                                                   const ReconstructedFrame& iframe) {
+  const NodeSet* set = FindNodeSet(s.content, chunk.node_set);
+  for (uint32_t v : set->vertices)
+    if (v >= iframe.mesh.vertex_count())
+      return CorruptStream("node set " + std::to_string(set->id) + " names vertex " + std::to_string(v) +
+                           " of an I-frame with " + std::to_string(iframe.mesh.vertex_count()));
+  return std::shared_ptr<const GofModel>(
+      std::make_shared<GofModel>(BuildGofModel(iframe.mesh, set->vertices, s.content.header.binding_q, false)));
+}
+
+Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameChunk& chunk,
+                                             const ReconstructedFrame& previous, const ReconstructedFrame& iframe,
+                                             const std::vector<NodeTransform>* previous_rt) {
+  ReconstructedFrame f;
+  f.model = previous.model;
+  if (!f.model || FindNodeSet(s.content, chunk.node_set)->vertices != f.model->node_vertices) {
+    EDMC_ASSIGN_OR_RETURN(f.model, ModelFor(s, chunk, iframe));
+  }
+  EDMC_ASSIGN_OR_RETURN(f.transforms, DecodeRt(chunk.payload, f.model->node_vertices.size(), previous_rt,
+                                               s.tables.get(), s.content.header));
+  f.mesh = PredictFrame(previous.mesh, *f.model, f.transforms);
+  return f;
+}
+
+}  // namespace
+
+Expected<ParsedStream> ParseStream(const uint8_t* data, size_t size) {
+  ParsedStream s;
+  EDMC_ASSIGN_OR_RETURN(s.content, ReadStream(data, size));
+  EDMC_ASSIGN_OR_RETURN(s.tables, ReadRtTables(s.content.tables, s.content.header));
+  s.stream_bytes = size;
+  return s;
+}
+
+std::vector<FrameInfo> DescribeFrames(const StreamContent& content) {
+  std::vector<FrameInfo> out;
+  uint32_t gof = 0;
+  for (const FrameChunk& c : content.frames) {
+    if (c.type == format::FrameType::kIntra && c.index) ++gof;
+    out.push_back({c.type, c.index, gof, c.source_vertices, c.chunk_bytes * 8});
+  }
+  return out;
+}
+
+Expected<std::vector<ReconstructedFrame>> DecodeGof(const ParsedStream& s, size_t gof) {
+  if (gof >= s.content.gofs.size()) return UsageError("no GoF " + std::to_string(gof));
+  const GofEntry& g = s.content.gofs[gof];
+  std::vector<FrameInfo> infos = DescribeFrames(s.content);
+  std::vector<ReconstructedFrame> frames;
+  for (uint32_t t = g.first_frame; t < g.first_frame + g.frame_count; ++t) {
+    auto t0 = Clock::now();
+    const FrameChunk& chunk = s.content.frames[t];
+    const std::vector<NodeTransform>* previous_rt =
+        frames.size() > 1 ? &frames.back().transforms : nullptr;  // none before the first P-frame
+    Expected<ReconstructedFrame> f = chunk.type == format::FrameType::kIntra
+                                         ? DecodeIntra(chunk)
+                                         : DecodePredicted(s, chunk, frames.back(), frames.front(), previous_rt);
+    if (!f.ok()) return f.status().WithContext("frame " + std::to_string(t));
+    f->info = infos[t];
+    f->seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    frames.push_back(std::move(f).value());
+  }
+  return frames;
+}
+
+Expected<DecodeResult> DecodeSequence(const uint8_t* data, size_t size, Progress* progress) {
+  auto t0 = Clock::now();
+  EDMC_ASSIGN_OR_RETURN(ParsedStream s, ParseStream(data, size));
+  DecodeResult result;
+  result.header = s.content.header;
+  result.stream_bytes = size;
+  for (size_t g = 0; g < s.content.gofs.size(); ++g) {
+    if (IsCancelled(progress)) return Cancelled();
+    Report(progress, Stage::kDecoding, int(result.frames.size()), int(s.content.frames.size()));
+    EDMC_ASSIGN_OR_RETURN(std::vector<ReconstructedFrame> frames, DecodeGof(s, g));
+    for (ReconstructedFrame& f : frames) result.frames.push_back(std::move(f));
+  }
+  result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  Report(progress, Stage::kDone, int(result.frames.size()), int(result.frames.size()));
+  return result;
+}
+
+}  // namespace edmc

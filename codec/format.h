@@ -1,0 +1,44 @@
+// Every constant that reaches the .edm bitstream lives here. Never renumber; only add.
+// The byte-by-byte specification is docs/format.md.
+#pragma once
+
+#include <cstdint>
+
+namespace edmc::format {
+
+// 8-byte signature, PNG-style: catches text-mode newline mangling and truncation at byte 0.
+inline constexpr uint8_t kMagic[8] = {'E', 'D', 'M', 'C', '\r', '\n', 0x1a, '\n'};
+inline constexpr uint16_t kVersionMajor = 1;  // a reader rejects any other major version
+inline constexpr uint16_t kVersionMinor = 0;  // later minors only add optional chunks
+
+constexpr uint32_t FourCC(char a, char b, char c, char d) {
+  return uint32_t(uint8_t(a)) | uint32_t(uint8_t(b)) << 8 | uint32_t(uint8_t(c)) << 16 |
+         uint32_t(uint8_t(d)) << 24;
+}
+// Chunk types. Bit 5 of the first letter (lower case) marks a chunk a reader may skip when it
+// does not know it; an unknown upper-case (critical) chunk makes the stream unsupported.
+inline constexpr uint32_t kChunkSequenceHeader = FourCC('S', 'E', 'Q', 'H');
+inline constexpr uint32_t kChunkGofIndex = FourCC('G', 'O', 'F', 'X');
+inline constexpr uint32_t kChunkEntropyTables = FourCC('T', 'A', 'B', 'L');
+inline constexpr uint32_t kChunkNodeSet = FourCC('N', 'O', 'D', 'E');
+inline constexpr uint32_t kChunkIFrame = FourCC('I', 'F', 'R', 'M');
+inline constexpr uint32_t kChunkPFrame = FourCC('P', 'F', 'R', 'M');
+inline constexpr uint32_t kChunkEnd = FourCC('E', 'N', 'D', ' ');
+
+inline bool IsOptionalChunk(uint32_t type) { return (type & 0x20) != 0; }
+
+enum class FrameType : uint8_t { kIntra = 0, kPredicted = 1 };
+
+// How P-frame rotations and translations are entropy coded (sequence header field).
+enum class RtCoding : uint8_t {
+  kHuffmanFloat = 0,      // paper mode: float32, two static Huffman codes over the sequence
+  kQuantizedAdaptive = 1, // quantised, temporally predicted, adaptive range coder (method.md 7)
+};
+
+// Limits a reader enforces before allocating (a stream beyond them is rejected as corrupt).
+inline constexpr uint32_t kMaxFrames = 1u << 20;
+inline constexpr uint32_t kMaxVerticesPerFrame = 1u << 26;
+inline constexpr uint32_t kMaxNodes = 1u << 16;
+inline constexpr uint32_t kMaxChunkBytes = 1u << 30;
+
+}  // namespace edmc::format

@@ -1,0 +1,95 @@
+#include "codec/iframe_codec.h"
+
+#include <draco/compression/decode.h>
+#include <draco/compression/encode.h>
+#include <draco/mesh/mesh.h>
+
+#include <cmath>
+#include <new>
+#include <string>
+
+namespace edmc {
+
+namespace {
+
+std::unique_ptr<draco::Mesh> ToDraco(const Mesh& mesh) {
+  auto dm = std::make_unique<draco::Mesh>();
+  dm->set_num_points(uint32_t(mesh.vertex_count()));
+  draco::GeometryAttribute ga;
+  ga.Init(draco::GeometryAttribute::POSITION, nullptr, 3, draco::DT_FLOAT32, false, sizeof(float) * 3, 0);
+  int att = dm->AddAttribute(ga, /*identity_mapping=*/true, uint32_t(mesh.vertex_count()));
+  draco::PointAttribute* pa = dm->attribute(att);
+  for (size_t i = 0; i < mesh.vertex_count(); ++i)
+    pa->SetAttributeValue(draco::AttributeValueIndex(uint32_t(i)), mesh.positions[i].data());
+  dm->SetNumFaces(mesh.face_count());
+  for (size_t f = 0; f < mesh.face_count(); ++f) {
+    const Face& t = mesh.faces[f];
+    dm->SetFace(draco::FaceIndex(uint32_t(f)),
+                {draco::PointIndex(t[0]), draco::PointIndex(t[1]), draco::PointIndex(t[2])});
+  }
+  return dm;
+}
+
+Expected<Mesh> FromDraco(const draco::Mesh& dm, size_t max_vertices) {
+  const draco::PointAttribute* pa = dm.GetNamedAttribute(draco::GeometryAttribute::POSITION);
+  if (!pa || pa->num_components() != 3) return CorruptStream("I-frame has no 3D position attribute");
+  if (dm.num_points() > max_vertices)
+    return CorruptStream("I-frame decodes to " + std::to_string(dm.num_points()) +
+                         " vertices, more than its source's " + std::to_string(max_vertices));
+  Mesh mesh;
+  mesh.positions.resize(dm.num_points());
+  for (uint32_t p = 0; p < dm.num_points(); ++p) {
+    if (!pa->ConvertValue<float, 3>(pa->mapped_index(draco::PointIndex(p)), mesh.positions[p].data()))
+      return CorruptStream("I-frame position " + std::to_string(p) + " cannot be read");
+    if (!mesh.positions[p].allFinite()) return CorruptStream("I-frame position " + std::to_string(p) + " is not finite");
+  }
+  mesh.faces.resize(dm.num_faces());
+  for (uint32_t f = 0; f < dm.num_faces(); ++f) {
+    const draco::Mesh::Face& df = dm.face(draco::FaceIndex(f));
+    for (int k = 0; k < 3; ++k) {
+      uint32_t v = df[k].value();
+      if (v >= dm.num_points()) return CorruptStream("I-frame face " + std::to_string(f) + " index out of range");
+      mesh.faces[f][k] = v;
+    }
+  }
+  if (mesh.empty()) return CorruptStream("I-frame decodes to an empty mesh");
+  return mesh;
+}
+
+}  // namespace
+
+Status ValidateIFrameSettings(const IFrameSettings& s) {
+  if (s.qp < 1 || s.qp > 30) return UsageError("--qp must be in 1..30 (got " + std::to_string(s.qp) + ")");
+  if (s.level < 0 || s.level > 10) return UsageError("--level must be in 0..10 (got " + std::to_string(s.level) + ")");
+  return Status::Ok();
+}
+
+Expected<std::vector<uint8_t>> EncodeIFrame(const Mesh& mesh, const IFrameSettings& settings) {
+  EDMC_RETURN_IF_ERROR(ValidateIFrameSettings(settings));
+  if (mesh.empty()) return BadInput("cannot encode an empty mesh as an I-frame");
+  std::unique_ptr<draco::Mesh> dm = ToDraco(mesh);
+  draco::Encoder encoder;
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, settings.qp);
+  encoder.SetSpeedOptions(10 - settings.level, 10 - settings.level);
+  draco::EncoderBuffer buffer;
+  draco::Status st = encoder.EncodeMeshToBuffer(*dm, &buffer);
+  if (!st.ok()) return BadInput(std::string("Draco cannot encode the mesh: ") + st.error_msg());
+  return std::vector<uint8_t>(buffer.data(), buffer.data() + buffer.size());
+}
+
+Expected<Mesh> DecodeIFrame(const uint8_t* data, size_t size, size_t max_vertices) {
+  // Draco 1.5.5 has no integrity check and can be driven to huge allocations by crafted bytes
+  // (platform-facts.md): the container's CRC guards the first, this boundary the second.
+  try {
+    draco::DecoderBuffer buffer;
+    buffer.Init(reinterpret_cast<const char*>(data), size);
+    draco::Decoder decoder;
+    auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+    if (!decoded.ok()) return CorruptStream(std::string("Draco cannot decode the I-frame: ") + decoded.status().error_msg());
+    return FromDraco(*decoded.value(), max_vertices);
+  } catch (const std::bad_alloc&) {
+    return CorruptStream("Draco ran out of memory decoding the I-frame (corrupt sizes)");
+  }
+}
+
+}  // namespace edmc

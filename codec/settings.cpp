@@ -1,0 +1,20 @@
+#include "codec/settings.h"
+
+#include <cmath>
+
+namespace edmc {
+
+Status ValidateSettings(const EncoderSettings& s) {
+  EDMC_RETURN_IF_ERROR(ValidateIFrameSettings(s.iframe));
+  if (s.gof_size < 1 || s.gof_size > 10000)
+    return UsageError("--gof must be in 1..10000 (got " + std::to_string(s.gof_size) + ")");
+  if (s.nodes < 4 || s.nodes > int(format::kMaxNodes))
+    return UsageError("--nodes must be in 4.." + std::to_string(format::kMaxNodes) + " (got " + std::to_string(s.nodes) + ")");
+  if (s.binding_q < 1 || s.binding_q > 8) return UsageError("binding q must be in 1..8");
+  if (!(s.rotation_step > 0 && s.rotation_step < 1 && s.translation_step_over_diag > 0 &&
+        s.translation_step_over_diag < 1))
+    return UsageError("quantisation steps must be in (0, 1)");
+  return Status::Ok();
+}
+
+}  // namespace edmc

@@ -1,0 +1,162 @@
+// edmc-bench: measures what docs/results.md reports, in one run so every figure is comparable:
+// rate-distortion points of the ED codec at several node counts and GoF sizes next to Draco
+// all-intra at qp 8, 10, 12, and P-frame encode / decode time per frame.
+//
+//   edmc-bench [--data DIR] [--seq NAME[,NAME]] [--frames N] [--out FILE]
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "codec/decoder.h"
+#include "codec/encoder.h"
+#include "codec/evaluation.h"
+#include "codec/file_util.h"
+#include "codec/sequence.h"
+
+namespace {
+
+using namespace edmc;
+
+struct Point {
+  std::string label;
+  int gof = 0, nodes = 0, qp = 0;
+  double bpvf = 0, rmse_over_diag = 0, hausdorff_over_diag = 0;
+  double p_encode_ms = 0, p_decode_ms = 0;  // per P-frame
+  double worst_ratio = 0;                   // max over P-frames of rms_sym / repeat-previous rms_sym
+};
+
+struct Options {
+  std::string data = EDMC_SHARED_DATA_DIR;
+  std::vector<std::string> sequences = {"tvm/dancer", "samba"};
+  int frames = 20;
+  std::string out;
+};
+
+double Mean(double sum, int n) { return n ? sum / n : 0; }
+
+// Encodes, decodes and evaluates one setting.
+Expected<Point> Measure(const std::vector<Mesh>& source, const EncoderSettings& s, const std::string& label) {
+  EDMC_ASSIGN_OR_RETURN(EncodeResult enc, EncodeSequence(source, s));
+  EDMC_ASSIGN_OR_RETURN(DecodeResult dec, DecodeSequence(enc.stream));
+  std::vector<const Mesh*> views;
+  for (const ReconstructedFrame& f : dec.frames) views.push_back(&f.mesh);
+  std::vector<FrameInfo> infos;
+  for (const ReconstructedFrame& f : dec.frames) infos.push_back(f.info);
+  EDMC_ASSIGN_OR_RETURN(SequenceEvaluation e, EvaluateSequence(source, views, infos, enc.stream.size() * 8, {}));
+  Point p{label, s.intra_only ? 1 : s.gof_size, s.intra_only ? 0 : s.nodes, s.iframe.qp,
+          e.bpvf(), e.summary.rmse_seq_over_diag, e.summary.hausdorff_over_diag};
+  double enc_s = 0, dec_s = 0;
+  int pframes = 0;
+  for (size_t t = 0; t < dec.frames.size(); ++t) {
+    if (dec.frames[t].info.type != format::FrameType::kPredicted) continue;
+    ++pframes;
+    enc_s += enc.frames[t].seconds;
+    dec_s += dec.frames[t].seconds;
+    double repeat = CompareFrames(source[t], dec.frames[t - 1].mesh).rms_sym;
+    p.worst_ratio = std::max(p.worst_ratio, e.frames[t].error.rms_sym / std::max(repeat, 1e-30));
+  }
+  p.p_encode_ms = 1000 * Mean(enc_s, pframes);
+  p.p_decode_ms = 1000 * Mean(dec_s, pframes);
+  return p;
+}
+
+std::string Row(const Point& p) {
+  char buf[256];
+  if (p.nodes == 0)
+    std::snprintf(buf, sizeof buf, "| %s | 1 | - | %d | %.3f | %.3e | %.3e | - | - | - |\n", p.label.c_str(), p.qp,
+                  p.bpvf, p.rmse_over_diag, p.hausdorff_over_diag);
+  else
+    std::snprintf(buf, sizeof buf, "| %s | %d | %d | %d | %.3f | %.3e | %.3e | %.0f | %.1f | %.3f |\n",
+                  p.label.c_str(), p.gof, p.nodes, p.qp, p.bpvf, p.rmse_over_diag, p.hausdorff_over_diag,
+                  p.p_encode_ms, p.p_decode_ms, p.worst_ratio);
+  return buf;
+}
+
+std::string Table(const std::string& name, const Sequence& seq, const Options& o) {
+  std::ostringstream out;
+  size_t verts = 0;
+  for (const Mesh& m : seq.frames) verts += m.vertex_count();
+  out << "\n### " << name << " (" << seq.frames.size() << " frames, " << verts / seq.frames.size()
+      << " vertices/frame on average)\n\n"
+      << "| codec | GoF | nodes | qp | bpvf | RMSE/diag | Hausdorff/diag | P enc ms/frame | P dec ms/frame | worst P err / repeat err |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|\n";
+  auto run = [&](EncoderSettings s, const std::string& label) {
+    std::fprintf(stderr, "bench: %s %s gof %d nodes %d qp %d\n", name.c_str(), label.c_str(), s.gof_size, s.nodes, s.iframe.qp);
+    Expected<Point> p = Measure(seq.frames, s, label);
+    if (p.ok()) out << Row(*p);
+    else out << "| " << label << " | failed: " << p.status().message() << " |\n";
+  };
+  for (int qp : {8, 10, 12}) {
+    EncoderSettings s;
+    s.intra_only = true;
+    s.iframe.qp = qp;
+    s.vertex_errors = false;
+    run(s, "Draco all-intra");
+  }
+  for (int gof : {5, 10}) {
+    for (int nodes : {50, 100, 150, 300}) {
+      for (format::RtCoding coding : {format::RtCoding::kHuffmanFloat, format::RtCoding::kQuantizedAdaptive}) {
+        if (coding == format::RtCoding::kQuantizedAdaptive && nodes != 150) continue;
+        EncoderSettings s;
+        s.gof_size = gof;
+        s.nodes = nodes;
+        s.iframe.qp = 10;
+        s.rt_coding = coding;
+        s.vertex_errors = false;
+        run(s, coding == format::RtCoding::kHuffmanFloat ? "ED, Huffman float32" : "ED, adaptive quantised");
+      }
+    }
+  }
+  (void)o;
+  return out.str();
+}
+
+bool ParseOptions(int argc, char** argv, Options* o) {
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto next = [&](std::string* v) { return i + 1 < argc ? (*v = argv[++i], true) : false; };
+    std::string v;
+    if (a == "--data" && next(&v)) o->data = v;
+    else if (a == "--out" && next(&v)) o->out = v;
+    else if (a == "--frames" && next(&v)) o->frames = std::atoi(v.c_str());
+    else if (a == "--seq" && next(&v)) {
+      o->sequences.clear();
+      std::stringstream ss(v);
+      for (std::string s; std::getline(ss, s, ',');) o->sequences.push_back(s);
+    } else {
+      std::fprintf(stderr, "usage: edmc-bench [--data DIR] [--seq tvm/dancer,samba] [--frames N] [--out FILE]\n");
+      return false;
+    }
+  }
+  return o->frames > 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (!ParseOptions(argc, argv, &o)) return 1;
+  std::string report = "## Rate-distortion and speed (edmc-bench)\n\nCommand: `edmc-bench";
+  for (int i = 1; i < argc; ++i) report += std::string(" ") + argv[i];
+  report += "`\n\nRMSE is the paper's sequence RMSE (method.md 8) over the bbox diagonal; P-frame times are per\n"
+            "frame, single-threaded solver, on this machine (2 cores). The last column is the largest, over\n"
+            "P-frames, of the frame's symmetric RMS error divided by that of repeating the previous\n"
+            "reconstructed frame (issue 3 asks for at most 1/3 on dancer, GoF 10, 150 nodes).\n";
+  for (const std::string& name : o.sequences) {
+    Expected<Sequence> seq = LoadSequence(o.data + "/" + name, FrameRange{0, o.frames, 1});
+    if (!seq.ok()) {
+      std::fprintf(stderr, "edmc-bench: %s\n", seq.status().message().c_str());
+      return 2;
+    }
+    report += Table(name, *seq, o);
+  }
+  std::fputs(report.c_str(), stdout);
+  if (!o.out.empty()) {
+    Status s = WriteFileAtomic(o.out, report, true);
+    if (!s.ok()) return std::fprintf(stderr, "edmc-bench: %s\n", s.message().c_str()), 4;
+  }
+  return 0;
+}

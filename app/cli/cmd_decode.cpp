@@ -4,6 +4,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/progress_printer.h"
+#include "app/common/args.h"
 #include "app/common/exit_codes.h"
 #include "codec/decoder.h"
 #include "codec/file_util.h"

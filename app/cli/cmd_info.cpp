@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "app/cli/commands.h"
+#include "app/common/args.h"
 #include "app/common/exit_codes.h"
 #include "codec/decoder.h"
 #include "codec/file_util.h"

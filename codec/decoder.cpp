@@ -16,13 +16,10 @@ const NodeSet* FindNodeSet(const StreamContent& s, uint32_t id) {
   return nullptr;
 }
 
-// Draco may split non-manifold vertices, so the decoded count can exceed the source's a little.
-size_t MaxDecodedVertices(uint32_t source_vertices) { return size_t(source_vertices) * 4 + 1024; }
-
 Expected<ReconstructedFrame> DecodeIntra(const FrameChunk& chunk) {
   ReconstructedFrame f;
   EDMC_ASSIGN_OR_RETURN(f.mesh, DecodeIFrame(chunk.payload.data(), chunk.payload.size(),
-                                             MaxDecodedVertices(chunk.source_vertices)));
+                                             MaxIFrameVertices(chunk.source_vertices)));
   return f;
 }
 

@@ -40,7 +40,8 @@ bool StartsGof(size_t t, const EncoderSettings& s) { return s.intra_only || t % 
 Expected<EncodedFrame> EncodeIntra(const Mesh& source, const EncoderSettings& s, FrameChunk* chunk) {
   EDMC_ASSIGN_OR_RETURN(chunk->payload, EncodeIFrame(source, s.iframe));
   EncodedFrame f;
-  EDMC_ASSIGN_OR_RETURN(f.mesh, DecodeIFrame(chunk->payload.data(), chunk->payload.size(), SIZE_MAX));
+  EDMC_ASSIGN_OR_RETURN(f.mesh, DecodeIFrame(chunk->payload.data(), chunk->payload.size(),
+                                             MaxIFrameVertices(source.vertex_count())));
   return f;
 }
 

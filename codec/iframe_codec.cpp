@@ -4,6 +4,8 @@
 #include <draco/compression/encode.h>
 #include <draco/mesh/mesh.h>
 
+#include "codec/byte_io.h"
+
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
@@ -88,6 +90,37 @@ Expected<Mesh> FromDraco(const draco::Mesh& dm, size_t max_vertices) {
   return mesh;
 }
 
+// Draco 1.5.5 allocates from the counts in its connectivity header before checking them against
+// the data (platform-facts.md: a 61-byte file asks for ~3.4 GB). Read those counts ourselves
+// (Draco bitstream spec: ParseHeader, then ParseEdgebreakerConnectivityData or the sequential
+// header) and bound them by the source's size before Draco sees the bytes.
+Status CheckDracoHeader(const uint8_t* data, size_t size, size_t max_vertices) {
+  ByteReader r(data, size);
+  EDMC_ASSIGN_OR_RETURN(std::string_view magic, r.Bytes(5, "Draco header"));
+  if (magic != "DRACO") return CorruptStream("I-frame is not a Draco bitstream");
+  EDMC_ASSIGN_OR_RETURN(uint8_t major, r.U8("Draco version"));
+  EDMC_ASSIGN_OR_RETURN(uint8_t minor, r.U8("Draco version"));
+  EDMC_ASSIGN_OR_RETURN(uint8_t encoder_type, r.U8("Draco encoder type"));
+  EDMC_ASSIGN_OR_RETURN(uint8_t method, r.U8("Draco method"));
+  EDMC_ASSIGN_OR_RETURN(uint16_t flags, r.U16("Draco flags"));
+  if (major != 2 || minor != 2 || encoder_type != 1 || (flags & 0x8000) || method > 1)
+    return CorruptStream("unsupported Draco I-frame (version " + std::to_string(major) + "." + std::to_string(minor) +
+                         ", type " + std::to_string(encoder_type) + ", method " + std::to_string(method) + ")");
+  uint64_t vertices = 0, faces = 0;
+  if (method == 1) {  // Edgebreaker: traversal type, then the vertex and face counts
+    EDMC_RETURN_IF_ERROR(r.U8("Draco traversal type").status());
+    EDMC_ASSIGN_OR_RETURN(vertices, r.VarU("Draco vertex count"));
+    EDMC_ASSIGN_OR_RETURN(faces, r.VarU("Draco face count"));
+  } else {  // sequential: face count, then point count
+    EDMC_ASSIGN_OR_RETURN(faces, r.VarU("Draco face count"));
+    EDMC_ASSIGN_OR_RETURN(vertices, r.VarU("Draco vertex count"));
+  }
+  if (vertices > max_vertices || faces > 8 * max_vertices)
+    return CorruptStream("I-frame declares " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+                         " faces, beyond what its source of " + std::to_string(max_vertices) + " vertices allows");
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status ValidateIFrameSettings(const IFrameSettings& s) {
@@ -114,6 +147,7 @@ Expected<std::vector<uint8_t>> EncodeIFrame(const Mesh& mesh, const IFrameSettin
 Expected<Mesh> DecodeIFrame(const uint8_t* data, size_t size, size_t max_vertices) {
   // Draco 1.5.5 has no integrity check and can be driven to huge allocations by crafted bytes
   // (platform-facts.md): the container's CRC guards the first, this boundary the second.
+  EDMC_RETURN_IF_ERROR(CheckDracoHeader(data, size, max_vertices));
   try {
     draco::DecoderBuffer buffer;
     buffer.Init(reinterpret_cast<const char*>(data), size);

@@ -26,4 +26,8 @@ Expected<std::vector<uint8_t>> EncodeIFrame(const Mesh& mesh, const IFrameSettin
 // max_vertices bounds the decoded size (the frame chunk states the source vertex count).
 Expected<Mesh> DecodeIFrame(const uint8_t* data, size_t size, size_t max_vertices);
 
+// The bound on decoded vertices for a source of `source_vertices`: Draco may split non-manifold
+// vertices, so a little more than the source is legitimate.
+inline size_t MaxIFrameVertices(size_t source_vertices) { return source_vertices * 4 + 1024; }
+
 }  // namespace edmc

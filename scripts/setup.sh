@@ -7,7 +7,7 @@ PACKAGES=(
   build-essential cmake pkg-config git
   libdraco-dev draco libeigen3-dev libtinyobjloader-dev libnanoflann-dev
   libmeshoptimizer-dev libstb-dev libglm-dev
-  libglfw3-dev libimgui-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri
+  libglfw3-dev libimgui-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev libopengl-dev libglx-dev libgl1-mesa-dri
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
 )

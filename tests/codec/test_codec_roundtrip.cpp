@@ -79,7 +79,9 @@ TEST_P(PFrameRoundTrip, SameInputSameBytes) {
 }
 
 TEST_P(PFrameRoundTrip, PredictionBeatsRepeatingThePreviousFrame) {
-  std::vector<Mesh> seq = test::MakeFigureSequence(4, true);
+  // 4 consecutive frames of a 24-frame walk cycle: the motion of a capture at ~30 fps.
+  std::vector<Mesh> seq = test::MakeFigureSequence(24, true);
+  seq.resize(4);
   Expected<EncodeResult> enc = EncodeSequence(seq, Fast(4, 60, GetParam()));
   ASSERT_TRUE(enc.ok()) << enc.status().message();
   for (size_t t = 1; t < seq.size(); ++t) {

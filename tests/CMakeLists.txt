@@ -34,4 +34,8 @@ foreach(src ${cli_tests})
 endforeach()
 if(EDMC_BUILD_STUDIO)
   edmc_add_test_group(studio edmc_studio_core)
+  edmc_add_test_group(render edmc_render)
+  # The studio test that runs the real binary (in a window under xvfb-run, and headless).
+  target_compile_definitions(test_studio_binary PRIVATE EDMC_STUDIO_PATH="$<TARGET_FILE:edmc-studio>")
+  add_dependencies(test_studio_binary edmc-studio)
 endif()

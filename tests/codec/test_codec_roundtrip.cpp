@@ -151,3 +151,42 @@ TEST(CodecRoundTrip, BadSettingsAndInputAreErrors) {
 
 }  // namespace
 }  // namespace edmc
+
+namespace edmc {
+namespace {
+
+// On real captures (when ../shared/data is present): closed-loop P-frames decode bit for bit,
+// and prediction beats repeating the previous reconstruction by the margin issue 3 asks for.
+TEST(CodecRoundTripSharedData, DancerPFramesBitIdenticalAndPredictive) {
+  EDMC_REQUIRE_SHARED_DATA("tvm/dancer");
+  Expected<Sequence> seq = LoadSequence(test::SharedData("tvm/dancer"), FrameRange{0, 3, 1});
+  ASSERT_TRUE(seq.ok()) << seq.status().message();
+  EncoderSettings s = Fast(3, 150, format::RtCoding::kHuffmanFloat);
+  s.iframe.qp = 10;
+  Expected<EncodeResult> enc = EncodeSequence(seq->frames, s);
+  ASSERT_TRUE(enc.ok()) << enc.status().message();
+  Expected<DecodeResult> dec = DecodeSequence(enc->stream);
+  ASSERT_TRUE(dec.ok()) << dec.status().message();
+  ExpectBitIdentical(*enc, *dec);
+  for (size_t t = 1; t < 3; ++t) {
+    double predicted = CompareFrames(seq->frames[t], dec->frames[t].mesh).rms_sym;
+    double repeated = CompareFrames(seq->frames[t], dec->frames[t - 1].mesh).rms_sym;
+    EXPECT_LE(predicted, repeated / 3) << "frame " << t;
+  }
+}
+
+TEST(CodecRoundTripSharedData, SambaTvmSwingingVertexCountsStayFinite) {
+  EDMC_REQUIRE_SHARED_DATA("samba_tvm");
+  Expected<Sequence> seq = LoadSequence(test::SharedData("samba_tvm"), FrameRange{0, 4, 1});
+  ASSERT_TRUE(seq.ok()) << seq.status().message();
+  Expected<EncodeResult> enc = EncodeSequence(seq->frames, Fast(4, 100, format::RtCoding::kQuantizedAdaptive));
+  ASSERT_TRUE(enc.ok()) << enc.status().message();
+  for (const EncodedFrame& f : enc->frames)
+    for (const Vec3& p : f.mesh.positions) ASSERT_TRUE(p.allFinite()) << "frame " << f.info.index;
+  Expected<DecodeResult> dec = DecodeSequence(enc->stream);
+  ASSERT_TRUE(dec.ok()) << dec.status().message();
+  ExpectBitIdentical(*enc, *dec);
+}
+
+}  // namespace
+}  // namespace edmc

@@ -1,0 +1,140 @@
+// Orbit camera and pixel rays: pure math, no GL.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "render/camera.h"
+
+namespace edmc::render {
+namespace {
+
+constexpr int kW = 640, kH = 480;
+
+float DistanceToRay(const Ray& r, const glm::vec3& p) {
+  const glm::vec3 d = p - r.origin;
+  return glm::length(d - glm::dot(d, r.direction) * r.direction);
+}
+
+Camera FittedCamera() {
+  Camera cam;
+  cam.Fit({-1, 0, -0.5f}, {1, 2, 0.5f});
+  return cam;
+}
+
+TEST(Camera, FitKeepsEveryBoxCornerInView) {
+  Camera cam = FittedCamera();
+  EXPECT_NEAR(cam.target().y, 1.0f, 1e-6f);
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 corner((i & 1) ? 1.0f : -1.0f, (i & 2) ? 2.0f : 0.0f, (i & 4) ? 0.5f : -0.5f);
+    const glm::vec3 px = cam.WorldToPixel(corner, kW, kH);
+    EXPECT_GT(px.x, 0.0f) << i;
+    EXPECT_LT(px.x, float(kW)) << i;
+    EXPECT_GT(px.y, 0.0f) << i;
+    EXPECT_LT(px.y, float(kH)) << i;
+    EXPECT_GT(px.z, -1.0f) << "corner " << i << " in front of the near plane";
+    EXPECT_LT(px.z, 1.0f) << "corner " << i << " beyond the far plane";
+  }
+}
+
+TEST(Camera, FitFillsTheView) {
+  // The fitted sphere's top reaches close to the view's top edge: not lost in the middle.
+  Camera cam = FittedCamera();
+  const float radius = 0.5f * glm::length(glm::vec3(2, 2, 1));
+  const glm::mat4 view = cam.View();
+  const glm::vec3 cam_up(view[0][1], view[1][1], view[2][1]);  // second row: the camera's up in world
+  const glm::vec3 top = cam.WorldToPixel(cam.target() + radius * cam_up, kW, kH);
+  EXPECT_GT(top.y, 0.0f);
+  EXPECT_LT(top.y, 0.15f * kH);
+}
+
+TEST(Camera, CentrePixelRayPassesThroughTarget) {
+  Camera cam = FittedCamera();
+  cam.Rotate(40, -25);
+  const Ray r = cam.PixelRay(kW / 2.0f, kH / 2.0f, kW, kH);
+  EXPECT_NEAR(glm::length(r.direction), 1.0f, 1e-5f);
+  EXPECT_LT(DistanceToRay(r, cam.target()), 1e-4f);
+  EXPECT_GT(glm::dot(cam.target() - r.origin, r.direction), 0.0f);
+}
+
+TEST(Camera, PixelRayAndWorldToPixelAgree) {
+  Camera cam = FittedCamera();
+  for (const glm::vec2 px : {glm::vec2(0.5f, 0.5f), glm::vec2(600, 30), glm::vec2(100, 470)}) {
+    const Ray r = cam.PixelRay(px.x, px.y, kW, kH);
+    const glm::vec3 back = cam.WorldToPixel(r.origin + 3.0f * r.direction, kW, kH);
+    EXPECT_NEAR(back.x, px.x, 1e-2f);
+    EXPECT_NEAR(back.y, px.y, 1e-2f);
+  }
+  // Top-left origin: a pixel near the top has a ray that leans upwards of the centre ray.
+  const Ray top = cam.PixelRay(kW / 2.0f, 1.0f, kW, kH);
+  const Ray centre = cam.PixelRay(kW / 2.0f, kH / 2.0f, kW, kH);
+  EXPECT_GT(top.direction.y, centre.direction.y);
+}
+
+TEST(Camera, RotateOrbitsAtConstantDistanceAndClampsPitch) {
+  Camera cam = FittedCamera();
+  const glm::vec3 eye0 = cam.Eye();
+  cam.Rotate(50, 0);
+  EXPECT_NEAR(glm::length(cam.Eye() - cam.target()), cam.distance(), 1e-4f);
+  EXPECT_LT(cam.Eye().x, eye0.x) << "dragging right turns the scene right, so the eye moves left";
+  cam.Rotate(0, 1e6f);
+  EXPECT_NEAR(cam.pitch(), glm::radians(89.0f), 1e-5f);
+  cam.Rotate(0, -1e6f);
+  EXPECT_NEAR(cam.pitch(), -glm::radians(89.0f), 1e-5f);
+  const glm::vec3 before = cam.Eye();
+  cam.Rotate(std::numeric_limits<float>::quiet_NaN(), 3);
+  EXPECT_EQ(cam.Eye(), before);
+}
+
+TEST(Camera, PanMakesTheTargetFollowTheCursor) {
+  Camera cam = FittedCamera();
+  const glm::vec3 old_target = cam.target();
+  cam.Pan(30, -20, float(kH));
+  const glm::vec3 px = cam.WorldToPixel(old_target, kW, kH);
+  EXPECT_NEAR(px.x, kW / 2.0f + 30, 0.05f);
+  EXPECT_NEAR(px.y, kH / 2.0f - 20, 0.05f);
+}
+
+TEST(Camera, ZoomScalesDistanceAndIgnoresBadFactors) {
+  Camera cam = FittedCamera();
+  const float d = cam.distance();
+  cam.Zoom(2.0f);
+  EXPECT_NEAR(cam.distance(), d / 2.0f, 1e-5f);
+  for (float bad : {0.0f, -1.0f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+    cam.Zoom(bad);
+    EXPECT_NEAR(cam.distance(), d / 2.0f, 1e-5f) << bad;
+  }
+}
+
+TEST(Camera, ResetReturnsToTheFittedHome) {
+  Camera cam = FittedCamera();
+  const glm::vec3 eye = cam.Eye(), target = cam.target();
+  cam.Rotate(120, 40);
+  cam.Pan(50, 50, float(kH));
+  cam.Zoom(3.0f);
+  cam.Reset();
+  EXPECT_LT(glm::length(cam.Eye() - eye), 1e-4f);
+  EXPECT_LT(glm::length(cam.target() - target), 1e-5f);
+}
+
+TEST(Camera, FitIgnoresEmptyAndNonFiniteBoxes) {
+  Camera cam = FittedCamera();
+  const glm::vec3 eye = cam.Eye();
+  cam.Fit({1, 1, 1}, {0, 0, 0});
+  cam.Fit({0, 0, 0}, {std::numeric_limits<float>::quiet_NaN(), 1, 1});
+  EXPECT_EQ(cam.Eye(), eye);
+}
+
+TEST(Camera, UpAxisZKeepsZUpOnScreen) {
+  Camera cam;
+  cam.SetUpAxis({0, 0, 1});
+  cam.Fit({-1, -1, 0}, {1, 1, 2});
+  const glm::vec4 up_in_view = cam.View() * glm::vec4(0, 0, 1, 0);
+  EXPECT_GT(up_in_view.y, 0.9f);
+  // The default (yaw 0) view looks at a Z-up subject from its front, -Y.
+  cam.set_orbit(0.0f, 0.0f, 5.0f);
+  EXPECT_LT(cam.Eye().y, -4.9f);
+}
+
+}  // namespace
+}  // namespace edmc::render

@@ -34,10 +34,9 @@ std::string FramePath(const std::string& dir, size_t t, const std::string& ext) 
 }  // namespace
 
 int RunDecode(int argc, char** argv) {
-  CommandSpec spec = DecodeSpec();
-  Expected<Args> args = ParseArgs(spec, argc, argv);
-  if (!args.ok()) return Fail(args.status());
-  if (args->help) return std::fputs(HelpText(spec).c_str(), stdout), kExitOk;
+  int exit_code = kExitOk;
+  std::optional<Args> args = ParseCommand(DecodeSpec(), argc, argv, &exit_code);
+  if (!args) return exit_code;
   std::string dir = args->get("--output"), ext = args->get("--format", "obj");
   if (dir.empty()) return Fail(UsageError("edmc decode: -o OUTDIR is required"));
   if (ext != "obj" && ext != "ply") return Fail(UsageError("--format must be obj or ply (got '" + ext + "')"));

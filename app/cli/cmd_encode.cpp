@@ -28,10 +28,9 @@ CommandSpec EncodeSpec() {
 }  // namespace
 
 int RunEncode(int argc, char** argv) {
-  CommandSpec spec = EncodeSpec();
-  Expected<Args> args = ParseArgs(spec, argc, argv);
-  if (!args.ok()) return Fail(args.status());
-  if (args->help) return std::fputs(HelpText(spec).c_str(), stdout), kExitOk;
+  int exit_code = kExitOk;
+  std::optional<Args> args = ParseCommand(EncodeSpec(), argc, argv, &exit_code);
+  if (!args) return exit_code;
   std::string out = args->get("--output");
   if (out.empty()) return Fail(UsageError("edmc encode: -o OUT.edm is required"));
   bool overwrite = args->has("--yes"), quiet = args->has("--quiet");

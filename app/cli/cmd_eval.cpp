@@ -67,10 +67,9 @@ Status WriteReport(const std::string& target, const std::string& text, bool over
 }  // namespace
 
 int RunEval(int argc, char** argv) {
-  CommandSpec spec = EvalSpec();
-  Expected<Args> args = ParseArgs(spec, argc, argv);
-  if (!args.ok()) return Fail(args.status());
-  if (args->help) return std::fputs(HelpText(spec).c_str(), stdout), kExitOk;
+  int exit_code = kExitOk;
+  std::optional<Args> args = ParseCommand(EvalSpec(), argc, argv, &exit_code);
+  if (!args) return exit_code;
   bool quiet = args->has("--quiet"), overwrite = args->has("--yes");
   Expected<FrameRange> range = ParseFrameRange(args->get("--frames", "::"));
   if (!range.ok()) return Fail(range.status());

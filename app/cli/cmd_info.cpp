@@ -61,10 +61,9 @@ void PrintFrames(const StreamContent& s) {
 }  // namespace
 
 int RunInfo(int argc, char** argv) {
-  CommandSpec spec = InfoSpec();
-  Expected<Args> args = ParseArgs(spec, argc, argv);
-  if (!args.ok()) return Fail(args.status());
-  if (args->help) return std::fputs(HelpText(spec).c_str(), stdout), kExitOk;
+  int exit_code = kExitOk;
+  std::optional<Args> args = ParseCommand(InfoSpec(), argc, argv, &exit_code);
+  if (!args) return exit_code;
   const std::string& path = args->positionals()[0];
   Expected<std::vector<uint8_t>> bytes = ReadFileBytes(path);
   if (!bytes.ok()) return Fail(CorruptStream(bytes.status().message()));

@@ -1,6 +1,9 @@
 #include "app/common/args.h"
 
 #include <charconv>
+#include <cstdio>
+
+#include "app/common/exit_codes.h"
 
 namespace edmc::cli {
 
@@ -81,6 +84,20 @@ std::string HelpText(const CommandSpec& spec) {
   for (const FlagSpec& f : spec.flags) line(f);
   for (const FlagSpec& f : kCommon) line(f);
   return out;
+}
+
+std::optional<Args> ParseCommand(const CommandSpec& spec, int argc, char** argv, int* exit_code) {
+  Expected<Args> args = ParseArgs(spec, argc, argv);
+  if (!args.ok()) {
+    *exit_code = Fail(args.status());
+    return std::nullopt;
+  }
+  if (args->help) {
+    std::fputs(HelpText(spec).c_str(), stdout);
+    *exit_code = kExitOk;
+    return std::nullopt;
+  }
+  return std::move(args).value();
 }
 
 }  // namespace edmc::cli

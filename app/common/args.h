@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,5 +43,10 @@ class Args {
 // argv excludes the program and subcommand names. Adds --help and --quiet to every command.
 Expected<Args> ParseArgs(const CommandSpec& spec, int argc, char** argv);
 std::string HelpText(const CommandSpec& spec);
+
+// The start of every subcommand: parses argv; on an error prints it and sets *exit_code (1); on
+// --help prints the help and sets *exit_code (0). Returns the arguments only when the command
+// should run.
+std::optional<Args> ParseCommand(const CommandSpec& spec, int argc, char** argv, int* exit_code);
 
 }  // namespace edmc::cli

@@ -33,28 +33,6 @@ Mesh NoisySphere(int levels, float radius, float noise, uint32_t seed = 7) {
   return m;
 }
 
-// Minimal OBJ reader for the test data (v and f lines; polygons fanned; "i/j/k" forms).
-Mesh ReadObjForTest(const std::string& path) {
-  Mesh m;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream s(line);
-    std::string tag;
-    s >> tag;
-    if (tag == "v") {
-      Vec3 p;
-      s >> p.x() >> p.y() >> p.z();
-      m.positions.push_back(p);
-    } else if (tag == "f") {
-      std::vector<uint32_t> idx;
-      std::string tok;
-      while (s >> tok) idx.push_back(uint32_t(std::stoul(tok.substr(0, tok.find('/'))) - 1));
-      for (size_t i = 2; i < idx.size(); ++i) m.faces.push_back({idx[0], idx[i - 1], idx[i]});
-    }
-  }
-  return m;
-}
 
 float BruteForceDistance(const Mesh& m, const Vec3& q) {
   double best = INFINITY;
@@ -158,7 +136,7 @@ TEST(TriangleBvh, MatchesBruteForceOnNoisySphere) {
 
 TEST(TriangleBvh, MatchesBruteForceOnDancer) {
   EDMC_REQUIRE_SHARED_DATA("tvm/dancer/dancer_fr0005.obj");
-  Mesh m = ReadObjForTest(test::SharedData("tvm/dancer/dancer_fr0005.obj"));
+  Mesh m = test::ReadMeshOrEmpty(test::SharedData("tvm/dancer/dancer_fr0005.obj"));
   ASSERT_GT(m.faces.size(), 10000u);
   TriangleBvh bvh(m);
   std::mt19937 rng(5);

@@ -19,28 +19,6 @@ namespace {
 
 using Vec3d = Eigen::Vector3d;
 
-// Minimal OBJ reader for the test data (v and f lines; polygons fanned; "i/j/k" forms).
-Mesh ReadObjForTest(const std::string& path) {
-  Mesh m;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream s(line);
-    std::string tag;
-    s >> tag;
-    if (tag == "v") {
-      Vec3 p;
-      s >> p.x() >> p.y() >> p.z();
-      m.positions.push_back(p);
-    } else if (tag == "f") {
-      std::vector<uint32_t> idx;
-      std::string tok;
-      while (s >> tok) idx.push_back(uint32_t(std::stoul(tok.substr(0, tok.find('/'))) - 1));
-      for (size_t i = 2; i < idx.size(); ++i) m.faces.push_back({idx[0], idx[i - 1], idx[i]});
-    }
-  }
-  return m;
-}
 
 // The square [0,1]^2 at height z, two triangles.
 Mesh Square(float z) {
@@ -286,8 +264,8 @@ TEST(Metrics, SequenceDiagonalSpansAllFrames) {
 
 TEST(Metrics, DancerMatchesIndependentBruteForce) {
   EDMC_REQUIRE_SHARED_DATA("tvm/dancer/dancer_fr0006.obj");
-  Mesh from = ReadObjForTest(test::SharedData("tvm/dancer/dancer_fr0005.obj"));
-  Mesh to = ReadObjForTest(test::SharedData("tvm/dancer/dancer_fr0006.obj"));
+  Mesh from = test::ReadMeshOrEmpty(test::SharedData("tvm/dancer/dancer_fr0005.obj"));
+  Mesh to = test::ReadMeshOrEmpty(test::SharedData("tvm/dancer/dancer_fr0006.obj"));
   ASSERT_GT(from.faces.size(), 10000u);
   ASSERT_GT(to.faces.size(), 10000u);
   TriangleBvh bvh(to);
@@ -326,7 +304,7 @@ TEST(Metrics, DancerMatchesIndependentBruteForce) {
 
 TEST(Metrics, DancerFrameAgainstItselfIsZero) {
   EDMC_REQUIRE_SHARED_DATA("tvm/dancer/dancer_fr0005.obj");
-  Mesh m = ReadObjForTest(test::SharedData("tvm/dancer/dancer_fr0005.obj"));
+  Mesh m = test::ReadMeshOrEmpty(test::SharedData("tvm/dancer/dancer_fr0005.obj"));
   MetricOptions o;
   o.samples_per_face = 2;
   FrameError e = CompareFrames(m, m, o);

@@ -1,5 +1,7 @@
 #include "tests/support/test_data.h"
 
+#include "codec/mesh_io.h"
+
 namespace edmc::test {
 
 std::string TempDir(const std::string& name) {
@@ -7,6 +9,11 @@ std::string TempDir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
+}
+
+Mesh ReadMeshOrEmpty(const std::string& path) {
+  Expected<Mesh> m = ReadMesh(path);
+  return m.ok() ? std::move(m).value() : Mesh{};
 }
 
 }  // namespace edmc::test

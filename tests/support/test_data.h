@@ -6,12 +6,16 @@
 #include <filesystem>
 #include <string>
 
+#include "codec/mesh.h"
+
 namespace edmc::test {
 
 inline std::string SharedData(const std::string& rel) { return std::string(EDMC_SHARED_DATA_DIR) + "/" + rel; }
 inline std::string Asset(const std::string& rel) { return std::string(EDMC_ASSETS_DIR) + "/" + rel; }
 // A fresh folder for one test's outputs, emptied first.
 std::string TempDir(const std::string& name);
+// ReadMesh (validated, cleaned), or an empty mesh if it fails, which the calling test reports.
+Mesh ReadMeshOrEmpty(const std::string& path);
 
 }  // namespace edmc::test
 

@@ -1,0 +1,60 @@
+// What the studio shows of one coded sequence: the reconstruction frame by frame (from the
+// encoder's closed loop or from decoding a .edm), its errors against the source, the rate, and
+// per-GoF overlays (control regions) prepared off the UI thread.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "codec/encoder.h"
+#include "codec/metrics.h"
+#include "codec/settings.h"
+
+namespace edmc::studio {
+
+// Per GoF: what each vertex of its reconstructed frames belongs to (method.md 3, control regions).
+struct GofOverlay {
+  std::vector<int32_t> dominant;                 // per vertex: node with the largest weight
+  std::vector<float> tints;                      // per vertex: sRGB of the dominant node's colour
+  std::vector<std::vector<uint32_t>> regions;    // per node: vertices it moves (non-zero weight)
+};
+
+struct CodingResult {
+  std::string label;                   // "GoF 10, 150 nodes, qp 10" or "decoded x.edm"
+  std::vector<EncodedFrame> frames;    // vertex_error empty when there is no source to compare
+  std::vector<std::shared_ptr<const GofOverlay>> overlay;  // per frame; null without key nodes
+  std::vector<FrameError> frame_errors;  // METRO per frame; empty if not evaluated
+  SequenceError summary;
+  bool evaluated = false;
+  uint64_t stream_bytes = 0;
+  uint64_t source_vertices = 0;
+  double encode_seconds = -1;  // -1: not known (decoded from a file)
+  double decode_seconds = -1;
+  double evaluate_seconds = -1;
+  bool from_encoder = false;
+  EncoderSettings settings;    // what made it (for a decoded stream: what its header says)
+
+  // Heatmap scales: per frame a robust maximum of the vertex errors (98th percentile), and the
+  // same over all frames together (the default, fixed, range: one bad frame does not wash out
+  // the others, and the drift along a GoF shows as the colours warm up).
+  std::vector<float> frame_error_scale;
+  float sequence_error_scale = 0;
+
+  int frame_count() const { return int(frames.size()); }
+  int pframe_count() const;
+  double bpvf() const { return source_vertices ? 8.0 * double(stream_bytes) / double(source_vertices) : 0; }
+};
+
+// Control regions and their tints for one GoF model.
+GofOverlay MakeGofOverlay(const GofModel& model, size_t vertex_count);
+
+// Fills overlay (one GofOverlay per distinct model, shared by its frames) and the heatmap scales.
+void PrepareDerivedData(CodingResult* result);
+
+// The 98th percentile of the finite values (0 for none): the heatmap's upper end ignores the
+// few outliers (a stray sliver of the capture) that would wash out everything else.
+float RobustMax(const std::vector<float>& values);
+
+}  // namespace edmc::studio

@@ -1,0 +1,51 @@
+// The studio's background work as plain functions: each runs on any thread, reads only its
+// arguments, reports through Progress and honours its cancel flag. The Worker runs them; tests
+// call them directly. Every error names the input at fault.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/studio/coding_result.h"
+#include "app/studio/model.h"
+#include "codec/metrics.h"
+#include "codec/progress.h"
+#include "codec/sequence.h"
+#include "codec/settings.h"
+
+namespace edmc::studio {
+
+// True for a path that names a .edm stream (by extension, case-insensitive).
+bool IsStreamPath(const std::string& path);
+
+// A LoadedSequence from frames in memory (box, diagonal and vertex count filled in).
+LoadedSequence MakeLoadedSequence(std::vector<Mesh> frames, std::string input, std::string name);
+
+// Reads every frame (stage kLoading, frame i of F). kBadInput naming the frame file at fault.
+Expected<LoadedSequence> LoadSequenceJob(const std::string& input, const FrameRange& range, Progress& progress);
+
+// Encodes (kIFrame / kPFrame / kEntropy), decodes the stream again to time the decoder and to
+// be sure it reads (kDecoding), then measures METRO errors against the source (kEvaluating).
+Expected<CodingResult> EncodeJob(const LoadedSequence& sequence, const EncoderSettings& settings,
+                                 const MetricOptions& metrics, Progress& progress);
+
+// Decodes a .edm file. With a source of the same frame count (and, if check_box, the bounding
+// box the stream header records, within 1% of the diagonal) it also computes the per-vertex
+// heatmap and the METRO errors (result.evaluated); `note` receives why not, when a source was
+// given but not used.
+Expected<CodingResult> DecodeJob(const std::string& path, const LoadedSequence* source, bool check_box,
+                                 const MetricOptions& metrics, Progress& progress, std::string* note);
+
+// The points of a rate-distortion sweep around `base`: the deformation codec at several key-node
+// counts (same GoF and qp), and the Draco all-intra baseline at qp - 2, qp, qp + 2 (method.md 8:
+// the reference measured in the same run). Node counts stay below the smallest frame's size.
+std::vector<RdPoint> PlanRdSweep(const EncoderSettings& base, size_t min_vertices);
+
+// Encodes and evaluates one planned point; fills bpvf and rmse.
+Expected<RdPoint> RdPointJob(const LoadedSequence& sequence, const EncoderSettings& base, RdPoint point,
+                             const MetricOptions& metrics, Progress& progress);
+
+// "GoF 10, 150 nodes, qp 11" (or "all-intra, qp 11").
+std::string DescribeSettings(const EncoderSettings& s);
+
+}  // namespace edmc::studio

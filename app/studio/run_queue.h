@@ -1,0 +1,28 @@
+// The main-thread run queue (Tracy's pattern): worker threads post closures, the UI thread runs
+// them at the start of a frame, so results reach the Model on the thread that owns it.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <mutex>
+#include <vector>
+
+namespace edmc::studio {
+
+class RunQueue {
+ public:
+  using Task = std::function<void()>;
+
+  // Any thread.
+  void Post(Task task);
+  // UI thread: runs the tasks posted so far, oldest first (tasks posted while running wait for
+  // the next call). Returns how many ran.
+  size_t RunAll();
+  size_t pending() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<Task> tasks_;
+};
+
+}  // namespace edmc::studio

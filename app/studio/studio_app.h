@@ -1,0 +1,83 @@
+// The studio's frame loop body, independent of the platform: each Frame applies what the worker
+// posted, starts pending jobs, lays out and draws every panel, renders the three views, presents,
+// and then carries out what the panels asked for (open, encode, screenshots, recording).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "app/studio/model.h"
+#include "app/studio/options.h"
+#include "app/studio/platform/platform.h"
+#include "app/studio/run_queue.h"
+#include "app/studio/scene.h"
+#include "app/studio/ui/layout.h"
+#include "app/studio/ui/panels.h"
+#include "app/studio/worker.h"
+
+namespace edmc::studio {
+
+class StudioApp {
+ public:
+  // Needs the platform's GL and ImGui contexts current. Starts opening options.input unless it
+  // is empty (tests put a sequence into the model); with options.encode, encodes the sequence
+  // once it is open.
+  static Expected<std::unique_ptr<StudioApp>> Create(const StudioOptions& options);
+  ~StudioApp();
+
+  void Frame(Platform& platform);
+  // Applies what the worker posted and starts pending jobs, without drawing (headless mode
+  // waits for its startup jobs this way instead of rendering frames nobody sees).
+  void Pump();
+
+  // No job running or queued and nothing pending: what the startup asked for is done.
+  bool idle() const;
+  bool quit_requested() const { return quit_; }
+
+  // The next Frame writes a PNG of the window (view < 0) or of one view to `path`; the outcome
+  // is in capture_status() after that frame.
+  void RequestCapture(const std::string& path, int view = -1);
+  const Status& capture_status() const { return capture_status_; }
+  bool capture_pending() const { return !capture_path_.empty(); }
+  // Writes dir/frame_0000.png ... one per frame of the timeline, one per Frame call, from frame 0.
+  void StartRecording(const std::string& dir);
+  bool recording() const { return !record_dir_.empty(); }
+
+  Model& model() { return model_; }
+  Worker& worker() { return worker_; }
+  Scene& scene() { return *scene_; }
+  const Layout& layout() const { return layout_; }
+  // The first error of a job since startup (ok if none), for the headless exit code.
+  const Status& first_error() const { return model_.first_error; }
+
+ private:
+  explicit StudioApp(const StudioOptions& options);
+  void BeforeFrame(Platform& platform);
+  void DrawUi();
+  void AfterFrame(const render::Image& shot);
+  void WriteCapture(const render::Image& shot);
+  void Record(const render::Image& shot);
+  std::string NewScreenshotPath(const std::string& what) const;
+
+  StudioOptions options_;
+  RunQueue queue_;
+  Model model_;
+  Worker worker_{&queue_};  // after the model and queue: joined before they go
+  std::unique_ptr<Scene> scene_;
+  Layout layout_;
+  UiRequests requests_;
+  bool pending_encode_ = false;
+  bool pending_sweep_ = false;
+  uint64_t shown_gof_ = UINT64_MAX;  // (result, GoF) of the last frame: node ids are per GoF
+  bool moving_ = false;         // the picture changed by itself last frame (drag, playback)
+  glm::mat4 last_view_{0.0f};   // the camera at the end of the last frame
+  bool quit_ = false;
+  std::string capture_path_;
+  int capture_view_ = -1;
+  Status capture_status_;
+  std::string record_dir_;
+  int record_index_ = 0;
+};
+
+}  // namespace edmc::studio

@@ -1,0 +1,41 @@
+#include "app/studio/ui/layout.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace edmc::studio {
+
+Layout ComputeLayout(float width, float height, float menu_height, float line, int sidebar) {
+  Layout l;
+  const float top = menu_height;
+  const float avail_h = std::max(1.0f, height - top);
+  const bool roomy = width >= kMinWidthForSidebar;
+  const bool show_sidebar = sidebar < 0 ? roomy : sidebar == 1;
+  const float sidebar_w = std::floor(std::clamp(0.21f * width, std::min(290.0f, 0.8f * width), 350.0f));
+  if (show_sidebar) l.sidebar = {0, top, sidebar_w, avail_h};
+  l.sidebar_over_views = show_sidebar && !roomy;
+
+  // A floating sidebar leaves the views where they are.
+  const float main_x = show_sidebar && roomy ? sidebar_w : 0, main_w = std::max(3.0f, width - main_x);
+  const float timeline_h = std::floor(3.9f * line + 14.0f);
+  const bool plots = height >= kMinHeightForPlots;
+  const float plots_h = plots ? std::floor(std::clamp(0.27f * avail_h, 5.0f * line, 250.0f)) : 0;
+  const float views_h = std::max(2.0f * line, avail_h - timeline_h - plots_h);
+  l.timeline = {main_x, top + views_h, main_w, timeline_h};
+
+  const float third = std::floor(main_w / 3.0f);
+  const float title_h = std::floor(line + 10.0f);
+  const float footer_h = views_h >= 16 * line ? std::floor(2 * line + 22) : 0;
+  const float image_h = std::max(1.0f, views_h - title_h - footer_h - 1);
+  for (int i = 0; i < 3; ++i) {
+    const float x = main_x + float(i) * third;
+    const float w = i == 2 ? main_w - 2 * third : third;  // the last column takes the remainder
+    l.views[size_t(i)] = {x, top, w, views_h};
+    l.images[size_t(i)] = {x + 1, top + title_h, std::max(1.0f, std::floor(w - 2)), image_h};
+    if (footer_h > 0) l.footers[size_t(i)] = {x, top + title_h + image_h, w, footer_h};
+    if (plots) l.plots[size_t(i)] = {x, top + views_h + timeline_h, w, plots_h};
+  }
+  return l;
+}
+
+}  // namespace edmc::studio

@@ -1,0 +1,91 @@
+// The heatmap's colour legend: the Turbo bar (the same function the shader's colormap texture is
+// built from) with ticks in scene units, and the top of the range relative to the bounding-box
+// diagonal. In the error view's footer, or as a thin strip over the image on small windows.
+#include <imgui.h>
+
+#include <algorithm>
+#include <string>
+
+#include "app/studio/model_queries.h"
+#include "app/studio/ui/format.h"
+#include "app/studio/ui/panels.h"
+#include "app/studio/ui/plot.h"
+#include "app/studio/ui/theme.h"
+#include "render/colormap.h"
+
+namespace edmc::studio {
+
+namespace {
+
+ImU32 Turbo(float t) {
+  const render::Rgb c = render::ColormapTurbo(t);
+  return ImGui::ColorConvertFloat4ToU32({c.r, c.g, c.b, 1.0f});
+}
+
+const char* ModeText(HeatRangeMode m) {
+  switch (m) {
+    case HeatRangeMode::kSequence: return "range fixed over the sequence";
+    case HeatRangeMode::kFrame: return "range of this frame";
+    case HeatRangeMode::kCustom: return "custom range";
+  }
+  return "";
+}
+
+void Bar(ImDrawList* d, float x0, float x1, float y, float h) {
+  const int segments = 32;
+  for (int i = 0; i < segments; ++i) {
+    const float a = float(i) / segments, b = float(i + 1) / segments;
+    d->AddRectFilledMultiColor({x0 + a * (x1 - x0), y}, {x0 + b * (x1 - x0) + 0.5f, y + h}, Turbo(a), Turbo(b), Turbo(b),
+                               Turbo(a));
+  }
+}
+
+// Tick labels under the bar, thinned so they never overlap.
+void Ticks(ImDrawList* d, const HeatRange& r, float x0, float x1, float y) {
+  const std::vector<double> ticks = NiceTicks(r.min, r.max, std::max(2, int((x1 - x0) / 80)));
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : r.max - r.min;
+  float last_right = -1e9f;
+  for (double v : ticks) {
+    const float tx = x0 + float((v - r.min) / (r.max - r.min)) * (x1 - x0);
+    const std::string s = TickLabel(v, step);
+    const float sw = ImGui::CalcTextSize(s.c_str()).x;
+    const float lx = std::clamp(tx - 0.5f * sw, x0, x1 - sw);
+    if (lx < last_right + 10) continue;
+    d->AddLine({tx, y - 3}, {tx, y}, IM_COL32(255, 255, 255, 170));
+    d->AddText({lx, y + 1}, theme::kTextDim, s.c_str());
+    last_right = lx + sw;
+  }
+}
+
+}  // namespace
+
+void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
+  const HeatRange r = CurrentHeatRange(c.model);
+  const float line = ImGui::GetTextLineHeight();
+  ImDrawList* d = ImGui::GetWindowDrawList();
+  if (overlay) {  // small window: a strip over the bottom of the image, the two ends labelled
+    const float pad = 4, bar_h = 7;
+    const ImVec2 p0{area.x + pad, area.y + area.h - pad - bar_h - line - 6}, p1{area.x + area.w - pad, area.y + area.h - pad};
+    d->AddRectFilled(p0, p1, theme::kOverlayBg, 3.0f);
+    const float x0 = p0.x + 4, x1 = p1.x - 4, y = p0.y + 3;
+    Bar(d, x0, x1, y, bar_h);
+    const std::string lo = FormatValue(r.min), hi = FormatValue(r.max) + " units";
+    d->AddText({x0, y + bar_h + 2}, theme::kTextDim, lo.c_str());
+    d->AddText({x1 - ImGui::CalcTextSize(hi.c_str()).x, y + bar_h + 2}, theme::kTextDim, hi.c_str());
+    return;
+  }
+  const float x0 = area.x + 12, x1 = area.x + area.w - 12, y = area.y + 6, bar_h = 8;
+  Bar(d, x0, x1, y, bar_h);
+  Ticks(d, r, x0, x1, y + bar_h + 3);
+  const std::string top = FormatValue(r.max), rel = FormatPercent(r.max / c.model.diag());
+  const std::string text = FitText({"scene units;  top " + top + " = " + rel + " of the bbox diagonal;  " +
+                                         ModeText(c.model.view.heat_mode),
+                                     "scene units;  top " + top + " = " + rel + " of bbox diagonal",
+                                     "units;  top = " + rel + " of bbox diag", "top = " + rel + " of diag"},
+                                    x1 - x0);
+  d->PushClipRect({x0, area.y}, {x1, area.y + area.h}, true);
+  d->AddText({x0, y + bar_h + 4 + line}, theme::kTextDim, text.c_str());
+  d->PopClipRect();
+}
+
+}  // namespace edmc::studio

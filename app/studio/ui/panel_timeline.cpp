@@ -1,0 +1,137 @@
+// The timeline: transport (first, step back, play/pause, step, last), loop, speed, and a scrub
+// track with a marker per frame (I-frames tall and orange, P-frames short and cyan; the codec has
+// no key frames yet) over alternating GoF bands. Click or drag the track to scrub.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "app/studio/ui/panels.h"
+#include "app/studio/ui/theme.h"
+
+namespace edmc::studio {
+
+namespace {
+
+enum class Icon { kFirst, kBack, kPlay, kPause, kForward, kLast };
+
+// A square button with a drawn icon (the fonts have no reliable media glyphs).
+bool IconButton(const char* id, Icon icon, const char* tip) {
+  const float s = ImGui::GetFrameHeight();
+  const bool pressed = ImGui::Button(id, {s * 1.25f, s});
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  const ImVec2 c{0.5f * (a.x + b.x), 0.5f * (a.y + b.y)};
+  const float h = 0.26f * s;
+  ImDrawList* d = ImGui::GetWindowDrawList();
+  const ImU32 col = theme::kText;
+  auto tri = [&](float x, float dir) { d->AddTriangleFilled({x, c.y - h}, {x, c.y + h}, {x + dir * 1.6f * h, c.y}, col); };
+  auto bar = [&](float x) { d->AddRectFilled({x, c.y - h}, {x + 0.45f * h, c.y + h}, col); };
+  switch (icon) {
+    case Icon::kPlay: tri(c.x - 0.7f * h, 1); break;
+    case Icon::kPause: bar(c.x - 0.75f * h), bar(c.x + 0.3f * h); break;
+    case Icon::kBack: tri(c.x + 0.5f * h, -1), bar(c.x + 0.5f * h); break;
+    case Icon::kForward: tri(c.x - 0.5f * h, 1), bar(c.x - 0.95f * h); break;
+    case Icon::kFirst: bar(c.x - 1.1f * h), tri(c.x + 0.9f * h, -1); break;
+    case Icon::kLast: tri(c.x - 0.9f * h, 1), bar(c.x + 0.65f * h); break;
+  }
+  return pressed;
+}
+
+// Optional widgets come only while there is room on the row (keys reach them all the same).
+bool Room(float width) { return ImGui::GetContentRegionAvail().x >= width; }
+
+void Transport(Model& m, int count) {
+  Playback& p = m.playback;
+  if (IconButton("##first", Icon::kFirst, "First frame (Home)")) StepFrame(p, -count, count);
+  ImGui::SameLine(0, 4);
+  if (IconButton("##back", Icon::kBack, "Previous frame (Left)")) StepFrame(p, -1, count);
+  ImGui::SameLine(0, 4);
+  if (IconButton("##play", p.playing ? Icon::kPause : Icon::kPlay, "Play / pause (Space)")) TogglePlay(p, count);
+  ImGui::SameLine(0, 4);
+  if (IconButton("##fwd", Icon::kForward, "Next frame (Right)")) StepFrame(p, 1, count);
+  ImGui::SameLine(0, 4);
+  if (IconButton("##last", Icon::kLast, "Last frame (End)")) StepFrame(p, count, count);
+  ImGui::SameLine(0, 12);
+  ImGui::AlignTextToFramePadding();
+  ImGui::Text("Frame %d / %d", count ? m.frame() : 0, std::max(0, count - 1));
+  ImGui::SameLine(0, 16);
+  if (!Room(130)) return ImGui::NewLine();
+  ImGui::SetNextItemWidth(120);
+  ImGui::SliderFloat("##speed", &p.speed, kMinSpeed, kMaxSpeed, "speed %.2gx", ImGuiSliderFlags_Logarithmic);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Playback speed, at %.0f fps (- and + keys)", p.fps);
+  ImGui::SameLine(0, 12);
+  if (!Room(ImGui::CalcTextSize("Loop (L)").x + 40)) return ImGui::NewLine();
+  ImGui::Checkbox("Loop (L)", &p.loop);
+}
+
+void Legend() {
+  ImDrawList* d = ImGui::GetWindowDrawList();
+  const float line = ImGui::GetTextLineHeight();
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowWidth() - 12;
+  const float y = ImGui::GetItemRectMin().y + 0.5f * (ImGui::GetItemRectSize().y - line);
+  const float wp = ImGui::CalcTextSize("P-frame").x, wi = ImGui::CalcTextSize("I-frame").x;
+  if (right - wp - wi - 40 < ImGui::GetItemRectMax().x + 16) return;  // no room beside the controls
+  float x = right - wp;
+  d->AddText({x, y}, theme::kTextDim, "P-frame");
+  d->AddRectFilled({x - 10, y + 0.35f * line}, {x - 6, y + 0.85f * line}, theme::kPredicted);
+  x -= wi + 30;
+  d->AddText({x, y}, theme::kTextDim, "I-frame");
+  d->AddRectFilled({x - 10, y + 0.05f * line}, {x - 6, y + 0.95f * line}, theme::kIntra);
+}
+
+void Track(Model& m, int count) {
+  const float w = ImGui::GetContentRegionAvail().x, h = std::floor(1.7f * ImGui::GetTextLineHeight());
+  const ImVec2 a = ImGui::GetCursorScreenPos();
+  ImGui::InvisibleButton("##track", {std::max(w, 10.0f), h});
+  ImDrawList* d = ImGui::GetWindowDrawList();
+  const ImVec2 b{a.x + w, a.y + h};
+  d->AddRectFilled(a, b, theme::kPlotBg, 3.0f);
+  if (count <= 0) return;
+  const float cell = w / float(count);
+  auto x_of = [&](int t) { return a.x + (float(t) + 0.5f) * cell; };
+  const CodingResult* r = m.result.get();
+  if (r) {  // GoF bands
+    for (int t = 0; t < count;) {
+      int e = t + 1;
+      while (e < count && r->frames[size_t(e)].info.gof == r->frames[size_t(t)].info.gof) ++e;
+      if (r->frames[size_t(t)].info.gof % 2 == 1)
+        d->AddRectFilled({a.x + t * cell, a.y}, {a.x + e * cell, b.y}, IM_COL32(255, 255, 255, 12));
+      t = e;
+    }
+  }
+  for (int t = 0; t < count; ++t) {
+    const bool intra = r ? r->frames[size_t(t)].info.type == format::FrameType::kIntra : false;
+    const float x = x_of(t), half = std::clamp(0.2f * cell, 1.0f, 2.5f);
+    if (!r) d->AddLine({x, b.y - 0.3f * h}, {x, b.y - 3}, theme::kAxis);
+    else if (intra) d->AddRectFilled({x - half, a.y + 3}, {x + half, b.y - 3}, theme::kIntra);
+    else d->AddRectFilled({x - half, a.y + 0.45f * h}, {x + half, b.y - 3}, theme::kPredicted);
+  }
+  const float px = x_of(m.frame());
+  d->AddRectFilled({px - 0.5f * cell, a.y}, {px + 0.5f * cell, b.y}, IM_COL32(255, 255, 255, 40));
+  d->AddLine({px, a.y}, {px, b.y}, IM_COL32(255, 255, 255, 230), 2.0f);
+  if (ImGui::IsItemActive() || (ImGui::IsItemHovered() && ImGui::IsMouseClicked(0))) {
+    const int t = int(std::floor((ImGui::GetIO().MousePos.x - a.x) / cell));
+    SeekFrame(m.playback, t, count);
+  }
+  if (ImGui::IsItemHovered()) {
+    const int t = std::clamp(int(std::floor((ImGui::GetIO().MousePos.x - a.x) / cell)), 0, count - 1);
+    const char* type = !r ? "" : r->frames[size_t(t)].info.type == format::FrameType::kIntra ? "  I-frame" : "  P-frame";
+    ImGui::SetTooltip("frame %d%s", t, type);
+  }
+}
+
+}  // namespace
+
+void DrawTimelinePanel(PanelContext& c) {
+  if (BeginFixedWindow("##timeline", c.layout.timeline, ImGuiWindowFlags_NoScrollbar)) {
+    const int count = c.model.frame_count();
+    Transport(c.model, count);
+    Legend();
+    Track(c.model, count);
+  }
+  ImGui::End();
+}
+
+}  // namespace edmc::studio

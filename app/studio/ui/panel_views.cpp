@@ -1,0 +1,198 @@
+// The three synchronized views: source M_t, decoded M'_t (key nodes, control regions) and the
+// error heatmap, sharing one orbit camera. Left drag rotates, right/middle (or Shift+left) drag
+// pans, the wheel zooms, a double click fits. Hovering the decoded view picks key nodes; a click
+// selects one (or clears the selection).
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "app/studio/model_queries.h"
+#include "app/studio/ui/format.h"
+#include "app/studio/ui/panels.h"
+#include "app/studio/ui/theme.h"
+
+namespace edmc::studio {
+
+namespace {
+
+struct Titles {
+  std::string left, right;
+  std::string short_left;  // when the view is too narrow for `left`
+};
+
+Titles TitlesOf(const Model& m, ViewId v) {
+  const EncodedFrame* f = m.coded_frame();
+  switch (v) {
+    case ViewId::kSource: {
+      const Mesh* s = m.source_frame();
+      return {"Source  M_t", s ? "frame " + std::to_string(m.frame()) + "  |  " + FormatCount(s->vertex_count()) + " verts" : "",
+              "Source"};
+    }
+    case ViewId::kDecoded: {
+      if (!f) return {"Decoded  M'_t", "", "Decoded"};
+      std::string r = std::string(f->info.type == format::FrameType::kIntra ? "I-frame" : "P-frame") + "  |  GoF " +
+                      std::to_string(f->info.gof);
+      if (f->model) r += "  |  " + std::to_string(f->model->node_vertices.size()) + " nodes";
+      const bool intra = f->info.type == format::FrameType::kIntra;
+      return {intra ? "Decoded  M'_t" : "Predicted  M'_t", r, intra ? "Decoded" : "Predicted"};
+    }
+    case ViewId::kError: {
+      std::string r;
+      if (f && !f->vertex_error.empty()) {
+        double sum = 0;
+        for (float e : f->vertex_error) sum += std::isfinite(e) ? e : 0;
+        r = "mean " + FormatValue(sum / double(f->vertex_error.size())) + " units";
+      }
+      return {"Error  |M'_t - M_t|", r, "Error"};
+    }
+  }
+  return {};
+}
+
+// Why a view is empty, longest wording first, or nothing when it shows something.
+std::vector<std::string> EmptyReason(const PanelContext& c, ViewId v) {
+  const Model& m = c.model;
+  if (!m.sequence && !m.result)
+    return c.worker.busy() ? std::vector<std::string>{"Loading..."}
+                           : std::vector<std::string>{"Open a sequence (O) or drop it here", "Open (O)"};
+  if (v == ViewId::kSource) {
+    if (m.source_frame()) return {};
+    return {"No source sequence for this stream", "No source"};
+  }
+  if (!m.coded_frame()) {
+    if (c.worker.busy()) return {"Encoding..."};
+    return {"Press Encode (E) to see the reconstruction", "Press Encode (E)", "Encode (E)"};
+  }
+  if (v == ViewId::kError && m.coded_frame()->vertex_error.empty()) return {"No source to compare with", "No source"};
+  return {};
+}
+
+void Title(ImDrawList* d, const Rect& r, const Titles& t, float line) {
+  const float h = std::floor(line + 10);
+  d->AddRectFilled({r.x, r.y}, {r.x + r.w, r.y + h}, IM_COL32(27, 28, 32, 255));
+  d->PushClipRect({r.x, r.y}, {r.x + r.w - 4, r.y + h}, true);
+  const std::string& left = ImGui::CalcTextSize(t.left.c_str()).x + 20 < r.w ? t.left : t.short_left;
+  d->AddText({r.x + 10, r.y + 5}, theme::kText, left.c_str());
+  const float w = ImGui::CalcTextSize(t.right.c_str()).x;
+  if (w + ImGui::CalcTextSize(left.c_str()).x + 40 < r.w)
+    d->AddText({r.x + r.w - w - 10, r.y + 5}, theme::kTextDim, t.right.c_str());
+  d->PopClipRect();
+}
+
+// Under each image: what its colours mean and a few facts (never over the mesh).
+void Footer(PanelContext& c, ViewId v, const Rect& r) {
+  if (r.empty()) return;
+  ImDrawList* d = ImGui::GetWindowDrawList();
+  const Model& m = c.model;
+  const float line = ImGui::GetTextLineHeight(), x = r.x + 12, y = r.y + 6, room = r.w - 24;
+  d->AddRectFilled({r.x, r.y}, {r.x + r.w, r.y + r.h}, IM_COL32(24, 25, 28, 255));
+  d->PushClipRect({r.x, r.y}, {r.x + r.w - 6, r.y + r.h}, true);
+  auto dot = [&](float px, float py, ImU32 col, const char* label) {
+    d->AddCircleFilled({px + 5, py + 0.5f * line}, 4.5f, col);
+    d->AddText({px + 14, py}, theme::kTextDim, label);
+    return px + 14 + ImGui::CalcTextSize(label).x + 16;
+  };
+  if (v == ViewId::kSource) {
+    if (const Mesh* s = m.source_frame()) {
+      const std::string v = FormatCount(s->vertex_count()), f = FormatCount(s->face_count());
+      const std::string facts = FitText({v + " vertices  |  " + f + " faces", v + " verts, " + f + " faces", v + " verts"}, room);
+      d->AddText({x, y}, theme::kText, facts.c_str());
+      d->AddText({x, y + line + 2}, theme::kTextDim,
+                 FitText({"the captured frame: its own vertices and faces", "as captured", ""}, room).c_str());
+    }
+  } else if (v == ViewId::kDecoded) {
+    const EncodedFrame* f = m.coded_frame();
+    if (f && f->model) {
+      const bool wide = room > 2 * ImGui::CalcTextSize("selected / hovered  key node").x;
+      float px = dot(x, y, theme::kPredicted, "key node");
+      px = dot(px, y, theme::kHighlight, wide ? "selected / hovered" : "selected");
+      if (m.view.show_regions && px + ImGui::CalcTextSize("tint: dominant node").x < r.x + r.w)
+        d->AddText({px, y}, theme::kTextDim, "tint: dominant node");
+      const std::string nv = FormatCount(f->mesh.vertex_count()), q = std::to_string(f->model->binding.q);
+      const std::string facts = FitText({"I-frame topology: " + nv + " vertices, Q = " + q + " nodes each",
+                                         nv + " vertices, Q = " + q, nv + " verts"},
+                                        room);
+      d->AddText({x, y + line + 2}, theme::kTextDim, facts.c_str());
+    } else if (f) {
+      d->AddText({x, y}, theme::kText, (FormatCount(f->mesh.vertex_count()) + " vertices").c_str());
+      d->AddText({x, y + line + 2}, theme::kTextDim, "Draco I-frame: no key nodes");
+    }
+  } else if (m.coded_frame() && !m.coded_frame()->vertex_error.empty()) {
+    DrawHeatLegend(c, r, /*overlay=*/false);
+  }
+  d->PopClipRect();
+}
+
+// Rotate, pan, zoom and fit with the mouse over a view's image (the camera is shared).
+void CameraInput(Model& m, const Rect& img) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0) m.camera.Zoom(std::pow(1.12f, io.MouseWheel));
+  if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) FitCamera(m);
+  if (!ImGui::IsItemActive()) return;
+  const ImVec2 d = io.MouseDelta;
+  if (d.x == 0 && d.y == 0) return;
+  const bool pan = io.MouseDown[ImGuiMouseButton_Right] || io.MouseDown[ImGuiMouseButton_Middle] ||
+                   (io.MouseDown[ImGuiMouseButton_Left] && io.KeyShift);
+  if (pan) m.camera.Pan(d.x, d.y, img.h);
+  else if (io.MouseDown[ImGuiMouseButton_Left]) m.camera.Rotate(d.x, d.y);
+}
+
+// Hover picks a node in the decoded view; a click (no drag) selects it or clears the selection.
+void NodeInput(Model& m, const Rect& img) {
+  ImGuiIO& io = ImGui::GetIO();
+  const bool dragging = ImGui::IsItemActive() && io.MouseDragMaxDistanceSqr[0] > 9;
+  if (ImGui::IsItemHovered() && !dragging)
+    m.hovered_node = PickNode(m, io.MousePos.x - img.x, io.MousePos.y - img.y, int(img.w), int(img.h));
+  if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[0] <= 9 && !io.KeyShift)
+    m.selected_node = m.hovered_node;
+  if (m.hovered_node >= 0 && !dragging) {
+    const NodeInfo n = DescribeNode(m, m.hovered_node);
+    ImGui::SetTooltip("node %d  |  %zu vertices%s", n.index, n.region_vertices,
+                      m.selected_node == n.index ? "  (selected)" : "\nclick to select");
+  }
+}
+
+void DrawView(PanelContext& c, ViewId v) {
+  const int i = int(v);
+  const Rect& r = c.layout.views[size_t(i)];
+  const Rect& img = c.layout.images[size_t(i)];
+  const std::string name = std::string("##view_") + ViewName(v);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {0, 0});
+  if (BeginFixedWindow(name.c_str(), r, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+    ImDrawList* d = ImGui::GetWindowDrawList();
+    Title(d, r, TitlesOf(c.model, v), ImGui::GetTextLineHeight());
+    ImGui::SetCursorScreenPos({img.x, img.y});
+    ImGui::InvisibleButton("##canvas", {img.w, img.h},
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                               ImGuiButtonFlags_MouseButtonMiddle);
+    const unsigned tex = c.scene.texture(v);
+    d->AddImage(reinterpret_cast<ImTextureID>(static_cast<uintptr_t>(tex)), {img.x, img.y},
+                {img.x + img.w, img.y + img.h}, {0, 1}, {1, 0});
+    CameraInput(c.model, img);
+    if (v == ViewId::kDecoded) NodeInput(c.model, img);
+    const std::vector<std::string> empty = EmptyReason(c, v);
+    const Rect& footer = c.layout.footers[size_t(i)];
+    if (!empty.empty()) {
+      const std::string text = FitText(empty, img.w - 16);
+      const ImVec2 s = ImGui::CalcTextSize(text.c_str());
+      d->AddText({img.x + 0.5f * (img.w - s.x), img.y + 0.5f * (img.h - s.y)}, theme::kTextDim, text.c_str());
+    } else if (v == ViewId::kError && footer.empty()) {
+      DrawHeatLegend(c, img, /*overlay=*/true);
+    }
+    Footer(c, v, footer);
+  }
+  ImGui::End();
+  ImGui::PopStyleVar();
+}
+
+}  // namespace
+
+void DrawViewsPanel(PanelContext& c) {
+  c.model.hovered_node = -1;
+  for (int v = 0; v < kViewCount; ++v) DrawView(c, ViewId(v));
+}
+
+}  // namespace edmc::studio

@@ -1,0 +1,60 @@
+// One free function per panel (Tracy's lesson: no god class). Each draws its ImGui window at the
+// place the Layout gives, edits the Model in place, and records what it wants done (open, encode,
+// screenshot...) in UiRequests, which the app carries out after the frame.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/studio/model.h"
+#include "app/studio/scene.h"
+#include "app/studio/ui/layout.h"
+#include "app/studio/worker.h"
+
+namespace edmc::studio {
+
+struct UiRequests {
+  std::string open;            // a path to open
+  bool encode = false;
+  bool rd_sweep = false;
+  bool cancel = false;
+  bool screenshot = false;     // PNG of the window
+  int view_screenshot = -1;    // PNG of one view (ViewId)
+  bool record = false;         // PNG sequence of one playback
+  bool quit = false;
+};
+
+struct PanelContext {
+  Model& model;
+  const Worker& worker;
+  const Scene& scene;
+  const Layout& layout;
+  UiRequests& requests;
+};
+
+void DrawMenuBar(PanelContext& c);           // panel_menu.cpp
+void DrawSidebar(PanelContext& c);           // panel_sidebar.cpp: the sections below, scrolled
+void DrawEncoderPanel(PanelContext& c);      // panel_encoder.cpp
+void DrawDisplayPanel(PanelContext& c);      // panel_display.cpp
+void DrawNodePanel(PanelContext& c);         // panel_node.cpp
+void DrawStatsPanel(PanelContext& c);        // panel_stats.cpp
+void DrawViewsPanel(PanelContext& c);        // panel_views.cpp: three images, camera, picking
+// panel_legend.cpp: in the error view's footer, or (overlay) as a strip over its image.
+void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay);
+void DrawTimelinePanel(PanelContext& c);     // panel_timeline.cpp
+void DrawDriftPlot(PanelContext& c);         // panel_plots.cpp: error per frame
+void DrawBitsPlot(PanelContext& c);          // panel_plots.cpp
+void DrawRdPanel(PanelContext& c);           // panel_rd.cpp
+void DrawHelpOverlay(PanelContext& c);       // panel_help.cpp
+void DrawFileBrowser(PanelContext& c);       // panel_browser.cpp
+
+// The keys of the help overlay, handled once per frame by the app (not while typing).
+void HandleShortcuts(PanelContext& c);       // panel_help.cpp
+
+// The first of `longest_first` that fits in `width` pixels (else the last).
+std::string FitText(const std::vector<std::string>& longest_first, float width);
+
+// Fixed-place window helper: no move, resize, collapse or saved state.
+bool BeginFixedWindow(const char* name, const Rect& r, int extra_flags = 0);
+
+}  // namespace edmc::studio

@@ -1,0 +1,175 @@
+#include "app/studio/ui/plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/studio/ui/theme.h"
+
+namespace edmc::studio {
+
+std::vector<double> NiceTicks(double lo, double hi, int target) {
+  std::vector<double> ticks;
+  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi) || target < 1) return ticks;
+  const double raw = (hi - lo) / target;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = mag;
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * mag >= raw) {
+      step = m * mag;
+      break;
+    }
+  // Multiples of the step, not a running sum, so no rounding error piles up.
+  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; k += 1) ticks.push_back(k * step + 0.0);
+  return ticks;
+}
+
+std::string TickLabel(double value, double step) {
+  char buf[32];
+  if (value == 0) return "0";
+  const double a = std::abs(value);
+  if (a >= 1e5 || a < 1e-3) {
+    std::snprintf(buf, sizeof buf, "%.2g", value);
+  } else {
+    const int decimals = step >= 1 ? 0 : std::min(6, int(std::ceil(-std::log10(step) - 1e-9)));
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+  }
+  return buf;
+}
+
+ImVec2 PlotArea::Map(double x, double y) const {
+  const double tx = x1 > x0 ? (x - x0) / (x1 - x0) : 0.5;
+  const double ty = y1 > y0 ? (y - y0) / (y1 - y0) : 0.5;
+  return {float(min.x + tx * (max.x - min.x)), float(max.y - ty * (max.y - min.y))};
+}
+
+double PlotArea::XAt(float px) const {
+  return max.x > min.x ? x0 + (x1 - x0) * double(px - min.x) / double(max.x - min.x) : x0;
+}
+
+namespace {
+
+std::vector<double> XTicks(const PlotSpec& spec, float width) {
+  const int target = std::max(2, int(width / 70));
+  std::vector<double> t = NiceTicks(spec.x0, spec.x1, target);
+  if (spec.integer_x) {
+    t.erase(std::remove_if(t.begin(), t.end(), [](double v) { return v != std::floor(v); }), t.end());
+    if (t.empty()) t = {std::ceil(spec.x0)};
+  }
+  return t;
+}
+
+float Width(const char* s) { return ImGui::CalcTextSize(s).x; }
+
+// Horizontal grid lines with their labels left of the data area.
+void YAxis(const PlotArea& a, const std::vector<double>& ticks) {
+  const float line = ImGui::GetTextLineHeight();
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
+  for (double v : ticks) {
+    const ImVec2 p = a.Map(a.x0, v);
+    a.draw->AddLine({a.min.x, p.y}, {a.max.x, p.y}, theme::kGrid);
+    const std::string s = TickLabel(v, step);
+    a.draw->AddText({a.min.x - 6 - Width(s.c_str()), p.y - 0.5f * line}, theme::kTextDim, s.c_str());
+  }
+  a.draw->AddLine({a.min.x, a.min.y}, {a.min.x, a.max.y}, theme::kAxis);
+}
+
+// Tick marks and labels under the data area, and the x title centred below them.
+void XAxis(const PlotArea& a, const PlotSpec& spec) {
+  const std::vector<double> ticks = XTicks(spec, a.max.x - a.min.x);
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
+  for (double v : ticks) {
+    const ImVec2 p = a.Map(v, a.y0);
+    a.draw->AddLine({p.x, a.max.y}, {p.x, a.max.y + 4}, theme::kAxis);
+    const std::string s = TickLabel(v, step);
+    a.draw->AddText({p.x - 0.5f * Width(s.c_str()), a.max.y + 5}, theme::kTextDim, s.c_str());
+  }
+  a.draw->AddLine({a.min.x, a.max.y}, {a.max.x, a.max.y}, theme::kAxis);
+  const float xl = Width(spec.x_label);
+  a.draw->AddText({0.5f * (a.min.x + a.max.x - xl), a.max.y + 5 + ImGui::GetTextLineHeight()}, theme::kTextDim,
+                  spec.x_label);
+}
+
+// Title row: the title, the y title after it, the legend right-aligned. ImGui cannot draw rotated
+// text, so when the row is too full the y title moves to the bottom-left corner, and the legend
+// into the data area (EndPlot).
+void TitleRow(PlotArea& a, const PlotSpec& spec, ImVec2 origin, float width) {
+  const float line = ImGui::GetTextLineHeight();
+  a.draw->AddText({origin.x + 2, origin.y + 2}, theme::kText, spec.title);
+  float legend_w = 0;
+  for (const auto& e : spec.legend) legend_w += Width(e.first.c_str()) + 28;
+  const float tw = Width(spec.title) + spec.title_gap, yw = Width(spec.y_label);
+  const bool legend_in_title = tw + legend_w + 16 <= width;
+  if (!legend_in_title) legend_w = 0, a.inner_legend = spec.legend;
+  const float bottom_free = 0.5f * (a.min.x + a.max.x - Width(spec.x_label)) - origin.x;
+  if (tw + yw + legend_w + 24 <= width)
+    a.draw->AddText({origin.x + tw + 12, origin.y + 2}, theme::kTextDim, spec.y_label);
+  else if (bottom_free > yw + Width("y: ") + 12)
+    a.draw->AddText({origin.x + 2, a.max.y + 5 + line}, theme::kTextDim, ("y: " + std::string(spec.y_label)).c_str());
+  float lx = origin.x + width - 4;
+  for (auto it = spec.legend.rbegin(); legend_in_title && it != spec.legend.rend(); ++it) {
+    lx -= Width(it->first.c_str());
+    a.draw->AddText({lx, origin.y + 2}, theme::kTextDim, it->first.c_str());
+    a.draw->AddRectFilled({lx - 14, origin.y + 2 + 0.3f * line}, {lx - 4, origin.y + 2 + 0.7f * line}, it->second, 1.5f);
+    lx -= 28;
+  }
+}
+
+}  // namespace
+
+PlotArea BeginPlot(const char* id, const PlotSpec& spec, ImVec2 size) {
+  PlotArea a;
+  a.draw = ImGui::GetWindowDrawList();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  size.x = std::max(size.x, 40.0f);
+  size.y = std::max(size.y, 40.0f);
+  ImGui::InvisibleButton(id, size);
+  const float line = ImGui::GetTextLineHeight();
+  const std::vector<double> yt = NiceTicks(spec.y0, spec.y1, std::max(2, int(size.y / (2.2f * line))));
+  const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
+  float label_w = 0;  // the widest y label sets the left margin
+  for (double v : yt) label_w = std::max(label_w, Width(TickLabel(v, ystep).c_str()));
+
+  a.min = {origin.x + label_w + 12, origin.y + line + 8};
+  a.max = {origin.x + size.x - 8, origin.y + size.y - 2 * line - 6};
+  a.max.y = std::max(a.max.y, a.min.y + 10);
+  a.x0 = spec.x0, a.x1 = spec.x1, a.y0 = spec.y0, a.y1 = spec.y1;
+  const float mx = ImGui::GetIO().MousePos.x;
+  a.hovered = ImGui::IsItemHovered() && mx >= a.min.x && mx <= a.max.x;
+
+  a.draw->AddRectFilled(a.min, a.max, theme::kPlotBg, 2.0f);
+  YAxis(a, yt);
+  XAxis(a, spec);
+  TitleRow(a, spec, origin, size.x);
+  a.draw->PushClipRect(a.min, a.max, true);
+  return a;
+}
+
+void EndPlot(const PlotArea& area) {
+  // Inside the data area only when it is big enough to spare the corner.
+  const bool room = area.max.x - area.min.x > 240 && area.max.y - area.min.y > 90;
+  if (!area.inner_legend.empty() && room) PlotLegend(area, area.inner_legend);
+  area.draw->PopClipRect();
+}
+
+void PlotLegend(const PlotArea& a, const std::vector<std::pair<std::string, ImU32>>& entries) {
+  const float line = ImGui::GetTextLineHeight();
+  float w = 0;
+  for (const auto& e : entries) w = std::max(w, ImGui::CalcTextSize(e.first.c_str()).x);
+  const ImVec2 box_max{a.max.x - 6, a.min.y + 6 + entries.size() * (line + 2) + 6};
+  const ImVec2 box_min{box_max.x - w - 34, a.min.y + 6};
+  a.draw->AddRectFilled(box_min, box_max, theme::kOverlayBg, 3.0f);
+  float y = box_min.y + 5;
+  for (const auto& e : entries) {
+    a.draw->AddRectFilled({box_min.x + 7, y + 0.3f * line}, {box_min.x + 21, y + 0.7f * line}, e.second, 1.5f);
+    a.draw->AddText({box_min.x + 27, y}, theme::kText, e.first.c_str());
+    y += line + 2;
+  }
+}
+
+void PlotEmptyText(const PlotArea& a, const char* text) {
+  const ImVec2 s = ImGui::CalcTextSize(text);
+  a.draw->AddText({0.5f * (a.min.x + a.max.x - s.x), 0.5f * (a.min.y + a.max.y - s.y)}, theme::kTextDim, text);
+}
+
+}  // namespace edmc::studio

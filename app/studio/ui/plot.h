@@ -1,0 +1,50 @@
+// Small line and bar plots drawn with ImGui's draw lists (Debian has no ImPlot): a frame with
+// nice ticks, grid and axis titles that maps data to pixels; the panels draw their series on it.
+#pragma once
+
+#include <imgui.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace edmc::studio {
+
+// About `target` round tick values (1, 2 or 5 x 10^k apart) inside [lo, hi]; lo < hi.
+std::vector<double> NiceTicks(double lo, double hi, int target);
+// A label with as many digits as the tick spacing needs ("0.0025", "1.5e-05", "120").
+std::string TickLabel(double value, double step);
+
+struct PlotArea {
+  ImDrawList* draw = nullptr;
+  ImVec2 min, max;                 // the data area in screen pixels
+  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  bool hovered = false;            // the mouse is over the data area
+  // The legend when the title row has no room for it: EndPlot draws it in the top-right corner.
+  std::vector<std::pair<std::string, ImU32>> inner_legend;
+  ImVec2 Map(double x, double y) const;
+  double XAt(float px) const;
+};
+
+struct PlotSpec {
+  const char* title = "";
+  const char* x_label = "";
+  const char* y_label = "";
+  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  bool integer_x = false;  // x ticks on whole numbers (frames)
+  // Drawn in the title row, right-aligned, so it never covers data.
+  std::vector<std::pair<std::string, ImU32>> legend;
+  float title_gap = 0;  // room kept after the title for a widget (a button)
+};
+
+// Reserves `size` at the cursor and draws the frame; draw series on the returned area, then call
+// EndPlot (which pops the clip rectangle).
+PlotArea BeginPlot(const char* id, const PlotSpec& spec, ImVec2 size);
+void EndPlot(const PlotArea& area);
+
+// A legend box in the data area's top-right corner.
+void PlotLegend(const PlotArea& area, const std::vector<std::pair<std::string, ImU32>>& entries);
+// Centred grey text for an empty plot ("encode to see ...").
+void PlotEmptyText(const PlotArea& area, const char* text);
+
+}  // namespace edmc::studio

@@ -1,0 +1,46 @@
+// One background job at a time (load, encode, RD sweep) on a std::thread. Progress and cancel go
+// through codec's Progress atomics, which the UI polls every frame; results go back through the
+// RunQueue as closures. Start, Cancel, Wait and label are for the UI thread only.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <thread>
+
+#include "app/studio/run_queue.h"
+#include "codec/progress.h"
+
+namespace edmc::studio {
+
+class Worker {
+ public:
+  // The job runs on the worker thread. It must only read data nobody else writes (copies or
+  // shared_ptr<const>), report through `progress`, and hand results over with queue.Post.
+  using Job = std::function<void(Progress& progress, RunQueue& queue)>;
+
+  explicit Worker(RunQueue* queue) : queue_(queue) {}
+  ~Worker();  // cancels a running job and waits for it
+  Worker(const Worker&) = delete;
+  Worker& operator=(const Worker&) = delete;
+
+  // Starts `job` unless one is running (then returns false and nothing happens). An exception
+  // escaping the job is posted as `on_exception(what)`.
+  bool Start(std::string label, Job job, std::function<void(std::string)> on_exception = {});
+  // Asks the running job to stop (it ends at its next check, reporting kCancelled).
+  void Cancel();
+  // Blocks until the current job, if any, has finished (its posts are then in the queue).
+  void Wait();
+  bool busy() const { return busy_.load(); }
+  const std::string& label() const { return label_; }
+  const Progress& progress() const { return progress_; }
+
+ private:
+  RunQueue* queue_;
+  Progress progress_;
+  std::atomic<bool> busy_{false};
+  std::string label_;
+  std::thread thread_;
+};
+
+}  // namespace edmc::studio

@@ -1,0 +1,176 @@
+// Shared by the headless studio tests: a headless platform plus a StudioApp on a generated
+// sequence, a frame pump, and the golden-image check (tests/golden/studio_*.png).
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "app/studio/coding_result.h"
+#include "app/studio/jobs.h"
+#include "app/studio/model_queries.h"
+#include "app/studio/platform/platform_headless.h"
+#include "app/studio/studio_app.h"
+#include "codec/gof_model.h"
+#include "render/headless.h"
+#include "render/image_diff.h"
+#include "render/image_io.h"
+#include "tests/support/mesh_generators.h"
+#include "tests/support/test_data.h"
+
+namespace edmc::studio {
+
+struct StudioEnv {
+  std::unique_ptr<HeadlessPlatform> platform;
+  std::unique_ptr<StudioApp> app;
+
+  // Frames until the worker and the queue are idle (the UI keeps drawing meanwhile, as it does
+  // for a user); returns the frames drawn while a job was running.
+  int RunUntilIdle(int max_frames = 4000) {
+    int busy_frames = 0;
+    for (int i = 0; i < max_frames && !app->idle(); ++i) {
+      busy_frames += app->worker().busy();
+      app->Frame(*platform);
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return busy_frames;
+  }
+  void Frames(int n) {
+    for (int i = 0; i < n; ++i) app->Frame(*platform);
+  }
+  ~StudioEnv() {
+    app.reset();  // GL objects before the context
+    platform.reset();
+  }
+};
+
+// Skips when this machine has no EGL display at all; fails on any other setup error.
+inline void MakeEnv(StudioEnv* env, int width, int height) {
+  if (!render::HeadlessContext::DisplayAvailable()) GTEST_SKIP() << "no EGL display on this machine";
+  PlatformOptions po{width, height, /*ttf_font=*/false};  // ImGui's built-in font: same everywhere
+  auto p = HeadlessPlatform::Create(po);
+  ASSERT_TRUE(p.ok()) << p.error();
+  env->platform = std::move(*p);
+  StudioOptions o;
+  o.input.clear();  // the test puts a generated sequence into the model
+  auto app = StudioApp::Create(o);
+  ASSERT_TRUE(app.ok()) << app.status().message();
+  env->app = std::move(*app);
+}
+
+inline std::shared_ptr<const LoadedSequence> GeneratedFigure(int frames) {
+  return std::make_shared<const LoadedSequence>(
+      MakeLoadedSequence(test::MakeFigureSequence(frames, /*changing_topology=*/true), "generated", "figure"));
+}
+
+// A coding result made up in code (no encoder run), so the golden images depend on the studio and
+// the renderer only, not on how well the solver of the day predicts: every GoF of `gof` frames
+// starts with the exact source frame (I), and each P-frame is the source pushed off along a
+// fixed pattern that grows with its place in the GoF (drift). 24 key nodes per GoF.
+inline std::shared_ptr<const CodingResult> SyntheticResult(const LoadedSequence& seq, int gof) {
+  auto r = std::make_shared<CodingResult>();
+  std::shared_ptr<const GofModel> model;
+  double rms_sum = 0;
+  for (size_t t = 0; t < seq.frames.size(); ++t) {
+    const int k = int(t) % gof;
+    EncodedFrame f;
+    f.mesh = seq.frames[t];
+    f.info = {k == 0 ? format::FrameType::kIntra : format::FrameType::kPredicted, uint32_t(t), uint32_t(int(t) / gof),
+              uint32_t(f.mesh.vertex_count()), k == 0 ? 40000u : 5000u + 150u * uint32_t(k)};
+    if (k == 0) {
+      std::vector<uint32_t> nodes;
+      for (uint32_t v = 0; v < f.mesh.vertex_count() && nodes.size() < 24; v += uint32_t(f.mesh.vertex_count() / 24))
+        nodes.push_back(v);
+      model = std::make_shared<GofModel>(BuildGofModel(f.mesh, nodes, 4, false));
+    }
+    f.model = model;
+    f.transforms.resize(model->node_vertices.size());
+    double sq = 0, worst = 0;
+    for (Vec3& p : f.mesh.positions) {
+      const Vec3 d = 0.006f * float(k) * Vec3(std::sin(9 * p.x()), std::cos(7 * p.y()), std::sin(5 * p.z()));
+      p += d;
+      f.vertex_error.push_back(d.norm());
+      sq += d.squaredNorm(), worst = std::max(worst, double(d.norm()));
+    }
+    FrameError e;
+    e.rms_fwd = e.rms_bwd = e.rms_sym = std::sqrt(sq / double(f.mesh.vertex_count()));
+    e.hausdorff = worst;
+    rms_sum += e.rms_sym;
+    r->summary.hausdorff = std::max(r->summary.hausdorff, worst);
+    r->frame_errors.push_back(e);
+    r->stream_bytes += f.info.bits / 8;
+    r->source_vertices += f.info.source_vertices;
+    r->frames.push_back(std::move(f));
+  }
+  r->label = "synthetic";
+  r->evaluated = r->from_encoder = true;
+  r->summary.diag = seq.diag;
+  r->summary.rmse_seq = rms_sum / double(seq.frames.size());
+  r->summary.rmse_seq_over_diag = r->summary.rmse_seq / seq.diag;
+  r->summary.hausdorff_over_diag = r->summary.hausdorff / seq.diag;
+  PrepareDerivedData(r.get());
+  return r;
+}
+
+inline void SmallEncoderSettings(EncoderSettings& s) {
+  s.gof_size = 4;
+  s.nodes = 24;
+  s.iframe.qp = 10;
+}
+
+// A key node whose own pixel picks it (in front, inside the view), and that pixel; -1 if none.
+inline int VisibleNode(const Model& m, glm::ivec2 size, glm::vec2* pixel) {
+  const std::vector<float> c = NodeCentres(m);
+  for (size_t j = 0; j < c.size() / 3; ++j) {
+    const glm::vec3 p = m.camera.WorldToPixel({c[3 * j], c[3 * j + 1], c[3 * j + 2]}, size.x, size.y);
+    if (p.x < 2 || p.y < 2 || p.x > size.x - 2 || p.y > size.y - 2) continue;
+    if (PickNode(m, p.x, p.y, size.x, size.y) == int(j)) {
+      *pixel = {p.x, p.y};
+      return int(j);
+    }
+  }
+  return -1;
+}
+
+inline std::filesystem::path StudioGoldenDir() {
+  return std::filesystem::path(__FILE__).parent_path().parent_path() / "golden";
+}
+
+// Compares with tests/golden/<name>.png allowing software-rasteriser noise: per channel 10,
+// 0.25% of the pixels beyond that, mean difference 1. On a mismatch the actual image and a
+// diff go to the test tmp dir; EDMC_UPDATE_GOLDEN=1 rewrites the golden instead.
+inline void ExpectGolden(const render::Image& actual, const std::string& name) {
+  const std::filesystem::path golden = StudioGoldenDir() / (name + ".png");
+  if (const char* u = std::getenv("EDMC_UPDATE_GOLDEN"); u && std::string(u) == "1") {
+    ASSERT_TRUE(render::WritePng(golden.string(), actual).ok());
+    std::cout << "[golden] rewrote " << golden << "\n";
+    return;
+  }
+  const std::string dir = test::TempDir("golden_" + name);
+  const std::string actual_path = dir + "/" + name + ".actual.png", diff_path = dir + "/" + name + ".diff.png";
+  render::Result<render::Image> expected = render::ReadPng(golden.string());
+  if (!expected) {
+    (void)render::WritePng(actual_path, actual);
+    FAIL() << "golden " << golden << " unreadable (" << expected.error() << "); actual: " << actual_path
+           << "; EDMC_UPDATE_GOLDEN=1 creates it";
+  }
+  const render::ImageDiff d = render::CompareImages(*expected, actual, 10);
+  const long long allowed = (long long)actual.width * actual.height / 400;
+  const bool ok = d.same_size && d.pixels_over <= allowed && d.mean_abs_diff <= 1.0;
+  if (!ok) {
+    (void)render::WritePng(actual_path, actual);
+    if (d.same_size) (void)render::WritePng(diff_path, d.visual);
+  }
+  EXPECT_TRUE(ok) << "differs from " << golden << ": same_size=" << d.same_size << " pixels_over=" << d.pixels_over
+                  << " (allowed " << allowed << ") mean=" << d.mean_abs_diff << "\n  actual: " << actual_path
+                  << "\n  diff:   " << diff_path;
+}
+
+}  // namespace edmc::studio

@@ -1,0 +1,85 @@
+// The real edmc-studio binary: a few frames in a real GLFW window under `xvfb-run -a` (skipped
+// when xvfb-run is missing), and the headless mode's outputs and exit codes.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "render/headless.h"
+#include "render/image_io.h"
+#include "tests/support/test_data.h"
+
+namespace edmc::studio {
+namespace {
+
+// Runs a shell command line; returns the program's exit code (-1 if it did not exit normally).
+int RunCommand(const std::string& cmd) {
+  const int st = std::system((cmd + " > " + test::TempDir("studio_binary_log") + "/out.txt 2>&1").c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+std::string Studio() { return EDMC_STUDIO_PATH; }
+std::string Cesium() { return test::Asset("cesiumman"); }
+
+bool HasXvfbRun() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
+
+// Not one flat colour: something was drawn.
+bool HasContent(const render::Image& img) {
+  int distinct = 0;
+  for (size_t i = 0; i < img.rgba.size(); i += 4 * 101) distinct += img.rgba[i] != img.rgba[0];
+  return distinct > 20;
+}
+
+TEST(StudioBinary, RunsInARealWindowUnderXvfbAndQuits) {
+  if (!HasXvfbRun()) GTEST_SKIP() << "xvfb-run is not installed (Debian: apt-get install xvfb)";
+  const std::string shot = test::TempDir("studio_xvfb") + "/window.png";
+  const int code = RunCommand("xvfb-run -a -s '-screen 0 1280x800x24' " + Studio() + " " + Cesium() +
+                       " --frames 0:4 --size 960x540 --quit-after 3 --screenshot " + shot);
+  ASSERT_EQ(code, 0);
+  auto img = render::ReadPng(shot);
+  ASSERT_TRUE(img.ok()) << img.error();
+  EXPECT_EQ(img->width, 960);
+  EXPECT_EQ(img->height, 540);
+  EXPECT_TRUE(HasContent(*img));
+}
+
+TEST(StudioBinary, HeadlessWritesTheScreenshotAndOneView) {
+  if (!render::HeadlessContext::DisplayAvailable()) GTEST_SKIP() << "no EGL display on this machine";
+  const std::string dir = test::TempDir("studio_headless");
+  ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:3 --headless --size 800x450 --frame 2 --screenshot " + dir +
+                "/ui.png"),
+            0);
+  auto ui = render::ReadPng(dir + "/ui.png");
+  ASSERT_TRUE(ui.ok()) << ui.error();
+  EXPECT_EQ(ui->width, 800);
+  EXPECT_TRUE(HasContent(*ui));
+  ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:3 --headless --size 800x450 --view source --screenshot " +
+                dir + "/source.png"),
+            0);
+  auto view = render::ReadPng(dir + "/source.png");
+  ASSERT_TRUE(view.ok()) << view.error();
+  EXPECT_LT(view->width, 800 / 2);  // one of three views
+  EXPECT_TRUE(HasContent(*view));
+  // --record: one PNG per frame of the timeline, then it quits.
+  ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:3 --headless --size 480x270 --record " + dir + "/rec"), 0);
+  for (const char* f : {"frame_0000.png", "frame_0001.png", "frame_0002.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/rec/" + f)) << f;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/rec/frame_0003.png"));
+}
+
+TEST(StudioBinary, ExitCodes) {
+  EXPECT_EQ(RunCommand(Studio() + " --help"), 0);
+  EXPECT_EQ(RunCommand(Studio() + " --no-such-flag"), 1);
+  EXPECT_EQ(RunCommand(Studio() + " --size 12"), 1);
+  if (!render::HeadlessContext::DisplayAvailable()) GTEST_SKIP() << "no EGL display on this machine";
+  const std::string dir = test::TempDir("studio_exit");
+  EXPECT_EQ(RunCommand(Studio() + " /nonexistent/sequence --headless --screenshot " + dir + "/x.png"), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
+  EXPECT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:2 --headless --screenshot /nonexistent/dir/x.png"), 4);
+}
+
+}  // namespace
+}  // namespace edmc::studio

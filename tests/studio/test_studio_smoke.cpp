@@ -1,0 +1,137 @@
+// The studio's frame loop, headless, on a generated sequence: encode with P-frames through the
+// worker while frames keep being drawn, then check the model (frames, P-frames), the scene (key
+// nodes drawn, views redrawn only on change), keys, and picking a node with the mouse.
+#include <gtest/gtest.h>
+
+#include "app/studio/controller.h"
+#include "app/studio/model_queries.h"
+#include "app/studio/ui/keys.h"
+#include "tests/studio/studio_env.h"
+
+namespace edmc::studio {
+namespace {
+
+class StudioSmoke : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    MakeEnv(&env_, 640, 360);
+    if (IsSkipped() || HasFatalFailure()) return;
+    Model& m = env_.app->model();
+    SmallEncoderSettings(m.settings);
+    m.SetSequence(GeneratedFigure(8));
+  }
+  StudioEnv env_;
+};
+
+TEST_F(StudioSmoke, EncodesWhileDrawingThenShowsPredictedFramesNodesAndPicks) {
+  StudioApp& app = *env_.app;
+  Model& m = app.model();
+  env_.Frames(2);
+  EXPECT_EQ(m.frame_count(), 8);
+  EXPECT_EQ(app.scene().nodes_drawn(), 0u);  // nothing encoded yet
+
+  ASSERT_TRUE(StartEncode(m, app.worker()));
+  EXPECT_FALSE(StartEncode(m, app.worker())) << "one job at a time";
+  const int busy_frames = env_.RunUntilIdle();
+  EXPECT_GT(busy_frames, 0) << "the UI kept drawing while the worker encoded";
+  ASSERT_NE(m.result, nullptr) << (m.messages.empty() ? "" : m.messages.back().text);
+  EXPECT_EQ(m.result->frame_count(), 8);
+  EXPECT_EQ(m.result->pframe_count(), 6);  // GoF 4: I P P P I P P P
+
+  // A P-frame: predicted mesh, nodes on the decoded view, a heatmap with real errors.
+  for (int i = 0; i < 2; ++i) {
+    env_.platform->PressKey(keys::kRight);
+    env_.Frames(2);  // down, then up
+  }
+  EXPECT_EQ(m.frame(), 2);
+  ASSERT_NE(m.coded_frame(), nullptr);
+  EXPECT_EQ(m.coded_frame()->info.type, format::FrameType::kPredicted);
+  EXPECT_EQ(app.scene().nodes_drawn(), 24u);
+  EXPECT_EQ(m.coded_frame()->vertex_error.size(), m.coded_frame()->mesh.vertex_count());
+
+  // Nothing changes: no view is redrawn (software GL is slow).
+  const int redraws = app.scene().redraws();
+  env_.Frames(3);
+  EXPECT_EQ(app.scene().redraws(), redraws);
+
+  // Hover then click a visible node in the decoded view: it becomes the selection.
+  const Rect img = app.layout().images[size_t(ViewId::kDecoded)];
+  glm::vec2 px{0.0f};
+  const int node = VisibleNode(m, app.scene().size(ViewId::kDecoded), &px);
+  ASSERT_GE(node, 0) << "no key node is visible in the decoded view";
+  env_.platform->SetMousePos(img.x + px.x, img.y + px.y);
+  env_.Frames(1);
+  EXPECT_EQ(m.hovered_node, node);
+  env_.platform->SetMouseButton(0, true);
+  env_.Frames(1);
+  env_.platform->SetMouseButton(0, false);
+  env_.Frames(1);
+  EXPECT_EQ(m.selected_node, node);
+  const NodeInfo info = DescribeNode(m, node);
+  EXPECT_GT(info.region_vertices, 0u);
+  EXPECT_TRUE(info.has_motion);  // a P-frame sends R, T for every node
+  EXPECT_GT(app.scene().redraws(), redraws) << "the selection highlight redraws the decoded view";
+
+  // A click on empty background clears the selection.
+  env_.platform->SetMousePos(img.x + 3, img.y + 3);
+  env_.Frames(1);
+  env_.platform->SetMouseButton(0, true);
+  env_.Frames(1);
+  env_.platform->SetMouseButton(0, false);
+  env_.Frames(1);
+  EXPECT_EQ(m.selected_node, -1);
+}
+
+TEST_F(StudioSmoke, KeysPlayStepToggleAndShowHelp) {
+  Model& m = env_.app->model();
+  env_.Frames(1);
+  env_.platform->PressKey(keys::kEnd);
+  env_.Frames(2);
+  EXPECT_EQ(m.frame(), 7);
+  env_.platform->PressKey(keys::kHome);
+  env_.Frames(2);
+  EXPECT_EQ(m.frame(), 0);
+  env_.platform->PressKey(keys::kSpace);
+  env_.Frames(4);  // 1/30 s a frame at 30 fps: about a frame per frame
+  EXPECT_TRUE(m.playback.playing);
+  EXPECT_GE(m.frame(), 2);
+  env_.platform->PressKey(keys::kSpace);
+  env_.Frames(1);
+  EXPECT_FALSE(m.playback.playing);
+  const bool wire = m.view.wireframe;
+  env_.platform->PressKey('W');
+  env_.platform->PressKey('H');  // two different keys may go down in the same frame
+  env_.Frames(2);
+  EXPECT_NE(m.view.wireframe, wire);
+  EXPECT_TRUE(m.show_help);
+  env_.platform->PressKey(keys::kEscape);
+  env_.Frames(2);
+  EXPECT_FALSE(m.show_help);
+}
+
+TEST_F(StudioSmoke, CapturesTheWindowAndOneView) {
+  const std::string dir = test::TempDir("studio_capture");
+  env_.Frames(1);
+  env_.app->RequestCapture(dir + "/window.png");
+  env_.Frames(1);
+  ASSERT_TRUE(env_.app->capture_status().ok()) << env_.app->capture_status().message();
+  auto window = render::ReadPng(dir + "/window.png");
+  ASSERT_TRUE(window.ok()) << window.error();
+  EXPECT_EQ(window->width, 640);
+  EXPECT_EQ(window->height, 360);
+  env_.app->RequestCapture(dir + "/source.png", int(ViewId::kSource));
+  env_.Frames(1);
+  auto view = render::ReadPng(dir + "/source.png");
+  ASSERT_TRUE(view.ok()) << view.error();
+  EXPECT_EQ(view->width, int(env_.app->layout().images[0].w));
+  // The source view shows the figure: not one flat colour.
+  int distinct = 0;
+  for (size_t i = 4; i < view->rgba.size(); i += 4 * 97) distinct += view->rgba[i] != view->rgba[0];
+  EXPECT_GT(distinct, 5);
+  env_.app->RequestCapture("/nonexistent/dir/shot.png");
+  env_.Frames(1);
+  EXPECT_EQ(env_.app->capture_status().code(), ErrorCode::kIoError);
+}
+
+}  // namespace
+}  // namespace edmc::studio

@@ -1,0 +1,158 @@
+// The worker thread: one job at a time, progress read while it runs, results applied on the
+// calling ("UI") thread through the run queue, cancel, exceptions, and shutdown while busy.
+// Meant to run under ThreadSanitizer too (-DEDMC_SANITIZE=thread): every check here reads the
+// worker's state from the test thread while the job writes it.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <new>
+#include <thread>
+
+#include "app/studio/controller.h"
+#include "app/studio/jobs.h"
+#include "app/studio/model.h"
+#include "app/studio/worker.h"
+#include "tests/support/mesh_generators.h"
+
+namespace edmc::studio {
+namespace {
+
+std::shared_ptr<const LoadedSequence> Figure(int frames) {
+  return std::make_shared<const LoadedSequence>(
+      MakeLoadedSequence(test::MakeFigureSequence(frames, /*changing_topology=*/true), "generated", "figure"));
+}
+
+void SmallSettings(Model& m) {
+  m.settings.gof_size = 4;
+  m.settings.nodes = 16;
+  m.settings.solver.reg_schedule = {4.0, 1.0};  // a short schedule: this is about threads
+  m.settings.solver.icp_iterations = 2;
+}
+
+// Polls like the UI does every frame, until the job is done; returns how many polls saw it busy.
+int PollUntilIdle(const Worker& w) {
+  int polls = 0;
+  while (w.busy()) {
+    const Progress& p = w.progress();
+    const int done = p.done.load(), total = p.total.load();
+    EXPECT_GE(done, 0);
+    EXPECT_LE(done, std::max(total, done));
+    (void)Stage(p.stage.load());
+    ++polls;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return polls;
+}
+
+TEST(Worker, EncodesOnItsThreadAndHandsTheResultOverThroughTheQueue) {
+  RunQueue queue;
+  Model model;
+  Worker worker(&queue);
+  SmallSettings(model);
+  model.SetSequence(Figure(5));
+  ASSERT_TRUE(StartEncode(model, worker));
+  PollUntilIdle(worker);
+  worker.Wait();
+  EXPECT_EQ(model.result, nullptr) << "results reach the model only through the queue";
+  EXPECT_GE(queue.RunAll(), 1u);
+  ASSERT_NE(model.result, nullptr) << (model.messages.empty() ? "" : model.messages.back().text);
+  EXPECT_EQ(model.result->frame_count(), 5);
+  EXPECT_EQ(model.result->pframe_count(), 3);  // GoF 4: frames 1-3 are P, 4 starts a GoF
+  EXPECT_TRUE(model.result->evaluated);
+  EXPECT_GT(model.result->bpvf(), 0);
+  EXPECT_GT(model.result->summary.rmse_seq, 0);
+  EXPECT_GT(model.result->decode_seconds, 0);
+  ASSERT_EQ(model.result->overlay.size(), 5u);
+  EXPECT_NE(model.result->overlay[1], nullptr);  // P-frames have key nodes and regions
+  EXPECT_EQ(model.result->overlay[1], model.result->overlay[2]);  // one overlay per GoF
+  EXPECT_TRUE(model.first_error.ok());
+  EXPECT_FALSE(model.messages.back().error);
+}
+
+TEST(Worker, RunsOneJobAtATime) {
+  RunQueue queue;
+  Worker worker(&queue);
+  std::atomic<bool> release{false};
+  std::atomic<int> runs{0};
+  auto blocking = [&](Progress& p, RunQueue& q) {
+    ++runs;
+    while (!release.load() && !p.cancelled()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    q.Post([] {});
+  };
+  ASSERT_TRUE(worker.Start("first", blocking));
+  EXPECT_TRUE(worker.busy());
+  EXPECT_FALSE(worker.Start("second", blocking)) << "a second job must wait";
+  EXPECT_EQ(worker.label(), "first");
+  release = true;
+  worker.Wait();
+  EXPECT_FALSE(worker.busy());
+  EXPECT_EQ(queue.RunAll(), 1u);
+  ASSERT_TRUE(worker.Start("third", blocking));  // free again
+  worker.Wait();
+  EXPECT_EQ(runs.load(), 2);
+}
+
+TEST(Worker, CancelStopsAnEncodeAndIsNotAnError) {
+  RunQueue queue;
+  Model model;
+  Worker worker(&queue);
+  SmallSettings(model);
+  model.SetSequence(Figure(12));
+  ASSERT_TRUE(StartEncode(model, worker));
+  // Wait until it really works on frames, then cancel from this ("UI") thread.
+  while (worker.busy() && worker.progress().stage.load() == int(Stage::kIdle))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  worker.Cancel();
+  PollUntilIdle(worker);
+  worker.Wait();
+  queue.RunAll();
+  EXPECT_EQ(model.result, nullptr);
+  ASSERT_FALSE(model.messages.empty());
+  EXPECT_NE(model.messages.back().text.find("cancelled"), std::string::npos) << model.messages.back().text;
+  EXPECT_FALSE(model.messages.back().error);
+  EXPECT_TRUE(model.first_error.ok());
+  // The worker is usable again after a cancel, and the cancel flag was reset.
+  model.SetSequence(Figure(2));
+  ASSERT_TRUE(StartEncode(model, worker));
+  worker.Wait();
+  queue.RunAll();
+  ASSERT_NE(model.result, nullptr);
+  EXPECT_EQ(model.result->frame_count(), 2);
+}
+
+TEST(Worker, ReportsFailuresAndEscapedExceptionsAsMessages) {
+  RunQueue queue;
+  Model model;
+  Worker worker(&queue);
+  ASSERT_TRUE(StartOpen(model, worker, "/nonexistent/edmc/sequence", FrameRange{}));
+  worker.Wait();
+  queue.RunAll();
+  EXPECT_EQ(model.sequence, nullptr);
+  EXPECT_EQ(model.first_error.code(), ErrorCode::kBadInput);
+  EXPECT_NE(model.first_error.message().find("/nonexistent/edmc/sequence"), std::string::npos);
+
+  std::string caught;
+  ASSERT_TRUE(worker.Start("throws", [](Progress&, RunQueue&) { throw std::bad_alloc(); },
+                           [&caught](std::string what) { caught = what; }));
+  worker.Wait();
+  EXPECT_FALSE(worker.busy());
+  queue.RunAll();
+  EXPECT_FALSE(caught.empty());
+}
+
+TEST(Worker, DestructionWhileBusyCancelsAndJoins) {
+  RunQueue queue;
+  Model model;
+  SmallSettings(model);
+  model.SetSequence(Figure(12));
+  {
+    Worker worker(&queue);
+    ASSERT_TRUE(StartEncode(model, worker));
+  }  // must not hang or crash
+  queue.RunAll();
+  EXPECT_EQ(model.result, nullptr);
+}
+
+}  // namespace
+}  // namespace edmc::studio

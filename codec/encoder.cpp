@@ -66,7 +66,8 @@ Expected<EncodedFrame> EncodeFrame(const std::vector<Mesh>& source, size_t t, co
                                    Progress* progress) {
   const Mesh& src = source[t];
   if (src.empty()) return BadInput("frame " + std::to_string(t) + " is empty");
-  TriangleBvh bvh(src);
+  // The source's BVH serves the solver (P-frames) and the per-vertex error map.
+  TriangleBvh bvh = !StartsGof(t, s) || s.vertex_errors ? TriangleBvh(src) : TriangleBvh();
   Expected<EncodedFrame> coded = StartsGof(t, s) ? EncodeIntra(src, s, chunk)
                                                  : EncodePredicted(src, bvh, *previous, s, h, progress);
   if (!coded.ok()) return coded.status().WithContext("frame " + std::to_string(t));

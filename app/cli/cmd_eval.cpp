@@ -1,6 +1,7 @@
 // edmc eval SOURCE DECODED
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 
 #include "app/cli/commands.h"
 #include "app/cli/eval_report.h"
@@ -29,9 +30,11 @@ CommandSpec EvalSpec() {
            {"--yes", "-y", "", "overwrite existing report files"}}};
 }
 
+// A stream is recognised by its magic, whatever its name; folders and patterns are sequences.
 bool IsStream(const std::string& path) {
-  Expected<std::vector<uint8_t>> head = ReadFileBytes(path);  // small check; streams are modest
-  return head.ok() && head->size() >= 8 && !std::memcmp(head->data(), format::kMagic, 8);
+  std::ifstream in(path, std::ios::binary);
+  char head[8] = {};
+  return in.read(head, 8) && !std::memcmp(head, format::kMagic, 8);
 }
 
 struct Decoded {

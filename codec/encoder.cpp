@@ -1,6 +1,7 @@
 #include "codec/encoder.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "codec/bvh.h"
 #include "codec/metrics.h"
@@ -34,7 +35,18 @@ SequenceHeader MakeHeader(const std::vector<Mesh>& source, const EncoderSettings
   return h;
 }
 
-bool StartsGof(size_t t, const EncoderSettings& s) { return s.intra_only || t % size_t(s.gof_size) == 0; }
+// Frames since the GoF's I-frame decide the next frame's type; drift control may cut a GoF short.
+bool StartsGof(size_t since_iframe, const EncoderSettings& s) {
+  return s.intra_only || since_iframe % size_t(s.gof_size) == 0;
+}
+
+double RmsOverDiag(const std::vector<float>& d, double diag) {
+  double sum = 0;
+  for (float x : d) sum += double(x) * double(x);
+  return d.empty() || diag <= 0 ? 0 : std::sqrt(sum / double(d.size())) / diag;
+}
+
+bool DriftControl(const EncoderSettings& s) { return s.max_drift_over_diag > 0; }
 
 // The I-frame: Draco, then Draco's own decoding of it is the reconstruction (it reorders vertices).
 Expected<EncodedFrame> EncodeIntra(const Mesh& source, const EncoderSettings& s, FrameChunk* chunk) {
@@ -61,23 +73,24 @@ Expected<EncodedFrame> EncodePredicted(const Mesh& source, const TriangleBvh& so
   return f;
 }
 
-Expected<EncodedFrame> EncodeFrame(const std::vector<Mesh>& source, size_t t, const EncodedFrame* previous,
-                                   const EncoderSettings& s, const SequenceHeader& h, FrameChunk* chunk,
-                                   Progress* progress) {
+Expected<EncodedFrame> EncodeFrame(const std::vector<Mesh>& source, size_t t, bool intra,
+                                   const EncodedFrame* previous, const EncoderSettings& s, const SequenceHeader& h,
+                                   FrameChunk* chunk, Progress* progress) {
   const Mesh& src = source[t];
   if (src.empty()) return BadInput("frame " + std::to_string(t) + " is empty");
   // The source's BVH serves the solver (P-frames) and the per-vertex error map.
-  TriangleBvh bvh = !StartsGof(t, s) || s.vertex_errors ? TriangleBvh(src) : TriangleBvh();
-  Expected<EncodedFrame> coded = StartsGof(t, s) ? EncodeIntra(src, s, chunk)
-                                                 : EncodePredicted(src, bvh, *previous, s, h, progress);
+  bool error_map = s.vertex_errors || DriftControl(s);
+  TriangleBvh bvh = !intra || error_map ? TriangleBvh(src) : TriangleBvh();
+  Expected<EncodedFrame> coded = intra ? EncodeIntra(src, s, chunk)
+                                       : EncodePredicted(src, bvh, *previous, s, h, progress);
   if (!coded.ok()) return coded.status().WithContext("frame " + std::to_string(t));
   EncodedFrame& f = coded.value();
-  bool has_pframes = StartsGof(t, s) && !s.intra_only && s.gof_size > 1 && t + 1 < source.size();
+  bool has_pframes = intra && !s.intra_only && s.gof_size > 1 && t + 1 < source.size();
   if (has_pframes)  // key nodes laid on the decoded I-frame (method.md 3)
     f.model = std::make_shared<GofModel>(
         BuildGofModel(f.mesh, SampleUniformNodes(f.mesh, s.nodes), s.binding_q, /*with_graph=*/true));
-  if (s.vertex_errors) f.vertex_error = VertexDistances(f.mesh, bvh);
-  chunk->type = StartsGof(t, s) ? format::FrameType::kIntra : format::FrameType::kPredicted;
+  if (error_map) f.vertex_error = VertexDistances(f.mesh, bvh);
+  chunk->type = intra ? format::FrameType::kIntra : format::FrameType::kPredicted;
   return coded;
 }
 
@@ -110,13 +123,24 @@ Expected<EncodeResult> EncodeSequence(const std::vector<Mesh>& source, const Enc
   EncodeResult result;
   result.source_vertices = content.header.source_vertices;
   uint32_t gof = 0, node_set = 0;
-  for (size_t t = 0; t < source.size(); ++t) {
+  double diag = content.header.bbox.diagonal();
+  for (size_t t = 0, since_iframe = 0; t < source.size(); ++t, ++since_iframe) {
     if (IsCancelled(progress)) return Cancelled();
-    Report(progress, StartsGof(t, settings) ? Stage::kIFrame : Stage::kPFrame, int(t), int(source.size()));
+    bool intra = StartsGof(since_iframe, settings);
+    Report(progress, intra ? Stage::kIFrame : Stage::kPFrame, int(t), int(source.size()));
     auto tf = Clock::now();
     FrameChunk chunk;
     const EncodedFrame* previous = t ? &result.frames.back() : nullptr;
-    EDMC_ASSIGN_OR_RETURN(EncodedFrame f, EncodeFrame(source, t, previous, settings, content.header, &chunk, progress));
+    EDMC_ASSIGN_OR_RETURN(EncodedFrame f,
+                          EncodeFrame(source, t, intra, previous, settings, content.header, &chunk, progress));
+    // Drift control (method.md 7): a P-frame that drifted past the bound is sent as an I-frame.
+    if (!intra && DriftControl(settings) && RmsOverDiag(f.vertex_error, diag) > settings.max_drift_over_diag) {
+      chunk = FrameChunk{};
+      intra = true;
+      EDMC_ASSIGN_OR_RETURN(f, EncodeFrame(source, t, intra, previous, settings, content.header, &chunk, progress));
+    }
+    if (intra) since_iframe = 0;
+    if (!settings.vertex_errors) f.vertex_error.clear();
     if (chunk.type == format::FrameType::kIntra && t) ++gof;
     if (f.model && chunk.type == format::FrameType::kIntra)
       content.node_sets.push_back({++node_set, f.model->node_vertices});

@@ -14,6 +14,8 @@ Status ValidateSettings(const EncoderSettings& s) {
   if (!(s.rotation_step > 0 && s.rotation_step < 1 && s.translation_step_over_diag > 0 &&
         s.translation_step_over_diag < 1))
     return UsageError("quantisation steps must be in (0, 1)");
+  if (!(s.max_drift_over_diag >= 0 && s.max_drift_over_diag < 1))
+    return UsageError("--max-drift must be in [0, 1) of the bbox diagonal");
   return Status::Ok();
 }
 

@@ -23,6 +23,10 @@ struct EncoderSettings {
   float translation_step_over_diag = 1.0f / 65536;
   SolverOptions solver;
   bool vertex_errors = true; // per-vertex distance of each reconstruction to its source (studio)
+  // Drift control (method.md 7, beyond the paper): a P-frame whose RMS vertex-to-source
+  // distance passes this fraction of the bbox diagonal is re-coded as an I-frame that starts a
+  // new GoF. 0 turns it off (fixed GoFs, as in the paper).
+  float max_drift_over_diag = 0;
 };
 
 Status ValidateSettings(const EncoderSettings& s);

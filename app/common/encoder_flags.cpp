@@ -1,5 +1,7 @@
 #include "app/common/encoder_flags.h"
 
+#include <cstdlib>
+
 namespace edmc::cli {
 
 std::vector<FlagSpec> EncoderFlagSpecs() {
@@ -9,6 +11,7 @@ std::vector<FlagSpec> EncoderFlagSpecs() {
       {"--nodes", "", "N", "key nodes per GoF (default 150)"},
       {"--qp", "", "BITS", "I-frame position quantisation bits (default 11)"},
       {"--level", "", "L", "Draco compression level 0..10 (default 7)"},
+      {"--max-drift", "", "X", "drift control: a P-frame whose RMS error passes X * bbox diagonal becomes an I-frame (default 0 = off)"},
       {"--rt", "", "MODE", "R/T coding: huffman (paper, float32) or adaptive (quantised) (default huffman)"},
   };
 }
@@ -19,6 +22,12 @@ Status ApplyEncoderFlags(const Args& args, EncoderSettings* s) {
   EDMC_ASSIGN_OR_RETURN(s->iframe.qp, args.GetInt("--qp", s->iframe.qp));
   EDMC_ASSIGN_OR_RETURN(s->iframe.level, args.GetInt("--level", s->iframe.level));
   if (args.has("--intra")) s->intra_only = true;
+  if (args.has("--max-drift")) {
+    std::string v = args.get("--max-drift");
+    char* end = nullptr;
+    s->max_drift_over_diag = std::strtof(v.c_str(), &end);
+    if (v.empty() || *end) return UsageError("--max-drift expects a number, got '" + v + "'");
+  }
   std::string rt = args.get("--rt", "");
   if (rt == "huffman") s->rt_coding = format::RtCoding::kHuffmanFloat;
   else if (rt == "adaptive") s->rt_coding = format::RtCoding::kQuantizedAdaptive;

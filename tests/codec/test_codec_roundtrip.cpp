@@ -130,6 +130,30 @@ TEST(CodecRoundTrip, BundledAssetAllIntra) {
   EXPECT_LT(enc->bpvf(), 40);
 }
 
+TEST(CodecRoundTrip, DriftControlStartsNewGofsAndStillDecodesBitForBit) {
+  std::vector<Mesh> seq = test::MakeFigureSequence(24, true);
+  seq.resize(6);
+  EncoderSettings fixed = Fast(6, 30, format::RtCoding::kHuffmanFloat);
+  Expected<EncodeResult> a = EncodeSequence(seq, fixed);
+  ASSERT_TRUE(a.ok()) << a.status().message();
+  EncoderSettings bounded = fixed;
+  bounded.max_drift_over_diag = 1e-6f;  // tighter than any P-frame can be: every frame an I-frame
+  Expected<EncodeResult> b = EncodeSequence(seq, bounded);
+  ASSERT_TRUE(b.ok()) << b.status().message();
+  for (size_t t = 0; t < seq.size(); ++t) {
+    EXPECT_EQ(b->frames[t].info.type, format::FrameType::kIntra) << t;
+    EXPECT_TRUE(b->frames[t].vertex_error.empty());  // not asked for: not returned
+  }
+  EXPECT_EQ(a->frames[1].info.type, format::FrameType::kPredicted);
+  Expected<DecodeResult> dec = DecodeSequence(b->stream);
+  ASSERT_TRUE(dec.ok()) << dec.status().message();
+  ExpectBitIdentical(*b, *dec);
+  bounded.max_drift_over_diag = 0.5f;  // looser than any frame: the fixed GoF is kept
+  Expected<EncodeResult> c = EncodeSequence(seq, bounded);
+  ASSERT_TRUE(c.ok());
+  EXPECT_EQ(c->stream, a->stream);
+}
+
 TEST(CodecRoundTrip, CancelStopsTheEncoder) {
   std::vector<Mesh> seq = test::MakeFigureSequence(3, true);
   Progress progress;

@@ -56,6 +56,11 @@ void Settings(EncoderSettings& s) {
     Hint("Huffman over float32 values (the paper), or quantised R, T with an adaptive range coder.");
     ImGui::SliderInt("Binding Q", &s.binding_q, 1, 8, "%d nodes");
     Hint("Nearest nodes that move each vertex (Sumner weights).");
+    float drift_percent = 100.0f * s.max_drift_over_diag;
+    if (ImGui::SliderFloat("Max drift", &drift_percent, 0.0f, 0.5f, drift_percent > 0 ? "%.3f %% diag" : "off"))
+      s.max_drift_over_diag = std::clamp(drift_percent, 0.0f, 50.0f) / 100.0f;
+    Hint("Drift control: a P-frame whose RMS error passes this share of the bbox diagonal is sent as an "
+         "I-frame, starting a new GoF. Off keeps fixed GoFs, as in the paper.");
     ImGui::EndDisabled();
     ImGui::TreePop();
   }

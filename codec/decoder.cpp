@@ -59,20 +59,22 @@ Expected<ParsedStream> ParseStream(const uint8_t* data, size_t size) {
   return s;
 }
 
+// One frame's facts; `gof` is the index of the GoF that holds it.
+static FrameInfo DescribeFrame(const FrameChunk& c, uint32_t gof) {
+  return {c.type, c.index, gof, c.source_vertices, c.chunk_bytes * 8};
+}
+
 std::vector<FrameInfo> DescribeFrames(const StreamContent& content) {
   std::vector<FrameInfo> out;
-  uint32_t gof = 0;
-  for (const FrameChunk& c : content.frames) {
-    if (c.type == format::FrameType::kIntra && c.index) ++gof;
-    out.push_back({c.type, c.index, gof, c.source_vertices, c.chunk_bytes * 8});
-  }
+  for (uint32_t g = 0; g < content.gofs.size(); ++g)
+    for (uint32_t t = content.gofs[g].first_frame; t < content.gofs[g].first_frame + content.gofs[g].frame_count; ++t)
+      out.push_back(DescribeFrame(content.frames[t], g));
   return out;
 }
 
 Expected<std::vector<ReconstructedFrame>> DecodeGof(const ParsedStream& s, size_t gof) {
   if (gof >= s.content.gofs.size()) return UsageError("no GoF " + std::to_string(gof));
   const GofEntry& g = s.content.gofs[gof];
-  std::vector<FrameInfo> infos = DescribeFrames(s.content);
   std::vector<ReconstructedFrame> frames;
   for (uint32_t t = g.first_frame; t < g.first_frame + g.frame_count; ++t) {
     auto t0 = Clock::now();
@@ -83,7 +85,7 @@ Expected<std::vector<ReconstructedFrame>> DecodeGof(const ParsedStream& s, size_
                                          ? DecodeIntra(chunk)
                                          : DecodePredicted(s, chunk, frames.back(), frames.front(), previous_rt);
     if (!f.ok()) return f.status().WithContext("frame " + std::to_string(t));
-    f->info = infos[t];
+    f->info = DescribeFrame(chunk, uint32_t(gof));
     f->seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     frames.push_back(std::move(f).value());
   }

@@ -12,9 +12,9 @@
 
 #include "codec/decoder.h"
 #include "codec/encoder.h"
-#include "codec/evaluation.h"
-#include "codec/file_util.h"
-#include "codec/sequence.h"
+#include "codec/metrics/evaluation.h"
+#include "codec/core/file_util.h"
+#include "codec/io/sequence.h"
 
 namespace {
 

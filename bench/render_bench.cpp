@@ -20,11 +20,11 @@
 #include "app/studio/scene.h"
 #include "app/studio/studio_app.h"
 #include "app/studio/ui/layout.h"
-#include "codec/bvh.h"
-#include "codec/gof_model.h"
-#include "codec/mesh_io.h"
-#include "codec/metrics.h"
-#include "codec/node_sampling.h"
+#include "codec/geometry/bvh.h"
+#include "codec/deform/gof_model.h"
+#include "codec/io/mesh_io.h"
+#include "codec/metrics/metro.h"
+#include "codec/deform/uniform_nodes.h"
 #include "render/gl.h"
 
 namespace {

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "codec/iframe_codec.h"
+#include "codec/iframe/draco_iframe.h"
 
 namespace edmc {
 
@@ -44,7 +44,7 @@ Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameC
     EDMC_ASSIGN_OR_RETURN(f.model, ModelFor(s, chunk, iframe));
   }
   EDMC_ASSIGN_OR_RETURN(f.transforms, DecodeRt(chunk.payload, f.model->node_vertices.size(), previous_rt,
-                                               s.tables.get(), s.content.header));
+                                               s.tables.get(), s.content.header.rt()));
   f.mesh = PredictFrame(previous.mesh, *f.model, f.transforms);
   return f;
 }
@@ -54,7 +54,7 @@ Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameC
 Expected<ParsedStream> ParseStream(const uint8_t* data, size_t size) {
   ParsedStream s;
   EDMC_ASSIGN_OR_RETURN(s.content, ReadStream(data, size));
-  EDMC_ASSIGN_OR_RETURN(s.tables, ReadRtTables(s.content.tables, s.content.header));
+  EDMC_ASSIGN_OR_RETURN(s.tables, ReadRtTables(s.content.tables, s.content.header.rt()));
   s.stream_bytes = size;
   return s;
 }

@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "codec/frame_info.h"
-#include "codec/progress.h"
-#include "codec/rt_coding.h"
-#include "codec/stream.h"
+#include "codec/reconstruction.h"
+#include "codec/core/progress.h"
+#include "codec/entropy/rt_coding.h"
+#include "codec/stream/stream.h"
 
 namespace edmc {
 

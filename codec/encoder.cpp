@@ -3,11 +3,11 @@
 #include <chrono>
 #include <cmath>
 
-#include "codec/bvh.h"
-#include "codec/metrics.h"
-#include "codec/node_sampling.h"
-#include "codec/rt_coding.h"
-#include "codec/stream.h"
+#include "codec/geometry/bvh.h"
+#include "codec/metrics/metro.h"
+#include "codec/deform/uniform_nodes.h"
+#include "codec/entropy/rt_coding.h"
+#include "codec/stream/stream.h"
 
 namespace edmc {
 
@@ -68,7 +68,7 @@ Expected<EncodedFrame> EncodePredicted(const Mesh& source, const TriangleBvh& so
   EncodedFrame f;
   f.model = previous.model;
   f.solve = solved.stats;
-  f.transforms = QuantizeTransforms(solved.transforms, h);
+  f.transforms = QuantizeTransforms(solved.transforms, h.rt());
   f.mesh = PredictFrame(previous.mesh, model, f.transforms);
   return f;
 }
@@ -99,14 +99,14 @@ void EntropyPass(std::vector<EncodedFrame>& frames, StreamContent& content) {
   std::vector<const std::vector<NodeTransform>*> pframes;
   for (const EncodedFrame& f : frames)
     if (f.info.type == format::FrameType::kPredicted) pframes.push_back(&f.transforms);
-  RtTablesPtr tables = TrainRtTables(pframes, content.header, &content.tables);
+  RtTablesPtr tables = TrainRtTables(pframes, content.header.rt(), &content.tables);
   const std::vector<NodeTransform>* previous = nullptr;
   for (size_t t = 0; t < frames.size(); ++t) {
     if (frames[t].info.type == format::FrameType::kIntra) {
       previous = nullptr;
       continue;
     }
-    content.frames[t].payload = EncodeRt(frames[t].transforms, previous, tables.get(), content.header);
+    content.frames[t].payload = EncodeRt(frames[t].transforms, previous, tables.get(), content.header.rt());
     previous = &frames[t].transforms;
   }
 }

@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "codec/ed_solver.h"
-#include "codec/frame_info.h"
-#include "codec/progress.h"
+#include "codec/deform/solver.h"
+#include "codec/reconstruction.h"
+#include "codec/core/progress.h"
 #include "codec/settings.h"
-#include "codec/status.h"
+#include "codec/core/status.h"
 
 namespace edmc {
 

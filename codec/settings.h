@@ -3,10 +3,10 @@
 
 #include <string>
 
-#include "codec/ed_solver.h"
-#include "codec/format.h"
-#include "codec/iframe_codec.h"
-#include "codec/status.h"
+#include "codec/deform/solver.h"
+#include "codec/core/format.h"
+#include "codec/iframe/draco_iframe.h"
+#include "codec/core/status.h"
 
 namespace edmc {
 

@@ -1,5 +1,5 @@
 // render/'s own tiny error-as-value types. render/ stays independent of codec/ (it knows meshes
-// as plain arrays), so it does not reuse codec/status.h; the studio converts at its boundary.
+// as plain arrays), so it does not reuse codec/core/status.h; the studio converts at its boundary.
 #pragma once
 
 #include <cassert>

@@ -39,3 +39,13 @@ if(EDMC_BUILD_STUDIO)
   target_compile_definitions(test_studio_binary PRIVATE EDMC_STUDIO_PATH="$<TARGET_FILE:edmc-studio>")
   add_dependencies(test_studio_binary edmc-studio)
 endif()
+
+# The codec/ dependency rule: the real tree passes, and a tree with violations fails, naming them.
+add_test(NAME CodecLayering.CodecTreePasses
+         COMMAND ${CMAKE_COMMAND} -DCODEC_DIR=${CMAKE_SOURCE_DIR}/codec -P ${CMAKE_SOURCE_DIR}/codec/layering.cmake)
+add_test(NAME CodecLayering.UpwardAndGlIncludesFail
+         COMMAND ${CMAKE_COMMAND} -DCODEC_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering/bad_codec
+                 -P ${CMAKE_SOURCE_DIR}/codec/layering.cmake)
+set_tests_properties(CodecLayering.UpwardAndGlIncludesFail PROPERTIES
+  PASS_REGULAR_EXPRESSION "core/gl.h: front-end or GL include.*geometry/upward.h: geometry \\(level 1\\) includes top \\(level 5\\)")
+set_tests_properties(CodecLayering.CodecTreePasses CodecLayering.UpwardAndGlIncludesFail PROPERTIES LABELS codec)

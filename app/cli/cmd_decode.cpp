@@ -7,8 +7,8 @@
 #include "app/common/args.h"
 #include "app/common/exit_codes.h"
 #include "codec/decoder.h"
-#include "codec/file_util.h"
-#include "codec/mesh_io.h"
+#include "codec/core/file_util.h"
+#include "codec/io/mesh_io.h"
 
 namespace edmc::cli {
 

@@ -7,8 +7,8 @@
 #include "app/common/encoder_flags.h"
 #include "app/common/exit_codes.h"
 #include "codec/encoder.h"
-#include "codec/file_util.h"
-#include "codec/sequence.h"
+#include "codec/core/file_util.h"
+#include "codec/io/sequence.h"
 
 namespace edmc::cli {
 

@@ -9,10 +9,10 @@
 #include "app/common/args.h"
 #include "app/common/exit_codes.h"
 #include "codec/decoder.h"
-#include "codec/evaluation.h"
-#include "codec/file_util.h"
-#include "codec/format.h"
-#include "codec/sequence.h"
+#include "codec/metrics/evaluation.h"
+#include "codec/core/file_util.h"
+#include "codec/core/format.h"
+#include "codec/io/sequence.h"
 
 namespace edmc::cli {
 

@@ -5,7 +5,7 @@
 #include "app/common/args.h"
 #include "app/common/exit_codes.h"
 #include "codec/decoder.h"
-#include "codec/file_util.h"
+#include "codec/core/file_util.h"
 
 namespace edmc::cli {
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "codec/evaluation.h"
+#include "codec/metrics/evaluation.h"
 
 namespace edmc::cli {
 

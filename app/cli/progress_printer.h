@@ -4,7 +4,7 @@
 #include <atomic>
 #include <thread>
 
-#include "codec/progress.h"
+#include "codec/core/progress.h"
 
 namespace edmc::cli {
 

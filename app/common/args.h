@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "codec/status.h"
+#include "codec/core/status.h"
 
 namespace edmc::cli {
 

@@ -3,7 +3,7 @@
 
 #include <cstdio>
 
-#include "codec/status.h"
+#include "codec/core/status.h"
 
 namespace edmc::cli {
 

@@ -5,7 +5,7 @@
 
 #include <optional>
 
-#include "codec/mesh.h"
+#include "codec/geometry/mesh.h"
 #include "render/camera.h"
 
 namespace edmc::studio {

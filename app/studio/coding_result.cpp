@@ -5,7 +5,7 @@
 #include <map>
 
 #include "app/studio/region_colors.h"
-#include "codec/deformation.h"
+#include "codec/deform/deformation.h"
 
 namespace edmc::studio {
 

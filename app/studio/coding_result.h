@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "codec/encoder.h"
-#include "codec/metrics.h"
+#include "codec/metrics/metro.h"
 #include "codec/settings.h"
 
 namespace edmc::studio {

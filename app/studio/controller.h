@@ -7,7 +7,7 @@
 
 #include "app/studio/model.h"
 #include "app/studio/worker.h"
-#include "codec/sequence.h"
+#include "codec/io/sequence.h"
 
 namespace edmc::studio {
 

@@ -5,11 +5,11 @@
 #include <chrono>
 #include <filesystem>
 
-#include "codec/bvh.h"
+#include "codec/geometry/bvh.h"
 #include "codec/decoder.h"
 #include "codec/encoder.h"
-#include "codec/evaluation.h"
-#include "codec/file_util.h"
+#include "codec/metrics/evaluation.h"
+#include "codec/core/file_util.h"
 
 namespace edmc::studio {
 

@@ -8,9 +8,9 @@
 
 #include "app/studio/coding_result.h"
 #include "app/studio/model.h"
-#include "codec/metrics.h"
-#include "codec/progress.h"
-#include "codec/sequence.h"
+#include "codec/metrics/metro.h"
+#include "codec/core/progress.h"
+#include "codec/io/sequence.h"
 #include "codec/settings.h"
 
 namespace edmc::studio {

@@ -11,9 +11,9 @@
 
 #include "app/studio/coding_result.h"
 #include "app/studio/playback.h"
-#include "codec/mesh.h"
+#include "codec/geometry/mesh.h"
 #include "codec/settings.h"
-#include "codec/status.h"
+#include "codec/core/status.h"
 #include "render/camera.h"
 
 namespace edmc::studio {

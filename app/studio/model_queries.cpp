@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "codec/gof_model.h"
+#include "codec/deform/gof_model.h"
 #include "render/picking.h"
 
 namespace edmc::studio {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "app/studio/model.h"
-#include "codec/deformation.h"
+#include "codec/deform/deformation.h"
 
 namespace edmc::studio {
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <string_view>
 
-#include "codec/sequence.h"
+#include "codec/io/sequence.h"
 #include "codec/settings.h"
-#include "codec/status.h"
+#include "codec/core/status.h"
 
 namespace edmc::studio {
 

@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "app/studio/run_queue.h"
-#include "codec/progress.h"
+#include "codec/core/progress.h"
 
 namespace edmc::studio {
 

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "codec/file_util.h"
-#include "codec/mesh_io.h"
+#include "codec/core/file_util.h"
+#include "codec/io/mesh_io.h"
 #include "tests/support/mesh_generators.h"
 #include "tests/support/test_data.h"
 

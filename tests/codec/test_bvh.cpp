@@ -9,7 +9,7 @@
 #include <string>
 #include <thread>
 
-#include "codec/bvh.h"
+#include "codec/geometry/bvh.h"
 #include "tests/support/mesh_generators.h"
 #include "tests/support/test_data.h"
 

@@ -7,8 +7,8 @@
 
 #include "codec/decoder.h"
 #include "codec/encoder.h"
-#include "codec/metrics.h"
-#include "codec/sequence.h"
+#include "codec/metrics/metro.h"
+#include "codec/io/sequence.h"
 #include "tests/support/mesh_generators.h"
 #include "tests/support/test_data.h"
 

@@ -4,10 +4,10 @@
 
 #include <memory>
 
-#include "codec/container.h"
-#include "codec/crc32.h"
-#include "codec/format.h"
-#include "codec/stream.h"
+#include "codec/stream/container.h"
+#include "codec/core/crc32.h"
+#include "codec/core/format.h"
+#include "codec/stream/stream.h"
 
 namespace edmc {
 namespace {

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <random>
 
-#include "codec/deformation.h"
-#include "codec/node_sampling.h"
-#include "codec/rotation.h"
+#include "codec/deform/deformation.h"
+#include "codec/deform/uniform_nodes.h"
+#include "codec/geometry/rotation.h"
 
 namespace edmc {
 namespace {

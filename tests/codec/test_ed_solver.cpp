@@ -8,13 +8,13 @@
 #include <cmath>
 #include <filesystem>
 
-#include "codec/bvh.h"
-#include "codec/deformation.h"
-#include "codec/ed_solver.h"
-#include "codec/mesh_io.h"
-#include "codec/metrics.h"
-#include "codec/node_graph.h"
-#include "codec/node_sampling.h"
+#include "codec/geometry/bvh.h"
+#include "codec/deform/deformation.h"
+#include "codec/deform/solver.h"
+#include "codec/io/mesh_io.h"
+#include "codec/metrics/metro.h"
+#include "codec/deform/node_graph.h"
+#include "codec/deform/uniform_nodes.h"
 #include "tests/support/mesh_generators.h"
 #include "tests/support/test_data.h"
 

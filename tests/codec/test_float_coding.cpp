@@ -1,4 +1,4 @@
-// The paper's static Huffman coding of float32 R/T values, both readings (codec/float_coding.h).
+// The paper's static Huffman coding of float32 R/T values, both readings (codec/entropy/float_coding.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <memory>
 #include <random>
 
-#include "codec/float_coding.h"
+#include "codec/entropy/float_coding.h"
 
 namespace edmc {
 namespace {

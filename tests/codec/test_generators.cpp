@@ -6,7 +6,7 @@
 #include <map>
 #include <utility>
 
-#include "codec/mesh_clean.h"
+#include "codec/io/clean.h"
 #include "tests/support/mesh_generators.h"
 
 namespace edmc::test {

@@ -1,4 +1,4 @@
-// BitWriter/BitReader and the canonical length-limited Huffman code (codec/huffman.h).
+// BitWriter/BitReader and the canonical length-limited Huffman code (codec/entropy/huffman.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,8 +7,8 @@
 #include <memory>
 #include <random>
 
-#include "codec/bit_io.h"
-#include "codec/huffman.h"
+#include "codec/core/bit_io.h"
+#include "codec/entropy/huffman.h"
 
 namespace edmc {
 namespace {

@@ -2,9 +2,9 @@
 // crafted or damaged Draco bytes are refused before Draco can be driven to a huge allocation.
 #include <gtest/gtest.h>
 
-#include "codec/byte_io.h"
-#include "codec/iframe_codec.h"
-#include "codec/metrics.h"
+#include "codec/core/byte_io.h"
+#include "codec/iframe/draco_iframe.h"
+#include "codec/metrics/metro.h"
 #include "tests/support/mesh_generators.h"
 
 namespace edmc {

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <random>
 
-#include "codec/mesh_clean.h"
-#include "codec/mesh_io.h"
+#include "codec/io/clean.h"
+#include "codec/io/mesh_io.h"
 #include "tests/support/mesh_generators.h"
 #include "tests/support/test_data.h"
 

@@ -9,8 +9,8 @@
 #include <sstream>
 #include <string>
 
-#include "codec/metrics.h"
-#include "codec/surface_sampling.h"
+#include "codec/metrics/metro.h"
+#include "codec/geometry/surface_sampling.h"
 #include "tests/support/mesh_generators.h"
 #include "tests/support/test_data.h"
 

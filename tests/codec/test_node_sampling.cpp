@@ -7,9 +7,9 @@
 #include <map>
 #include <random>
 
-#include "codec/deformation.h"
-#include "codec/node_graph.h"
-#include "codec/node_sampling.h"
+#include "codec/deform/deformation.h"
+#include "codec/deform/node_graph.h"
+#include "codec/deform/uniform_nodes.h"
 
 namespace edmc {
 namespace {

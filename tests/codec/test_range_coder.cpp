@@ -1,4 +1,4 @@
-// Adaptive binary range coder and AdaptiveIntCoder (codec/range_coder.h).
+// Adaptive binary range coder and AdaptiveIntCoder (codec/entropy/range_coder.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <memory>
 #include <random>
 
-#include "codec/range_coder.h"
+#include "codec/entropy/range_coder.h"
 
 namespace edmc {
 namespace {

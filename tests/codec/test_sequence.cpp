@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "codec/mesh_io.h"
-#include "codec/sequence.h"
+#include "codec/io/mesh_io.h"
+#include "codec/io/sequence.h"
 #include "tests/support/mesh_generators.h"
 #include "tests/support/test_data.h"
 

@@ -18,7 +18,7 @@
 #include "app/studio/model_queries.h"
 #include "app/studio/platform/platform_headless.h"
 #include "app/studio/studio_app.h"
-#include "codec/gof_model.h"
+#include "codec/deform/gof_model.h"
 #include "render/headless.h"
 #include "render/image_diff.h"
 #include "render/image_io.h"

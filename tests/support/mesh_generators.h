@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "codec/mesh.h"
+#include "codec/geometry/mesh.h"
 
 namespace edmc::test {
 

@@ -1,6 +1,6 @@
 #include "tests/support/test_data.h"
 
-#include "codec/mesh_io.h"
+#include "codec/io/mesh_io.h"
 
 namespace edmc::test {
 

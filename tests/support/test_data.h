@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "codec/mesh.h"
+#include "codec/geometry/mesh.h"
 
 namespace edmc::test {
 

@@ -11,7 +11,7 @@
 #include "app/studio/ui/format.h"
 #include "app/studio/ui/panels.h"
 #include "app/studio/ui/theme.h"
-#include "codec/sequence.h"
+#include "codec/io/sequence.h"
 
 namespace edmc::studio {
 

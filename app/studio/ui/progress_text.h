@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "codec/progress.h"
+#include "codec/core/progress.h"
 
 namespace edmc::studio {
 

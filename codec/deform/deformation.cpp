@@ -1,0 +1,255 @@
+// The deformation operator GT and its binding (method.md section 3; Sumner et al. 2007).
+#include "codec/deform/deformation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <string>
+
+#include "codec/geometry/rotation.h"
+#include "codec/geometry/topology.h"
+
+namespace edmc {
+
+uint32_t Binding::DominantNode(size_t vertex) const {
+  if (q <= 0) return 0;
+  const size_t base = vertex * static_cast<size_t>(q);
+  size_t best = base;
+  for (size_t k = base + 1; k < base + static_cast<size_t>(q); ++k)
+    if (weight[k] > weight[best]) best = k;
+  return node[best];
+}
+
+namespace {
+
+struct NodeDistance {
+  double d;
+  uint32_t node;
+  bool operator<(const NodeDistance& o) const { return d < o.d || (d == o.d && node < o.node); }
+};
+
+// The `keep` nearest nodes of point p (Euclidean), nearest first, by insertion into a short list.
+void NearestNodesEuclidean(const Vec3& p, const std::vector<Vec3>& nodes, size_t keep, std::vector<NodeDistance>& out) {
+  out.clear();
+  for (uint32_t j = 0; j < nodes.size(); ++j) {
+    const NodeDistance c{double((nodes[j] - p).norm()), j};
+    if (out.size() == keep && !(c < out.back())) continue;
+    if (out.size() < keep) out.push_back(c); else out.back() = c;
+    for (size_t k = out.size() - 1; k > 0 && out[k] < out[k - 1]; --k) std::swap(out[k], out[k - 1]);
+  }
+}
+
+// Vertex adjacency in compressed rows, from the faces with valid indices.
+struct Adjacency {
+  std::vector<uint32_t> start, next;
+  std::vector<double> length;
+};
+
+// Over welded vertices (`rep`), so paths cross texture seams.
+Adjacency BuildAdjacency(const Mesh& m, const std::vector<uint32_t>& rep) {
+  const size_t n = m.vertex_count();
+  std::vector<std::pair<uint32_t, uint32_t>> half;
+  for (const Face& f : m.faces) {
+    if (f[0] >= n || f[1] >= n || f[2] >= n) continue;
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = rep[f[size_t(k)]], b = rep[f[size_t((k + 1) % 3)]];
+      if (a == b) continue;
+      half.emplace_back(a, b);
+      half.emplace_back(b, a);
+    }
+  }
+  std::sort(half.begin(), half.end());
+  half.erase(std::unique(half.begin(), half.end()), half.end());
+  Adjacency adj;
+  adj.start.assign(n + 1, 0);
+  for (const auto& e : half) ++adj.start[e.first + 1];
+  for (size_t v = 0; v < n; ++v) adj.start[v + 1] += adj.start[v];
+  for (const auto& e : half) {
+    adj.next.push_back(e.second);
+    adj.length.push_back(double((m.positions[e.first] - m.positions[e.second]).norm()));
+  }
+  return adj;
+}
+
+// The `keep` nearest nodes of every vertex along mesh edges: one Dijkstra front per node, run
+// together; a vertex stops accepting fronts once it holds `keep` labels (a farther node cannot
+// be among the nearest of anything reached through it). Ties break by node then vertex index.
+// Runs on welded vertices; coincident vertices get identical labels, so seams stay closed.
+struct Labels {  // up to `keep` (distance, node) labels per vertex, nearest first, in flat arrays
+  size_t keep = 0;
+  std::vector<uint8_t> count;
+  std::vector<NodeDistance> slot;
+  const NodeDistance* of(size_t v) const { return &slot[v * keep]; }
+};
+
+Labels NearestNodesGeodesic(const Mesh& m, const std::vector<uint32_t>& node_vertex, size_t keep) {
+  struct Entry {
+    double d;
+    uint32_t node, vertex;
+    bool operator>(const Entry& o) const {
+      return d != o.d ? d > o.d : node != o.node ? node > o.node : vertex > o.vertex;
+    }
+  };
+  const std::vector<uint32_t> rep = WeldCoincidentVertices(m);
+  const Adjacency adj = BuildAdjacency(m, rep);
+  Labels labels;
+  labels.keep = keep;
+  labels.count.assign(m.vertex_count(), 0);
+  labels.slot.resize(m.vertex_count() * keep);
+  auto open = [&](uint32_t v, uint32_t j) {  // v can still take a label from node j
+    if (labels.count[v] >= keep) return false;
+    for (size_t i = 0; i < labels.count[v]; ++i)
+      if (labels.slot[v * keep + i].node == j) return false;
+    return true;
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (uint32_t j = 0; j < node_vertex.size(); ++j) queue.push({0.0, j, rep[node_vertex[j]]});
+  while (!queue.empty()) {
+    const Entry e = queue.top();
+    queue.pop();
+    if (!open(e.vertex, e.node)) continue;
+    labels.slot[e.vertex * keep + labels.count[e.vertex]++] = {e.d, e.node};
+    for (uint32_t k = adj.start[e.vertex]; k < adj.start[e.vertex + 1]; ++k)
+      if (open(adj.next[k], e.node)) queue.push({e.d + adj.length[k], e.node, adj.next[k]});
+  }
+  for (size_t v = 0; v < rep.size(); ++v)
+    if (rep[v] != v) {
+      labels.count[v] = labels.count[rep[v]];
+      std::copy_n(labels.of(rep[v]), keep, &labels.slot[v * keep]);
+    }
+  return labels;
+}
+
+// Sumner's weights for one vertex into w[0..q) and node[0..q). `near` is sorted, non-empty;
+// slots beyond near.size() get weight 0 (and repeat the nearest node).
+void SumnerWeights(const std::vector<NodeDistance>& near, size_t q, float* w, uint32_t* node) {
+  const size_t used = std::min(near.size(), q);
+  const double d_max = near.size() > q ? near[q].d : 1.5 * near[used - 1].d;
+  double sum = 0;
+  double raw[64];
+  for (size_t k = 0; k < used; ++k) {
+    const double r = d_max > 0 ? 1.0 - near[k].d / d_max : 0.0;
+    raw[k] = r > 0 ? r * r : 0.0;
+    sum += raw[k];
+  }
+  for (size_t k = 0; k < q; ++k) {
+    node[k] = near[k < used ? k : 0].node;
+    w[k] = k >= used ? 0.0f : sum > 0 ? float(raw[k] / sum) : (k == 0 ? 1.0f : 0.0f);
+  }
+}
+
+}  // namespace
+
+Binding ComputeBinding(const Mesh& reference, const std::vector<uint32_t>& node_vertices, int q) {
+  // Node indices refer to node_vertices; ids out of range are left out.
+  std::vector<uint32_t> index_of, valid_vertex;
+  std::vector<Vec3> nodes;
+  for (uint32_t j = 0; j < node_vertices.size(); ++j)
+    if (node_vertices[j] < reference.vertex_count()) {
+      index_of.push_back(j);
+      valid_vertex.push_back(node_vertices[j]);
+      nodes.push_back(reference.positions[node_vertices[j]]);
+    }
+  Binding b;
+  b.q = static_cast<int>(std::min<size_t>(static_cast<size_t>(std::clamp(q, 0, 64)), nodes.size()));
+  if (b.q == 0) return b;
+  const size_t qq = static_cast<size_t>(b.q);
+  const size_t n = reference.vertex_count();
+  const Labels labels = NearestNodesGeodesic(reference, valid_vertex, qq + 1);
+  b.node.resize(n * qq);
+  b.weight.resize(n * qq);
+  std::vector<NodeDistance> near;
+  for (size_t v = 0; v < n; ++v) {
+    near.assign(labels.of(v), labels.of(v) + labels.count[v]);
+    // Unreachable along the surface (a component without nodes, an isolated vertex): Euclidean.
+    if (near.empty()) NearestNodesEuclidean(reference.positions[v], nodes, qq + 1, near);
+    SumnerWeights(near, qq, &b.weight[v * qq], &b.node[v * qq]);
+    for (size_t k = 0; k < qq; ++k) b.node[v * qq + k] = index_of[b.node[v * qq + k]];
+  }
+  return b;
+}
+
+Status ValidateDeformationInputs(size_t vertex_count, const std::vector<uint32_t>& node_vertices,
+                                 const Binding& binding, size_t transform_count) {
+  for (size_t j = 0; j < node_vertices.size(); ++j)
+    if (node_vertices[j] >= vertex_count)
+      return BadInput("key node " + std::to_string(j) + ": vertex " + std::to_string(node_vertices[j]) +
+                      " is out of range (" + std::to_string(vertex_count) + " vertices)");
+  if (transform_count != node_vertices.size())
+    return BadInput(std::to_string(transform_count) + " node transforms for " +
+                    std::to_string(node_vertices.size()) + " key nodes");
+  if (binding.q < 0 || binding.node.size() != binding.weight.size() ||
+      binding.vertex_count() != vertex_count || (binding.q > 0 && binding.node.size() % binding.q != 0))
+    return BadInput("binding does not fit a mesh of " + std::to_string(vertex_count) + " vertices");
+  for (size_t k = 0; k < binding.node.size(); ++k)
+    if (binding.node[k] >= node_vertices.size())
+      return BadInput("binding entry " + std::to_string(k) + ": node " + std::to_string(binding.node[k]) +
+                      " is out of range (" + std::to_string(node_vertices.size()) + " nodes)");
+  return Status::Ok();
+}
+
+std::vector<Eigen::Matrix3f> NodeRotations(const std::vector<NodeTransform>& transforms) {
+  std::vector<Eigen::Matrix3f> r(transforms.size());
+  for (size_t j = 0; j < transforms.size(); ++j) r[j] = RotationFromVector(transforms[j].rotation);
+  return r;
+}
+
+Vec3 DeformVertex(size_t vertex, const std::vector<Vec3>& positions, const std::vector<uint32_t>& node_vertices,
+                  const Binding& binding, const std::vector<Eigen::Matrix3f>& rotations,
+                  const std::vector<NodeTransform>& transforms) {
+  const Vec3& x = positions[vertex];
+  if (binding.q <= 0 || vertex >= binding.vertex_count()) return x;
+  // Summed as x + sum_j w_j ((R_j - I)(x - n_j) + t_j), equal to the formula when the weights sum
+  // to 1: identity transforms then return x bit for bit, and float rounding only touches the
+  // (small) displacement, not the absolute position.
+  const size_t base = vertex * static_cast<size_t>(binding.q);
+  Vec3 displacement = Vec3::Zero();
+  for (size_t k = base; k < base + static_cast<size_t>(binding.q); ++k) {
+    const uint32_t j = binding.node[k];
+    if (j >= transforms.size() || j >= rotations.size() || j >= node_vertices.size() ||
+        node_vertices[j] >= positions.size())
+      continue;
+    const Vec3 local = x - positions[node_vertices[j]];
+    displacement += binding.weight[k] * Vec3(rotations[j] * local - local + transforms[j].translation);
+  }
+  return x + displacement;
+}
+
+std::vector<Vec3> ApplyDeformation(const std::vector<Vec3>& positions, const std::vector<uint32_t>& node_vertices,
+                                   const Binding& binding, const std::vector<NodeTransform>& transforms) {
+  const std::vector<Eigen::Matrix3f> rotations = NodeRotations(transforms);
+  std::vector<Vec3> out(positions.size());
+  for (size_t i = 0; i < positions.size(); ++i)
+    out[i] = DeformVertex(i, positions, node_vertices, binding, rotations, transforms);
+  return out;
+}
+
+std::vector<Vec3> DeformNormals(const std::vector<Vec3>& normals, const Binding& binding,
+                                const std::vector<NodeTransform>& transforms) {
+  const std::vector<Eigen::Matrix3f> rotations = NodeRotations(transforms);
+  std::vector<Vec3> out(normals);
+  const size_t q = static_cast<size_t>(std::max(binding.q, 0));
+  for (size_t i = 0; i < normals.size() && i < binding.vertex_count(); ++i) {
+    Vec3 acc = Vec3::Zero();
+    for (size_t k = i * q; k < (i + 1) * q; ++k) {
+      const uint32_t j = binding.node[k];
+      acc += binding.weight[k] * (j < rotations.size() ? Vec3(rotations[j] * normals[i]) : normals[i]);
+    }
+    const float len = acc.norm();
+    out[i] = len > 0 ? Vec3(acc / len) : Vec3::Zero();
+  }
+  return out;
+}
+
+std::vector<std::vector<uint32_t>> ControlRegions(const Binding& binding, size_t node_count) {
+  std::vector<std::vector<uint32_t>> regions(node_count);
+  const size_t q = static_cast<size_t>(std::max(binding.q, 0));
+  for (size_t v = 0; v < binding.vertex_count(); ++v)
+    for (size_t k = v * q; k < (v + 1) * q; ++k)
+      if (binding.weight[k] > 0 && binding.node[k] < node_count) regions[binding.node[k]].push_back(uint32_t(v));
+  return regions;
+}
+
+}  // namespace edmc

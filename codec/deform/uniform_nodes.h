@@ -1,0 +1,20 @@
+// Uniform key nodes (method.md section 5, "n^(0) dense and uniformly sampled over the surface";
+// issue 3 item 1): farthest-point sampling over the reference mesh's vertices.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "codec/geometry/mesh.h"
+
+namespace edmc {
+
+// `count` vertex indices spread evenly over the surface, returned sorted ascending and unique.
+// Farthest-point sampling (Euclidean), seeded with the referenced vertex nearest the bbox centre;
+// ties go to the lowest index, so the result is deterministic. count is clamped to the number of
+// vertices that are in at least one face; isolated vertices are never chosen. Returns an empty
+// list for count <= 0 or a mesh without faces. Safe on any mesh whose face indices are in range
+// (faces with out-of-range indices are ignored).
+std::vector<uint32_t> SampleUniformNodes(const Mesh& reference, int count);
+
+}  // namespace edmc

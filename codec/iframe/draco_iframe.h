@@ -1,0 +1,33 @@
+// I-frames: the first frame of each GoF, coded as a static mesh by Draco (method.md 2).
+// Draco's Edgebreaker reorders vertices and may drop degenerate faces, so the *decoded* mesh is
+// what everything downstream (key nodes, binding, error maps) is computed on.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "codec/geometry/mesh.h"
+#include "codec/core/status.h"
+
+namespace edmc {
+
+struct IFrameSettings {
+  int qp = 11;     // position quantisation bits (Draco: step = largest bbox side / (2^qp - 1))
+  int level = 7;   // compression level 0..10 (Draco speed = 10 - level)
+};
+
+Status ValidateIFrameSettings(const IFrameSettings& s);
+
+// Encodes `mesh` with Draco. kBadInput if Draco refuses it.
+Expected<std::vector<uint8_t>> EncodeIFrame(const Mesh& mesh, const IFrameSettings& settings);
+
+// Decodes Draco bytes. Safe on untrusted input: kCorruptStream on any failure (including an
+// allocation Draco cannot make); the result has only in-range indices and finite positions.
+// max_vertices bounds the decoded size (the frame chunk states the source vertex count).
+Expected<Mesh> DecodeIFrame(const uint8_t* data, size_t size, size_t max_vertices);
+
+// The bound on decoded vertices for a source of `source_vertices`: Draco may split non-manifold
+// vertices, so a little more than the source is legitimate.
+inline size_t MaxIFrameVertices(size_t source_vertices) { return source_vertices * 4 + 1024; }
+
+}  // namespace edmc

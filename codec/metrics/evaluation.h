@@ -1,0 +1,33 @@
+// Rate and distortion of a coded sequence against its source (method.md 8): per-frame METRO
+// errors, the paper's sequence RMSE, Hausdorff, bpvf. Shared by `edmc eval`, bench and studio.
+#pragma once
+
+#include <vector>
+
+#include "codec/stream/frame_info.h"
+#include "codec/metrics/metro.h"
+#include "codec/core/progress.h"
+#include "codec/core/status.h"
+
+namespace edmc {
+
+struct FrameEvaluation {
+  FrameInfo info;           // bits are 0 when the decoded side is not a stream
+  uint32_t decoded_vertices = 0;
+  FrameError error;
+};
+
+struct SequenceEvaluation {
+  std::vector<FrameEvaluation> frames;
+  SequenceError summary;
+  uint64_t source_vertices = 0;
+  uint64_t bits = 0;        // the whole stream, headers included (0 if unknown)
+  double bpvf() const { return source_vertices ? double(bits) / double(source_vertices) : 0; }
+};
+
+// `infos` may be empty (decoded frames from files); `stream_bits` 0 if unknown.
+Expected<SequenceEvaluation> EvaluateSequence(const std::vector<Mesh>& source, const std::vector<const Mesh*>& decoded,
+                                              const std::vector<FrameInfo>& infos, uint64_t stream_bits,
+                                              const MetricOptions& options, Progress* progress = nullptr);
+
+}  // namespace edmc

@@ -1,0 +1,138 @@
+// METRO-style surface metrics (see metrics.h; method.md section 8).
+#include "codec/metrics/metro.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <system_error>
+#include <thread>
+
+#include "codec/geometry/surface_sampling.h"
+
+namespace edmc {
+namespace {
+
+// Fixed work unit. Results are combined per chunk in chunk order, so the chunk size (not the
+// thread count) fixes the summation order.
+constexpr size_t kChunk = 4096;
+
+int ResolveThreads(int threads) {
+  if (threads > 0) return threads;
+  unsigned hw = std::thread::hardware_concurrency();
+  return hw > 0 ? int(hw) : 1;
+}
+
+// Runs fn(chunk_index, begin, end) for every chunk of [0, n) on up to `threads` threads.
+// Chunks are handed out dynamically; callers write results per chunk, so the assignment of
+// chunks to threads never shows in the output.
+template <typename Fn>
+void ForEachChunk(size_t n, int threads, const Fn& fn) {
+  const size_t chunks = (n + kChunk - 1) / kChunk;
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t c = next++; c < chunks; c = next++) {
+      fn(c, c * kChunk, std::min(n, (c + 1) * kChunk));
+    }
+  };
+  std::vector<std::thread> pool;
+  const size_t extra = std::min<size_t>(size_t(ResolveThreads(threads)), chunks) - (chunks > 0);
+  for (size_t i = 0; i < extra; ++i) {
+    try {
+      pool.emplace_back(work);
+    } catch (const std::system_error&) {
+      break;  // no more threads available: the threads we have (and this one) do the rest
+    }
+  }
+  work();
+  for (std::thread& t : pool) t.join();
+}
+
+struct Partial {
+  double sum2 = 0, sum = 0, max = 0;
+};
+
+DirectedError Combine(const std::vector<Partial>& parts, size_t samples) {
+  DirectedError e;
+  e.samples = samples;
+  if (samples == 0) return e;
+  Partial total;
+  for (const Partial& p : parts) {  // chunk order: independent of the thread count
+    total.sum2 += p.sum2;
+    total.sum += p.sum;
+    total.max = std::max(total.max, p.max);
+  }
+  e.rms = std::sqrt(total.sum2 / double(samples));
+  e.mean = total.sum / double(samples);
+  e.max = total.max;
+  return e;
+}
+
+}  // namespace
+
+DirectedError DirectedSurfaceError(const Mesh& from, const TriangleBvh& to,
+                                   const MetricOptions& o) {
+  std::vector<Vec3> samples = SampleSurface(from, o.samples_per_face, o.seed);
+  std::vector<Partial> parts((samples.size() + kChunk - 1) / kChunk);
+  ForEachChunk(samples.size(), o.threads, [&](size_t c, size_t begin, size_t end) {
+    Partial p;
+    for (size_t i = begin; i < end; ++i) {
+      double d = to.Closest(samples[i]).distance;  // +inf when `to` is empty
+      p.sum2 += d * d;
+      p.sum += d;
+      p.max = std::max(p.max, d);
+    }
+    parts[c] = p;
+  });
+  return Combine(parts, samples.size());
+}
+
+FrameError CompareFrames(const TriangleBvh& source, const TriangleBvh& decoded,
+                         const MetricOptions& o) {
+  DirectedError fwd = DirectedSurfaceError(source.mesh(), decoded, o);
+  DirectedError bwd = DirectedSurfaceError(decoded.mesh(), source, o);
+  FrameError e;
+  e.rms_fwd = fwd.rms;
+  e.rms_bwd = bwd.rms;
+  e.rms_sym = std::max(fwd.rms, bwd.rms);
+  e.hausdorff = std::max(fwd.max, bwd.max);
+  return e;
+}
+
+FrameError CompareFrames(const Mesh& source, const Mesh& decoded, const MetricOptions& o) {
+  return CompareFrames(TriangleBvh(source), TriangleBvh(decoded), o);
+}
+
+SequenceError SummarizeSequence(const std::vector<FrameError>& frames, double diag) {
+  SequenceError s;
+  s.diag = diag;
+  if (frames.empty()) return s;
+  double sum_fwd = 0, sum_bwd = 0;
+  for (const FrameError& f : frames) {
+    sum_fwd += f.rms_fwd;
+    sum_bwd += f.rms_bwd;
+    s.hausdorff = std::max(s.hausdorff, f.hausdorff);
+  }
+  s.rmse_seq = std::max(sum_fwd, sum_bwd) / double(frames.size());
+  if (diag > 0) {
+    s.rmse_seq_over_diag = s.rmse_seq / diag;
+    s.hausdorff_over_diag = s.hausdorff / diag;
+  }
+  return s;
+}
+
+double SequenceDiagonal(const std::vector<Mesh>& frames) {
+  Aabb box;
+  for (const Mesh& m : frames) box.extend(BoundingBox(m));
+  return box.diagonal();
+}
+
+std::vector<float> VertexDistances(const Mesh& from, const TriangleBvh& to, int threads) {
+  std::vector<float> distances(from.positions.size());
+  ForEachChunk(distances.size(), threads, [&](size_t, size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) distances[i] = to.Closest(from.positions[i]).distance;
+  });
+  return distances;
+}
+
+}  // namespace edmc

@@ -1,0 +1,20 @@
+// Per-frame facts that the encoder, the decoder, `edmc info` and `edmc eval` all report.
+#pragma once
+
+#include <cstdint>
+
+#include "codec/core/format.h"
+
+namespace edmc {
+
+struct FrameInfo {
+  format::FrameType type = format::FrameType::kIntra;
+  uint32_t index = 0;
+  uint32_t gof = 0;              // which GoF the frame belongs to
+  uint32_t source_vertices = 0;  // of the source frame (bpvf denominator)
+  uint64_t bits = 0;             // its chunk (and the node set it introduces), on disk
+};
+
+inline char FrameTypeLetter(format::FrameType t) { return t == format::FrameType::kIntra ? 'I' : 'P'; }
+
+}  // namespace edmc

@@ -1,0 +1,72 @@
+// The meaning of the .edm chunks (docs/format.md): sequence header, GoF index, entropy tables,
+// node sets and frames. WriteStream and ReadStream mirror each other step by step; ReadStream
+// checks every field before use, so a decoder never sees an inconsistent stream.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "codec/core/format.h"
+#include "codec/geometry/mesh.h"
+#include "codec/core/status.h"
+#include "codec/entropy/rt_coding.h"
+
+namespace edmc {
+
+struct SequenceHeader {
+  uint32_t frame_count = 0;
+  uint32_t gof_size = 0;      // nominal GoF length the encoder was asked for
+  uint8_t qp = 0;             // Draco position quantisation bits of the I-frames
+  uint8_t level = 0;          // Draco compression level
+  uint8_t binding_q = 4;      // nearest nodes per vertex (method.md 3)
+  format::RtCoding rt_coding = format::RtCoding::kHuffmanFloat;
+  float rotation_step = 0;    // quantisation steps (kQuantizedAdaptive only)
+  float translation_step = 0;
+  uint64_t source_vertices = 0;  // sum over frames (bpvf denominator)
+  Aabb bbox;                  // of the whole source sequence
+
+  RtParams rt() const { return {rt_coding, rotation_step, translation_step}; }
+};
+
+struct GofEntry {
+  uint32_t first_frame = 0;
+  uint32_t frame_count = 0;
+  uint64_t offset = 0;  // file offset of the GoF's I-frame chunk
+};
+
+struct NodeSet {
+  uint32_t id = 0;
+  std::vector<uint32_t> vertices;  // sorted ascending, indices into the GoF's decoded I-frame
+};
+
+struct FrameChunk {
+  format::FrameType type = format::FrameType::kIntra;
+  uint32_t index = 0;
+  uint32_t source_vertices = 0;  // of the source frame (for bpvf)
+  uint32_t node_set = 0;         // P-frames: id of the NodeSet they use
+  std::vector<uint8_t> payload;  // Draco bytes (I) or coded R/T (P)
+  uint64_t chunk_bytes = 0;      // on disk, with chunk overhead (filled by ReadStream/WriteStream)
+};
+
+struct StreamContent {
+  SequenceHeader header;
+  std::vector<GofEntry> gofs;       // derived from frames on write
+  std::vector<uint8_t> tables;      // entropy tables shared by all P-frames (may be empty)
+  std::vector<NodeSet> node_sets;
+  std::vector<FrameChunk> frames;
+};
+
+// Lays out chunks: SEQH, GOFX, TABL?, then per GoF: IFRM, its NODE sets, its PFRMs; END.
+// Fills gofs and each frame's chunk_bytes.
+std::vector<uint8_t> WriteStream(StreamContent& content);
+
+// Parses and validates the whole stream (structure, ranges, consistency of frames, GoFs, nodes).
+Expected<StreamContent> ReadStream(const uint8_t* data, size_t size);
+inline Expected<StreamContent> ReadStream(const std::vector<uint8_t>& bytes) {
+  return ReadStream(bytes.data(), bytes.size());
+}
+
+// Splits frame types into GoFs: a GoF starts at every I-frame.
+std::vector<GofEntry> GofsFromFrames(const std::vector<FrameChunk>& frames);
+
+}  // namespace edmc

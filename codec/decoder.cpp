@@ -1,5 +1,6 @@
 #include "codec/decoder.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "codec/iframe/draco_iframe.h"
@@ -43,8 +44,9 @@ Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameC
   if (!f.model || FindNodeSet(s.content, chunk.node_set)->vertices != f.model->node_vertices) {
     EDMC_ASSIGN_OR_RETURN(f.model, ModelFor(s, chunk, iframe));
   }
-  EDMC_ASSIGN_OR_RETURN(f.transforms, DecodeRt(chunk.payload, f.model->node_vertices.size(), previous_rt,
-                                               s.tables.get(), s.content.header.rt()));
+  const RtTables* tables = chunk.tables > 0 ? s.tables[chunk.tables - 1].get() : nullptr;
+  EDMC_ASSIGN_OR_RETURN(f.transforms, DecodeRt(chunk.payload, f.model->node_vertices.size(), previous_rt, tables,
+                                               s.content.header.rt()));
   f.mesh = PredictFrame(previous.mesh, *f.model, f.transforms);
   return f;
 }
@@ -54,7 +56,11 @@ Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameC
 Expected<ParsedStream> ParseStream(const uint8_t* data, size_t size) {
   ParsedStream s;
   EDMC_ASSIGN_OR_RETURN(s.content, ReadStream(data, size));
-  EDMC_ASSIGN_OR_RETURN(s.tables, ReadRtTables(s.content.tables, s.content.header.rt()));
+  for (size_t i = 0; i < s.content.tables.size(); ++i) {
+    Expected<RtTablesPtr> tables = ReadRtTables(s.content.tables[i], s.content.header.rt());
+    if (!tables.ok()) return tables.status().WithContext("entropy tables " + std::to_string(i + 1));
+    s.tables.push_back(std::move(tables).value());
+  }
   s.stream_bytes = size;
   return s;
 }
@@ -92,20 +98,32 @@ Expected<std::vector<ReconstructedFrame>> DecodeGof(const ParsedStream& s, size_
   return frames;
 }
 
+Status DecodeFrames(const ParsedStream& s, size_t first, size_t end, const FrameSink& sink, Progress* progress) {
+  end = std::min<size_t>(end, s.content.frames.size());
+  for (size_t g = 0; g < s.content.gofs.size(); ++g) {
+    const GofEntry& gof = s.content.gofs[g];
+    if (gof.first_frame + gof.frame_count <= first || gof.first_frame >= end) continue;  // not needed
+    if (IsCancelled(progress)) return Cancelled();
+    Report(progress, Stage::kDecoding, int(gof.first_frame), int(s.content.frames.size()));
+    EDMC_ASSIGN_OR_RETURN(std::vector<ReconstructedFrame> frames, DecodeGof(s, g));
+    for (ReconstructedFrame& f : frames)
+      if (f.info.index >= first && f.info.index < end) EDMC_RETURN_IF_ERROR(sink(std::move(f)));
+  }
+  Report(progress, Stage::kDone, int(end), int(s.content.frames.size()));
+  return Status::Ok();
+}
+
 Expected<DecodeResult> DecodeSequence(const uint8_t* data, size_t size, Progress* progress) {
   auto t0 = Clock::now();
   EDMC_ASSIGN_OR_RETURN(ParsedStream s, ParseStream(data, size));
   DecodeResult result;
   result.header = s.content.header;
   result.stream_bytes = size;
-  for (size_t g = 0; g < s.content.gofs.size(); ++g) {
-    if (IsCancelled(progress)) return Cancelled();
-    Report(progress, Stage::kDecoding, int(result.frames.size()), int(s.content.frames.size()));
-    EDMC_ASSIGN_OR_RETURN(std::vector<ReconstructedFrame> frames, DecodeGof(s, g));
-    for (ReconstructedFrame& f : frames) result.frames.push_back(std::move(f));
-  }
+  EDMC_RETURN_IF_ERROR(DecodeFrames(s, 0, s.content.frames.size(), [&](ReconstructedFrame&& f) {
+    result.frames.push_back(std::move(f));
+    return Status::Ok();
+  }, progress));
   result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  Report(progress, Stage::kDone, int(result.frames.size()), int(result.frames.size()));
   return result;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "codec/reconstruction.h"
@@ -15,13 +16,20 @@ namespace edmc {
 // A parsed, validated stream ready to decode from any GoF.
 struct ParsedStream {
   StreamContent content;
-  RtTablesPtr tables;
+  std::vector<RtTablesPtr> tables;  // one per TABL chunk (FrameChunk::tables is 1-based)
   uint64_t stream_bytes = 0;
 };
 Expected<ParsedStream> ParseStream(const uint8_t* data, size_t size);
 
 // Decodes the frames of GoF `gof` (kCorruptStream when a frame cannot be decoded).
 Expected<std::vector<ReconstructedFrame>> DecodeGof(const ParsedStream& stream, size_t gof);
+
+// Decodes frames [first, end) in order through the GoF index: only the GoFs that hold them are
+// decoded (seeking), one at a time, and each frame is handed to `sink` and then dropped, so
+// memory follows the GoF, not the sequence. A sink error stops the decode and is returned.
+using FrameSink = std::function<Status(ReconstructedFrame&& frame)>;
+Status DecodeFrames(const ParsedStream& stream, size_t first, size_t end, const FrameSink& sink,
+                    Progress* progress = nullptr);
 
 struct DecodeResult {
   SequenceHeader header;

@@ -1,13 +1,20 @@
+// The sequence encoder: frame types, GoFs and segments, closed-loop P-frames, the entropy pass
+// and the stream layout (method.md 2-4, 6, 7). It reads like the decoder in reverse: choose the
+// frame type, code the frame, keep its reconstruction as the next prediction's reference, and
+// hand finished chunks to the StreamWriter.
 #include "codec/encoder.h"
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
-#include "codec/geometry/bvh.h"
-#include "codec/metrics/metro.h"
+#include "codec/core/parallel.h"
 #include "codec/deform/uniform_nodes.h"
 #include "codec/entropy/rt_coding.h"
-#include "codec/stream/stream.h"
+#include "codec/geometry/bvh.h"
+#include "codec/iframe/draco_iframe.h"
+#include "codec/metrics/metro.h"
+#include "codec/stream/stream_writer.h"
 
 namespace edmc {
 
@@ -16,28 +23,22 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double SecondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-SequenceHeader MakeHeader(const std::vector<Mesh>& source, const EncoderSettings& s) {
+SequenceHeader MakeHeader(const EncoderSettings& s, const Aabb& bbox, size_t frames) {
   SequenceHeader h;
-  h.frame_count = uint32_t(source.size());
+  h.frame_count = uint32_t(frames);
   h.gof_size = uint32_t(s.intra_only ? 1 : s.gof_size);
   h.qp = uint8_t(s.iframe.qp);
   h.level = uint8_t(s.iframe.level);
   h.binding_q = uint8_t(s.binding_q);
   h.rt_coding = s.rt_coding;
-  for (const Mesh& m : source) {
-    h.bbox.extend(BoundingBox(m));
-    h.source_vertices += m.vertex_count();
-  }
+  h.bbox = bbox;
+  h.first_frame = s.first_frame;
+  h.segment_frames = uint32_t(s.segment_frames);
   if (s.rt_coding == format::RtCoding::kQuantizedAdaptive) {
     h.rotation_step = s.rotation_step;
     h.translation_step = s.translation_step_over_diag * h.bbox.diagonal();
   }
   return h;
-}
-
-// Frames since the GoF's I-frame decide the next frame's type; drift control may cut a GoF short.
-bool StartsGof(size_t since_iframe, const EncoderSettings& s) {
-  return s.intra_only || since_iframe % size_t(s.gof_size) == 0;
 }
 
 double RmsOverDiag(const std::vector<float>& d, double diag) {
@@ -46,119 +47,209 @@ double RmsOverDiag(const std::vector<float>& d, double diag) {
   return d.empty() || diag <= 0 ? 0 : std::sqrt(sum / double(d.size())) / diag;
 }
 
-bool DriftControl(const EncoderSettings& s) { return s.max_drift_over_diag > 0; }
+// What the P-frames of one GoF share on the encoder side: the model both sides build, and the
+// solver with its per-GoF pattern (the symbolic factorisation is done once per GoF).
+struct GofCoder {
+  std::shared_ptr<const GofModel> model;
+  uint32_t node_set = 0;            // its id in the stream
+  DeformationSolver solver;
+  std::vector<NodeTransform> last;  // the previous P-frame's R, T: warm start and R/T prediction
+};
 
-// The I-frame: Draco, then Draco's own decoding of it is the reconstruction (it reorders vertices).
-Expected<EncodedFrame> EncodeIntra(const Mesh& source, const EncoderSettings& s, FrameChunk* chunk) {
-  EDMC_ASSIGN_OR_RETURN(chunk->payload, EncodeIFrame(source, s.iframe));
-  EncodedFrame f;
-  EDMC_ASSIGN_OR_RETURN(f.mesh, DecodeIFrame(chunk->payload.data(), chunk->payload.size(),
-                                             MaxIFrameVertices(source.vertex_count())));
-  return f;
-}
+// A frame coded but not yet written: the paper's Huffman tables need every P-frame of the
+// segment first (method.md 6); the adaptive coder writes each GoF as soon as it ends.
+struct PendingFrame {
+  FrameChunk chunk;
+  std::vector<NodeTransform> transforms;        // P-frames: the values the payload codes
+  const std::vector<NodeTransform>* previous;   // the GoF's previous P-frame's, or null
+  std::optional<NodeSet> node_set;              // written before this frame (first use)
+  size_t frame;                                 // index into EncodeResult::frames
+};
 
-// Closed loop: D fits GT(M'_{t-1}) to the source M_t; the reconstruction uses the values the
-// decoder will read (quantised in the quantised mode).
-Expected<EncodedFrame> EncodePredicted(const Mesh& source, const TriangleBvh& source_bvh, const EncodedFrame& previous,
-                                       const EncoderSettings& s, const SequenceHeader& h, Progress* progress) {
-  const GofModel& model = *previous.model;
-  EDMC_ASSIGN_OR_RETURN(SolveResult solved,
-                        SolveDeformation(previous.mesh, model.node_vertices, model.binding, model.graph, source,
-                                         source_bvh, s.solver, progress ? &progress->cancel : nullptr));
-  EncodedFrame f;
-  f.model = previous.model;
-  f.solve = solved.stats;
-  f.transforms = QuantizeTransforms(solved.transforms, h.rt());
-  f.mesh = PredictFrame(previous.mesh, model, f.transforms);
-  return f;
-}
+class SequenceEncoder {
+ public:
+  SequenceEncoder(FrameSource& source, const EncoderSettings& s, Progress* progress)
+      : source_(source), s_(s), progress_(progress) {}
 
-Expected<EncodedFrame> EncodeFrame(const std::vector<Mesh>& source, size_t t, bool intra,
-                                   const EncodedFrame* previous, const EncoderSettings& s, const SequenceHeader& h,
-                                   FrameChunk* chunk, Progress* progress) {
-  const Mesh& src = source[t];
-  if (src.empty()) return BadInput("frame " + std::to_string(t) + " is empty");
-  // The source's BVH serves the solver (P-frames) and the per-vertex error map.
-  bool error_map = s.vertex_errors || DriftControl(s);
-  TriangleBvh bvh = !intra || error_map ? TriangleBvh(src) : TriangleBvh();
-  Expected<EncodedFrame> coded = intra ? EncodeIntra(src, s, chunk)
-                                       : EncodePredicted(src, bvh, *previous, s, h, progress);
-  if (!coded.ok()) return coded.status().WithContext("frame " + std::to_string(t));
-  EncodedFrame& f = coded.value();
-  bool has_pframes = intra && !s.intra_only && s.gof_size > 1 && t + 1 < source.size();
-  if (has_pframes)  // key nodes laid on the decoded I-frame (method.md 3)
-    f.model = std::make_shared<GofModel>(
-        BuildGofModel(f.mesh, SampleUniformNodes(f.mesh, s.nodes), s.binding_q, /*with_graph=*/true));
-  if (error_map) f.vertex_error = VertexDistances(f.mesh, bvh);
-  chunk->type = intra ? format::FrameType::kIntra : format::FrameType::kPredicted;
-  return coded;
-}
-
-// Second pass (method.md 6): the paper's Huffman tables need every P-frame's values first.
-void EntropyPass(std::vector<EncodedFrame>& frames, StreamContent& content) {
-  std::vector<const std::vector<NodeTransform>*> pframes;
-  for (const EncodedFrame& f : frames)
-    if (f.info.type == format::FrameType::kPredicted) pframes.push_back(&f.transforms);
-  RtTablesPtr tables = TrainRtTables(pframes, content.header.rt(), &content.tables);
-  const std::vector<NodeTransform>* previous = nullptr;
-  for (size_t t = 0; t < frames.size(); ++t) {
-    if (frames[t].info.type == format::FrameType::kIntra) {
-      previous = nullptr;
-      continue;
+  Expected<EncodeResult> Run(const EncodeTarget& target) {
+    const auto t0 = Clock::now();
+    if (source_.size() == 0) return BadInput("the sequence has no frames");
+    Aabb bbox = s_.bbox;
+    if (!bbox.valid()) {
+      EDMC_ASSIGN_OR_RETURN(const SequenceExtent extent, MeasureExtent(source_, [&](size_t done, size_t total) {
+        Report(progress_, Stage::kLoading, int(done), int(total));
+        return !IsCancelled(progress_);
+      }));
+      bbox = extent.bbox;
     }
-    content.frames[t].payload = EncodeRt(frames[t].transforms, previous, tables.get(), content.header.rt());
-    previous = &frames[t].transforms;
+    header_ = MakeHeader(s_, bbox, source_.size());
+    EDMC_ASSIGN_OR_RETURN(writer_, StreamWriter::Create(/*temp_file=*/!target.path.empty()));
+    for (size_t t = 0; t < source_.size(); ++t) {
+      if (IsCancelled(progress_)) return Cancelled();
+      EDMC_RETURN_IF_ERROR(CodeFrame(t));
+      source_.Release(t + 1);
+    }
+    Report(progress_, Stage::kEntropy, 0, 1);
+    EDMC_RETURN_IF_ERROR(Flush());
+    header_.source_vertices = result_.source_vertices;
+    if (target.path.empty()) {
+      EDMC_ASSIGN_OR_RETURN(result_.stream, writer_->FinishToMemory(header_));
+      result_.stream_bytes = result_.stream.size();
+    } else {
+      EDMC_ASSIGN_OR_RETURN(result_.stream_bytes, writer_->FinishToFile(header_, target.path, target.overwrite));
+    }
+    result_.header = header_;
+    result_.seconds = SecondsSince(t0);
+    Report(progress_, Stage::kDone, int(source_.size()), int(source_.size()));
+    return std::move(result_);
   }
-}
+
+ private:
+  bool SegmentStarts(size_t t) const { return s_.segment_frames > 0 && t % size_t(s_.segment_frames) == 0; }
+  bool GofStarts(size_t t) const {
+    return t == 0 || s_.intra_only || since_iframe_ >= size_t(s_.gof_size) || SegmentStarts(t);
+  }
+  bool DriftControl() const { return s_.max_drift_over_diag > 0; }
+  bool Huffman() const { return s_.rt_coding == format::RtCoding::kHuffmanFloat; }
+
+  Status CodeFrame(size_t t) {
+    EDMC_ASSIGN_OR_RETURN(const Mesh* src, source_.Get(t));
+    if (src->empty()) return BadInput("frame " + std::to_string(t) + " is empty");
+    bool intra = GofStarts(t);
+    Report(progress_, intra ? Stage::kIFrame : Stage::kPFrame, int(t), int(source_.size()));
+    const auto tf = Clock::now();
+    if (intra && t > 0 && (!Huffman() || SegmentStarts(t))) EDMC_RETURN_IF_ERROR(Flush());
+    PendingFrame pending{};
+    Expected<EncodedFrame> coded = intra ? CodeIntra(*src, t, &pending) : CodePredicted(*src, &pending);
+    if (!coded.ok()) return coded.status().WithContext("frame " + std::to_string(t));
+    // Drift control (method.md 7): a P-frame that drifted past the bound is sent as an I-frame.
+    if (!intra && DriftControl() &&
+        RmsOverDiag(coded->vertex_error, header_.bbox.diagonal()) > s_.max_drift_over_diag) {
+      intra = true;
+      if (!Huffman()) EDMC_RETURN_IF_ERROR(Flush());
+      pending = PendingFrame{};
+      coded = CodeIntra(*src, t, &pending);
+      if (!coded.ok()) return coded.status().WithContext("frame " + std::to_string(t));
+    }
+    EncodedFrame& f = *coded;
+    since_iframe_ = intra ? 1 : since_iframe_ + 1;
+    if (intra && t > 0) ++gof_index_;
+    pending.chunk.index = uint32_t(t);
+    pending.chunk.source_vertices = uint32_t(src->vertex_count());
+    pending.chunk.type = intra ? format::FrameType::kIntra : format::FrameType::kPredicted;
+    pending.frame = result_.frames.size();
+    result_.source_vertices += src->vertex_count();
+    f.info = {pending.chunk.type, uint32_t(t), gof_index_, pending.chunk.source_vertices, 0};
+    f.seconds = SecondsSince(tf);
+    previous_ = f;  // the next frame's reference (shares the mesh's model pointer)
+    if (!s_.keep_frames) f.mesh = Mesh{}, f.model = nullptr, f.transforms.clear();
+    if (!s_.vertex_errors) f.vertex_error.clear();
+    result_.frames.push_back(std::move(f));
+    pending_.push_back(std::move(pending));
+    return Status::Ok();
+  }
+
+  // The I-frame: Draco, then Draco's own decoding of it is the reconstruction (it reorders
+  // vertices). A GoF with P-frames to come lays its key nodes on that decoded mesh.
+  Expected<EncodedFrame> CodeIntra(const Mesh& src, size_t t, PendingFrame* pending) {
+    EDMC_ASSIGN_OR_RETURN(pending->chunk.payload, EncodeIFrame(src, s_.iframe));
+    EncodedFrame f;
+    EDMC_ASSIGN_OR_RETURN(f.mesh, DecodeIFrame(pending->chunk.payload.data(), pending->chunk.payload.size(),
+                                               MaxIFrameVertices(src.vertex_count())));
+    gof_.reset();
+    const bool pframes_follow = !s_.intra_only && s_.gof_size > 1 && t + 1 < source_.size() && !SegmentStarts(t + 1);
+    if (pframes_follow) {
+      EDMC_ASSIGN_OR_RETURN(GofCoder gof, StartGof(f.mesh));
+      gof_ = std::move(gof);
+      f.model = gof_->model;
+    }
+    if (s_.vertex_errors) f.vertex_error = VertexDistances(f.mesh, TriangleBvh(src));
+    return f;
+  }
+
+  Expected<GofCoder> StartGof(const Mesh& iframe) {
+    // Key nodes laid on the decoded I-frame (method.md 3).
+    auto model = std::make_shared<GofModel>(
+        BuildGofModel(iframe, SampleUniformNodes(iframe, s_.nodes), s_.binding_q, /*with_graph=*/true));
+    EDMC_ASSIGN_OR_RETURN(DeformationSolver solver, DeformationSolver::Create(iframe, model->node_vertices,
+                                                                              model->binding, model->graph, s_.solver));
+    return GofCoder{std::move(model), ++node_set_id_, std::move(solver), {}};
+  }
+
+  // Closed loop: D fits GT(M'_{t-1}) to the source M_t; the reconstruction uses the values the
+  // decoder will read (quantised in the quantised mode).
+  Expected<EncodedFrame> CodePredicted(const Mesh& src, PendingFrame* pending) {
+    GofCoder& gof = *gof_;
+    const SolverTarget target(src);
+    const std::vector<NodeTransform> none;
+    EDMC_ASSIGN_OR_RETURN(SolveResult solved,
+                          gof.solver.Solve(previous_.mesh, target, s_.warm_start ? gof.last : none,
+                                           progress_ ? &progress_->cancel : nullptr));
+    EncodedFrame f;
+    f.model = gof.model;
+    f.solve = solved.stats;
+    f.transforms = QuantizeTransforms(solved.transforms, header_.rt());
+    f.mesh = PredictFrame(previous_.mesh, *gof.model, f.transforms);
+    if (s_.vertex_errors || DriftControl()) f.vertex_error = VertexDistances(f.mesh, TriangleBvh(src));
+    pending->chunk.node_set = gof.node_set;
+    pending->transforms = f.transforms;
+    if (gof.last.empty()) pending->node_set = NodeSet{gof.node_set, gof.model->node_vertices};
+    gof.last = f.transforms;
+    return f;
+  }
+
+  // Writes the pending frames: the segment's tables first in the paper's mode, then every
+  // frame with the node set it introduces.
+  Status Flush() {
+    std::vector<const std::vector<NodeTransform>*> pframes;
+    for (const PendingFrame& p : pending_)
+      if (p.chunk.type == format::FrameType::kPredicted) pframes.push_back(&p.transforms);
+    std::vector<uint8_t> table_bytes;
+    RtTablesPtr tables = TrainRtTables(pframes, header_.rt(), &table_bytes);
+    if (!table_bytes.empty()) EDMC_RETURN_IF_ERROR(writer_->AddTables(table_bytes));
+    const std::vector<NodeTransform>* previous = nullptr;
+    for (PendingFrame& p : pending_) {
+      if (p.chunk.type == format::FrameType::kIntra) {
+        previous = nullptr;
+      } else {
+        if (p.node_set) EDMC_RETURN_IF_ERROR(writer_->AddNodeSet(*p.node_set));
+        p.chunk.payload = EncodeRt(p.transforms, previous, tables.get(), header_.rt());
+        previous = &p.transforms;
+      }
+      EDMC_ASSIGN_OR_RETURN(const uint64_t bytes, writer_->AddFrame(p.chunk));
+      result_.frames[p.frame].info.bits = bytes * 8;
+    }
+    pending_.clear();
+    return Status::Ok();
+  }
+
+  FrameSource& source_;
+  const EncoderSettings& s_;
+  Progress* progress_;
+  SequenceHeader header_;
+  std::optional<StreamWriter> writer_;
+  std::optional<GofCoder> gof_;
+  EncodedFrame previous_;
+  std::vector<PendingFrame> pending_;
+  size_t since_iframe_ = 0;
+  uint32_t gof_index_ = 0, node_set_id_ = 0;
+  EncodeResult result_;
+};
 
 }  // namespace
 
+Expected<EncodeResult> EncodeSequence(FrameSource& source, const EncoderSettings& settings, const EncodeTarget& target,
+                                      Progress* progress) {
+  EDMC_RETURN_IF_ERROR(ValidateSettings(settings));
+  Expected<EncodeResult> result = InternalError("encoder did not run");
+  RunWithThreads(settings.threads, [&] { result = SequenceEncoder(source, settings, progress).Run(target); });
+  return result;
+}
+
 Expected<EncodeResult> EncodeSequence(const std::vector<Mesh>& source, const EncoderSettings& settings,
                                       Progress* progress) {
-  auto t0 = Clock::now();
-  EDMC_RETURN_IF_ERROR(ValidateSettings(settings));
-  if (source.empty()) return BadInput("the sequence has no frames");
-  StreamContent content;
-  content.header = MakeHeader(source, settings);
-  EncodeResult result;
-  result.source_vertices = content.header.source_vertices;
-  uint32_t gof = 0, node_set = 0;
-  double diag = content.header.bbox.diagonal();
-  for (size_t t = 0, since_iframe = 0; t < source.size(); ++t, ++since_iframe) {
-    if (IsCancelled(progress)) return Cancelled();
-    bool intra = StartsGof(since_iframe, settings);
-    Report(progress, intra ? Stage::kIFrame : Stage::kPFrame, int(t), int(source.size()));
-    auto tf = Clock::now();
-    FrameChunk chunk;
-    const EncodedFrame* previous = t ? &result.frames.back() : nullptr;
-    EDMC_ASSIGN_OR_RETURN(EncodedFrame f,
-                          EncodeFrame(source, t, intra, previous, settings, content.header, &chunk, progress));
-    // Drift control (method.md 7): a P-frame that drifted past the bound is sent as an I-frame.
-    if (!intra && DriftControl(settings) && RmsOverDiag(f.vertex_error, diag) > settings.max_drift_over_diag) {
-      chunk = FrameChunk{};
-      intra = true;
-      EDMC_ASSIGN_OR_RETURN(f, EncodeFrame(source, t, intra, previous, settings, content.header, &chunk, progress));
-    }
-    if (intra) since_iframe = 0;
-    if (!settings.vertex_errors) f.vertex_error.clear();
-    if (chunk.type == format::FrameType::kIntra && t) ++gof;
-    if (f.model && chunk.type == format::FrameType::kIntra)
-      content.node_sets.push_back({++node_set, f.model->node_vertices});
-    chunk.index = uint32_t(t);
-    chunk.source_vertices = uint32_t(source[t].vertex_count());
-    chunk.node_set = chunk.type == format::FrameType::kPredicted ? node_set : 0;
-    f.info = {chunk.type, uint32_t(t), gof, chunk.source_vertices, 0};
-    f.seconds = SecondsSince(tf);
-    content.frames.push_back(std::move(chunk));
-    result.frames.push_back(std::move(f));
-  }
-  Report(progress, Stage::kEntropy, 0, 1);
-  EntropyPass(result.frames, content);
-  result.stream = WriteStream(content);
-  for (size_t t = 0; t < result.frames.size(); ++t) result.frames[t].info.bits = content.frames[t].chunk_bytes * 8;
-  result.seconds = SecondsSince(t0);
-  Report(progress, Stage::kDone, int(source.size()), int(source.size()));
-  return result;
+  MemoryFrames frames(source);
+  return EncodeSequence(frames, settings, {}, progress);
 }
 
 }  // namespace edmc

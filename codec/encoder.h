@@ -1,16 +1,21 @@
 // The sequence encoder (method.md 2): GoFs of one Draco I-frame and closed-loop P-frames, each
 // P-frame predicted from the previous *reconstructed* frame by GT with R, T found by D.
+// Frames are pulled from a FrameSource and chunks are written as GoFs (or, with the paper's
+// two-pass Huffman tables, segments) finish, so memory follows the GoF, not the sequence.
 // Safe to run on a worker thread: progress and cancel go through `Progress` atomics.
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
-#include "codec/deform/solver.h"
-#include "codec/reconstruction.h"
 #include "codec/core/progress.h"
-#include "codec/settings.h"
 #include "codec/core/status.h"
+#include "codec/deform/solver.h"
+#include "codec/io/frame_source.h"
+#include "codec/reconstruction.h"
+#include "codec/settings.h"
+#include "codec/stream/stream.h"
 
 namespace edmc {
 
@@ -20,14 +25,27 @@ struct EncodedFrame : ReconstructedFrame {
 };
 
 struct EncodeResult {
-  std::vector<uint8_t> stream;      // the .edm bytes
-  std::vector<EncodedFrame> frames; // the encoder's closed-loop reconstruction, frame by frame
+  std::vector<uint8_t> stream;      // the .edm bytes (empty when written to a file)
+  uint64_t stream_bytes = 0;
+  // Per frame: facts and timings always; meshes, models and transforms only with keep_frames.
+  std::vector<EncodedFrame> frames;
+  SequenceHeader header;
   uint64_t source_vertices = 0;
   double seconds = 0;
-  double bpvf() const { return source_vertices ? 8.0 * double(stream.size()) / double(source_vertices) : 0; }
+  double bpvf() const { return source_vertices ? 8.0 * double(stream_bytes) / double(source_vertices) : 0; }
 };
 
-// kBadInput for an empty sequence or mesh, kUsage for invalid settings, kCancelled on cancel.
+// Where the stream goes: memory (EncodeResult::stream), or a file written atomically.
+struct EncodeTarget {
+  std::string path;        // empty = memory
+  bool overwrite = false;
+};
+
+// kBadInput for an empty sequence or mesh, kUsage for invalid settings, kCancelled on cancel,
+// kIoError if the target cannot be written.
+Expected<EncodeResult> EncodeSequence(FrameSource& source, const EncoderSettings& settings,
+                                      const EncodeTarget& target = {}, Progress* progress = nullptr);
+// Frames in memory, stream in memory.
 Expected<EncodeResult> EncodeSequence(const std::vector<Mesh>& source, const EncoderSettings& settings,
                                       Progress* progress = nullptr);
 

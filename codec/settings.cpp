@@ -16,6 +16,11 @@ Status ValidateSettings(const EncoderSettings& s) {
     return UsageError("quantisation steps must be in (0, 1)");
   if (!(s.max_drift_over_diag >= 0 && s.max_drift_over_diag < 1))
     return UsageError("--max-drift must be in [0, 1) of the bbox diagonal");
+  if (s.segment_frames < 0 || s.segment_frames > int(format::kMaxFrames))
+    return UsageError("--segment must be in 0.." + std::to_string(format::kMaxFrames) + " (0 = one segment)");
+  if (s.bbox.valid() && !(s.bbox.min.allFinite() && s.bbox.max.allFinite() && s.bbox.diagonal() > 0))
+    return UsageError("the bounding box must be finite and not empty");
+  if (s.threads < 0 || s.threads > 1024) return UsageError("--threads must be in 0..1024 (0 = every core)");
   return Status::Ok();
 }
 

@@ -1,4 +1,5 @@
 // edmc encode INPUT -o OUT.edm
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -6,6 +7,7 @@
 #include "app/cli/progress_printer.h"
 #include "app/common/encoder_flags.h"
 #include "app/common/exit_codes.h"
+#include "codec/core/parallel.h"
 #include "codec/encoder.h"
 #include "codec/core/file_util.h"
 #include "codec/io/sequence.h"
@@ -21,8 +23,21 @@ CommandSpec EncodeSpec() {
                    1, EncoderFlagSpecs()};
   spec.flags.push_back({"--output", "-o", "OUT.edm", "the stream to write (required)"});
   spec.flags.push_back({"--frames", "", "A:B[:STEP]", "frames [A, B) of the sorted list, every STEP-th"});
+  spec.flags.push_back({"--bbox-from", "", "SEQ", "bounding box (so every bbox-relative step) of the whole sequence SEQ, for shards (docs/scaling.md)"});
   spec.flags.push_back({"--yes", "-y", "", "overwrite OUT.edm if it exists"});
   return spec;
+}
+
+// --bbox-from SEQ: the bounding box of a whole capture, read frame by frame (nothing is held),
+// so that every shard of it quantises with the same steps.
+Expected<Aabb> BoundingBoxOf(const std::string& input, Progress* progress) {
+  EDMC_ASSIGN_OR_RETURN(std::vector<std::string> paths, ListSequenceFrames(input, FrameRange{}));
+  FileFrames frames(std::move(paths), size_t(std::max(HardwareThreads(), 2)));
+  EDMC_ASSIGN_OR_RETURN(SequenceExtent extent, MeasureExtent(frames, [&](size_t done, size_t total) {
+    progress->Set(Stage::kLoading, int(done), int(total));
+    return true;
+  }));
+  return extent.bbox;
 }
 
 }  // namespace
@@ -37,30 +52,36 @@ int RunEncode(int argc, char** argv) {
   if (!overwrite && std::filesystem::exists(out)) return Fail(IoError(out + ": exists (use -y to overwrite)"));
 
   EncoderSettings settings;
+  settings.vertex_errors = false;  // the CLI never shows a per-vertex error map
+  settings.keep_frames = false;    // nor the reconstruction: memory follows the GoF
   if (Status s = ApplyEncoderFlags(*args, &settings); !s.ok()) return Fail(s);
   Expected<FrameRange> range = ParseFrameRange(args->get("--frames", "::"));
   if (!range.ok()) return Fail(range.status());
+  settings.first_frame = uint32_t(range->first);
+  Expected<std::vector<std::string>> paths = ListSequenceFrames(args->positionals()[0], *range);
+  if (!paths.ok()) return Fail(paths.status());
 
   Progress progress;
-  Expected<Sequence> seq = [&] {
-    ProgressPrinter printer("load", &progress, quiet);
-    return LoadSequence(args->positionals()[0], *range, [&](size_t done, size_t total) {
-      progress.Set(Stage::kLoading, int(done), int(total));
-      return true;
-    });
-  }();
-  if (!seq.ok()) return Fail(seq.status());
-  if (!quiet && seq->cleaning.dropped()) std::fprintf(stderr, "edmc: input cleaning: %s\n", seq->cleaning.Summary().c_str());
-
-  Expected<EncodeResult> encoded = [&] {
+  Expected<EncodeResult> encoded = [&]() -> Expected<EncodeResult> {
     ProgressPrinter printer("encode", &progress, quiet);
-    return EncodeSequence(seq->frames, settings, &progress);
+    Expected<EncodeResult> r = InternalError("not run");
+    RunWithThreads(settings.threads, [&] {
+      if (args->has("--bbox-from")) {
+        Expected<Aabb> box = BoundingBoxOf(args->get("--bbox-from"), &progress);
+        if (!box.ok()) return void(r = box.status().WithContext("--bbox-from"));
+        settings.bbox = *box;
+      }
+      FileFrames frames(*paths, size_t(settings.gof_size) + 1);
+      r = EncodeSequence(frames, settings, EncodeTarget{out, overwrite}, &progress);
+      if (r.ok() && !quiet && frames.cleaning().dropped())
+        std::fprintf(stderr, "edmc: input cleaning: %s\n", frames.cleaning().Summary().c_str());
+    });
+    return r;
   }();
   if (!encoded.ok()) return Fail(encoded.status());
-  if (Status s = WriteFileAtomic(out, encoded->stream, overwrite); !s.ok()) return Fail(s);
   if (!quiet)
-    std::fprintf(stderr, "edmc: %zu frames, %zu bytes, %.3f bpvf, %.2f s -> %s\n", encoded->frames.size(),
-                 encoded->stream.size(), encoded->bpvf(), encoded->seconds, out.c_str());
+    std::fprintf(stderr, "edmc: %zu frames, %llu bytes, %.3f bpvf, %.2f s -> %s\n", encoded->frames.size(),
+                 (unsigned long long)encoded->stream_bytes, encoded->bpvf(), encoded->seconds, out.c_str());
   return kExitOk;
 }
 

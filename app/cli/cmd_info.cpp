@@ -22,7 +22,7 @@ const char* CodingName(format::RtCoding c) {
 void PrintHeader(const StreamContent& s, uint64_t bytes) {
   const SequenceHeader& h = s.header;
   std::printf("stream      %llu bytes, format %u.%u\n", (unsigned long long)bytes, format::kVersionMajor,
-              format::kVersionMinor);
+              s.version_minor);
   std::printf("frames      %u in %zu GoFs (nominal GoF %u)\n", h.frame_count, s.gofs.size(), h.gof_size);
   std::printf("I-frames    Draco qp %u, level %u\n", h.qp, h.level);
   std::printf("P-frames    binding q %u, R/T coding %s", h.binding_q, CodingName(h.rt_coding));
@@ -32,7 +32,10 @@ void PrintHeader(const StreamContent& s, uint64_t bytes) {
               h.source_vertices ? 8.0 * double(bytes) / double(h.source_vertices) : 0.0);
   std::printf("bbox        [%.4g %.4g %.4g] - [%.4g %.4g %.4g], diagonal %.4g\n", h.bbox.min.x(), h.bbox.min.y(),
               h.bbox.min.z(), h.bbox.max.x(), h.bbox.max.y(), h.bbox.max.z(), h.bbox.diagonal());
-  if (!s.tables.empty()) std::printf("tables      %zu bytes\n", s.tables.size());
+  size_t table_bytes = 0;
+  for (const std::vector<uint8_t>& t : s.tables) table_bytes += t.size();
+  if (!s.tables.empty()) std::printf("tables      %zu (one per segment), %zu bytes\n", s.tables.size(), table_bytes);
+  if (h.segment_frames) std::printf("segments    every %u frames; first frame %u of the source\n", h.segment_frames, h.first_frame);
 }
 
 void PrintGofs(const StreamContent& s) {

@@ -7,6 +7,7 @@ int RunEncode(int argc, char** argv);
 int RunDecode(int argc, char** argv);
 int RunEval(int argc, char** argv);
 int RunInfo(int argc, char** argv);
+int RunConcat(int argc, char** argv);
 int RunBench(int argc, char** argv);
 
 }  // namespace edmc::cli

@@ -19,6 +19,7 @@ const char kUsage[] =
     "  decode IN.edm -o OUTDIR     write every frame as frame_0000.obj ...\n"
     "  eval SOURCE DECODED         distortion and rate (DECODED: folder, pattern or .edm)\n"
     "  info IN.edm                 header, GoFs, frame types and sizes\n"
+    "  concat A.edm B.edm -o OUT   join shards encoded from consecutive frame ranges\n"
     "  bench [options]             rate-distortion and speed tables (needs ../shared/data)\n"
     "\n"
     "'edmc <command> --help' describes each. Exit codes: 0 ok, 1 usage, 2 bad input,\n"
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
   }
   struct Command { const char* name; int (*run)(int, char**); };
   const Command commands[] = {{"encode", RunEncode}, {"decode", RunDecode}, {"eval", RunEval},
-                              {"info", RunInfo}, {"bench", RunBench}};
+                              {"info", RunInfo}, {"concat", RunConcat}, {"bench", RunBench}};
   try {
     for (const Command& c : commands)
       if (!std::strcmp(argv[1], c.name)) return c.run(argc - 2, argv + 2);

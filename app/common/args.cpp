@@ -68,8 +68,11 @@ Expected<Args> ParseArgs(const CommandSpec& spec, int argc, char** argv) {
     args.values_[f->name] = value;
   }
   args.help = args.has("--help");
-  if (!args.help && args.positionals_.size() != spec.positionals)
-    return UsageError("edmc " + spec.name + ": expected " + std::to_string(spec.positionals) + " argument(s), got " +
+  const bool count_ok = spec.more_positionals ? args.positionals_.size() >= spec.positionals
+                                             : args.positionals_.size() == spec.positionals;
+  if (!args.help && !count_ok)
+    return UsageError("edmc " + spec.name + ": expected " + (spec.more_positionals ? "at least " : "") +
+                      std::to_string(spec.positionals) + " argument(s), got " +
                       std::to_string(args.positionals_.size()) + "\nusage: edmc " + spec.name + " " + spec.synopsis);
   return args;
 }

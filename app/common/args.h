@@ -22,8 +22,9 @@ struct CommandSpec {
   std::string name;          // "encode"
   std::string synopsis;      // "INPUT -o OUT.edm [options]"
   std::string description;
-  size_t positionals = 0;    // exact count required
+  size_t positionals = 0;    // exact count required (the minimum when `more_positionals`)
   std::vector<FlagSpec> flags;
+  bool more_positionals = false;
 };
 
 class Args {

@@ -13,6 +13,8 @@ std::vector<FlagSpec> EncoderFlagSpecs() {
       {"--level", "", "L", "Draco compression level 0..10 (default 7)"},
       {"--max-drift", "", "X", "drift control: a P-frame whose RMS error passes X * bbox diagonal becomes an I-frame (default 0 = off)"},
       {"--rt", "", "MODE", "R/T coding: huffman (paper, float32) or adaptive (quantised) (default huffman)"},
+      {"--segment", "", "N", "a segment (no state carried into it) starts every N frames; shards cut there join byte for byte (default 300, 0 = one)"},
+      {"--threads", "", "N", "worker threads, 0 = every core (default 0); the output is the same for any N"},
   };
 }
 
@@ -21,6 +23,8 @@ Status ApplyEncoderFlags(const Args& args, EncoderSettings* s) {
   EDMC_ASSIGN_OR_RETURN(s->nodes, args.GetInt("--nodes", s->nodes));
   EDMC_ASSIGN_OR_RETURN(s->iframe.qp, args.GetInt("--qp", s->iframe.qp));
   EDMC_ASSIGN_OR_RETURN(s->iframe.level, args.GetInt("--level", s->iframe.level));
+  EDMC_ASSIGN_OR_RETURN(s->threads, args.GetInt("--threads", s->threads));
+  EDMC_ASSIGN_OR_RETURN(s->segment_frames, args.GetInt("--segment", s->segment_frames));
   if (args.has("--intra")) s->intra_only = true;
   if (args.has("--max-drift")) {
     std::string v = args.get("--max-drift");

@@ -31,40 +31,62 @@ Expected<std::vector<uint8_t>> ReadFileBytes(const std::string& path) {
   return bytes;
 }
 
-Status WriteFileAtomic(const std::string& path, std::string_view bytes, bool overwrite) {
+Expected<AtomicFile> AtomicFile::Open(const std::string& path, bool overwrite) {
   std::error_code ec;
-  if (!overwrite && fs::exists(path, ec))
-    return IoError(path + ": exists (use -y to overwrite)");
+  if (!overwrite && fs::exists(path, ec)) return IoError(path + ": exists (use -y to overwrite)");
   fs::path target(path);
   fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   if (!fs::is_directory(dir, ec)) return IoError(path + ": folder " + dir.string() + " does not exist");
-
   std::string tmp = path + ".tmp-XXXXXX";
   int fd = mkstemp(tmp.data());
   if (fd < 0) return IoError(path + ": cannot create temporary file: " + std::strerror(errno));
+  return AtomicFile(path, tmp, fd);
+}
+
+AtomicFile::AtomicFile(AtomicFile&& o) noexcept : path_(std::move(o.path_)), tmp_(std::move(o.tmp_)), fd_(o.fd_) {
+  o.fd_ = -1;
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  ::unlink(tmp_.c_str());
+}
+
+Status AtomicFile::Write(const void* data, size_t size) {
+  if (fd_ < 0) return InternalError(path_ + ": write after commit");
+  const auto* p = static_cast<const char*>(data);
   size_t done = 0;
-  while (done < bytes.size()) {
-    ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+  while (done < size) {
+    ssize_t n = ::write(fd_, p + done, size - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      return IoError(path + ": write failed: " + why);
-    }
+    if (n <= 0) return IoError(path_ + ": write failed: " + std::strerror(errno));
     done += size_t(n);
   }
-  fchmod(fd, 0644);
+  return Status::Ok();
+}
+
+Status AtomicFile::Commit() {
+  if (fd_ < 0) return InternalError(path_ + ": committed twice");
+  fchmod(fd_, 0644);
+  const int fd = fd_;
+  fd_ = -1;
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    ::unlink(tmp.c_str());
-    return IoError(path + ": cannot flush: " + std::strerror(errno));
+    ::unlink(tmp_.c_str());
+    return IoError(path_ + ": cannot flush: " + std::strerror(errno));
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
     std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    return IoError(path + ": cannot rename into place: " + why);
+    ::unlink(tmp_.c_str());
+    return IoError(path_ + ": cannot rename into place: " + why);
   }
   return Status::Ok();
+}
+
+Status WriteFileAtomic(const std::string& path, std::string_view bytes, bool overwrite) {
+  EDMC_ASSIGN_OR_RETURN(AtomicFile file, AtomicFile::Open(path, overwrite));
+  EDMC_RETURN_IF_ERROR(file.Write(bytes.data(), bytes.size()));
+  return file.Commit();
 }
 
 }  // namespace edmc

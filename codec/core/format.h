@@ -9,7 +9,9 @@ namespace edmc::format {
 // 8-byte signature, PNG-style: catches text-mode newline mangling and truncation at byte 0.
 inline constexpr uint8_t kMagic[8] = {'E', 'D', 'M', 'C', '\r', '\n', 0x1a, '\n'};
 inline constexpr uint16_t kVersionMajor = 1;  // a reader rejects any other major version
-inline constexpr uint16_t kVersionMinor = 0;  // later minors only add optional chunks
+// Minors add fields and chunks; a reader decodes every older minor (tests/fixtures/streams).
+// 1.1: SEQH first frame and segment length, one TABL per segment.
+inline constexpr uint16_t kVersionMinor = 1;
 
 constexpr uint32_t FourCC(char a, char b, char c, char d) {
   return uint32_t(uint8_t(a)) | uint32_t(uint8_t(b)) << 8 | uint32_t(uint8_t(c)) << 16 |

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "codec/core/parallel.h"
 #include "codec/deform/solver_internal.h"
 #include "codec/geometry/rotation.h"
 #include "codec/geometry/topology.h"
@@ -28,22 +29,7 @@ Status CheckFinite(const Mesh& m, const char* what) {
   return Status::Ok();
 }
 
-Status CheckInputs(const Mesh& current, const std::vector<uint32_t>& nodes, const Binding& binding,
-                   const NodeGraph& graph, const Mesh& target, const TriangleBvh& bvh, const SolverOptions& o) {
-  EDMC_RETURN_IF_ERROR(CheckFinite(current, "solver: current frame"));
-  EDMC_RETURN_IF_ERROR(CheckFinite(target, "solver: target frame"));
-  EDMC_RETURN_IF_ERROR(ValidateDeformationInputs(current.vertex_count(), nodes, binding, nodes.size())
-                           .WithContext("solver"));
-  if (binding.q > kMaxQ) return BadInput("solver: binding q = " + std::to_string(binding.q) + " is above " + std::to_string(kMaxQ));
-  if (graph.node_count() != nodes.size())
-    return BadInput("solver: node graph has " + std::to_string(graph.node_count()) + " nodes, expected " +
-                    std::to_string(nodes.size()));
-  for (size_t a = 0; a < graph.node_count(); ++a)
-    for (uint32_t b : graph.neighbours[a])
-      if (b >= nodes.size()) return BadInput("solver: node graph: node " + std::to_string(a) + " links to missing node " + std::to_string(b));
-  if (bvh.face_count() != target.face_count())
-    return BadInput("solver: target BVH has " + std::to_string(bvh.face_count()) + " faces, target has " +
-                    std::to_string(target.face_count()));
+Status CheckOptions(const SolverOptions& o) {
   if (o.reg_schedule.empty()) return UsageError("solver: reg_schedule is empty");
   for (double a : o.reg_schedule)
     if (!(a >= 0) || !std::isfinite(a)) return UsageError("solver: reg_schedule values must be finite and >= 0");
@@ -56,43 +42,41 @@ Status CheckInputs(const Mesh& current, const std::vector<uint32_t>& nodes, cons
     if (!(w >= 0) || !std::isfinite(w)) return UsageError("solver: term weights must be finite and >= 0");
   if (!(o.point_to_plane_weight + o.point_to_point_weight > 0)) return UsageError("solver: no data term weight");
   if (!(o.initial_damping > 0) || !std::isfinite(o.initial_damping)) return UsageError("solver: initial_damping must be > 0");
-  if (!o.initial.empty() && o.initial.size() != nodes.size())
-    return UsageError("solver: " + std::to_string(o.initial.size()) + " initial transforms for " +
-                      std::to_string(nodes.size()) + " nodes");
-  for (const NodeTransform& t : o.initial)
+  return Status::Ok();
+}
+
+Status CheckGof(const Mesh& reference, const std::vector<uint32_t>& nodes, const Binding& binding,
+                const NodeGraph& graph, const SolverOptions& o) {
+  EDMC_RETURN_IF_ERROR(CheckFinite(reference, "solver: current frame"));
+  EDMC_RETURN_IF_ERROR(ValidateDeformationInputs(reference.vertex_count(), nodes, binding, nodes.size())
+                           .WithContext("solver"));
+  if (binding.q > kMaxQ) return BadInput("solver: binding q = " + std::to_string(binding.q) + " is above " + std::to_string(kMaxQ));
+  if (graph.node_count() != nodes.size())
+    return BadInput("solver: node graph has " + std::to_string(graph.node_count()) + " nodes, expected " +
+                    std::to_string(nodes.size()));
+  for (size_t a = 0; a < graph.node_count(); ++a)
+    for (uint32_t b : graph.neighbours[a])
+      if (b >= nodes.size()) return BadInput("solver: node graph: node " + std::to_string(a) + " links to missing node " + std::to_string(b));
+  return CheckOptions(o);
+}
+
+Status CheckInitial(const std::vector<NodeTransform>& initial, size_t nodes) {
+  if (!initial.empty() && initial.size() != nodes)
+    return UsageError("solver: " + std::to_string(initial.size()) + " initial transforms for " + std::to_string(nodes) +
+                      " nodes");
+  for (const NodeTransform& t : initial)
     if (!t.rotation.allFinite() || !t.translation.allFinite()) return UsageError("solver: initial transform is not finite");
   return Status::Ok();
 }
 
-// Per-vertex flags for open-boundary vertices, and each vertex's boundary-edge neighbours. Edges
-// are compared on welded vertices: a texture seam (duplicated vertices) is not a boundary.
-void FindBoundary(const Mesh& m, std::vector<uint8_t>* vertex_flag, std::vector<std::vector<uint32_t>>* edges) {
-  const std::vector<uint32_t> rep = WeldCoincidentVertices(m);
-  std::vector<std::pair<uint32_t, uint32_t>> all;
-  all.reserve(m.faces.size() * 3);
-  for (const Face& f : m.faces)
-    for (int k = 0; k < 3; ++k) all.emplace_back(std::minmax(rep[f[size_t(k)]], rep[f[size_t((k + 1) % 3)]]));
-  std::sort(all.begin(), all.end());
-  vertex_flag->assign(m.vertex_count(), 0);
-  if (edges) edges->assign(m.vertex_count(), {});
-  for (size_t i = 0; i < all.size();) {
-    size_t j = i;
-    while (j < all.size() && all[j] == all[i]) ++j;
-    if (j - i == 1 && all[i].first != all[i].second) {  // used by exactly one face
-      (*vertex_flag)[all[i].first] = (*vertex_flag)[all[i].second] = 1;
-      if (edges) {
-        (*edges)[all[i].first].push_back(all[i].second);
-        (*edges)[all[i].second].push_back(all[i].first);
-      }
-    }
-    i = j;
-  }
-  // Copies of a welded vertex share its flags and (welded) boundary neighbours.
-  for (size_t v = 0; v < rep.size(); ++v) {
-    if (rep[v] == v) continue;
-    (*vertex_flag)[v] = (*vertex_flag)[rep[v]];
-    if (edges) (*edges)[v] = (*edges)[rep[v]];
-  }
+Status CheckFrame(const GofData& gof, const Mesh& current, const SolverTarget& target) {
+  EDMC_RETURN_IF_ERROR(CheckFinite(current, "solver: current frame"));
+  EDMC_RETURN_IF_ERROR(CheckFinite(*target.mesh, "solver: target frame"));
+  if (current.vertex_count() != gof.vertex_count)
+    return BadInput("solver: current frame has " + std::to_string(current.vertex_count()) + " vertices, the GoF's " +
+                    std::to_string(gof.vertex_count));
+  if (!(BoundingBox(current).diagonal() > 0)) return BadInput("solver: current frame has a zero-size bounding box");
+  return Status::Ok();
 }
 
 std::vector<uint32_t> Subsample(size_t count, int max_samples) {
@@ -106,45 +90,60 @@ std::vector<uint32_t> Subsample(size_t count, int max_samples) {
   return out;
 }
 
-Problem BuildProblem(const Mesh& current, const std::vector<uint32_t>& nodes, const Binding& binding,
-                     const NodeGraph& graph, const Mesh& target, const TriangleBvh& bvh, const SolverOptions& o) {
+std::unique_ptr<GofData> BuildGofData(const Mesh& reference, const std::vector<uint32_t>& nodes, const Binding& binding,
+                                      const NodeGraph& graph) {
+  auto gof = std::make_unique<GofData>();
+  gof->binding = &binding;
+  gof->q = binding.q;
+  gof->node_count = nodes.size();
+  gof->vertex_count = reference.vertex_count();
+  gof->node_vertices = nodes;
+  for (uint32_t a = 0; a < graph.node_count(); ++a)
+    for (uint32_t b : graph.neighbours[a])
+      if (a < b) gof->edges.emplace_back(a, b);
+  gof->boundary_vertex = FindOpenBoundary(reference, WeldCoincidentVertices(reference)).on_boundary;
+  return gof;
+}
+
+Problem BuildProblem(const GofData& gof, const Mesh& current, const SolverTarget& target, const SolverOptions& o) {
   Problem p;
+  p.gof = &gof;
   const Aabb box = BoundingBox(current);
   p.centre = box.center();
   p.scale = double(box.diagonal());
   auto normalise = [&](const Vec3& v) { return V3((v - p.centre).cast<double>() / p.scale); };
-  for (const Vec3& v : current.positions) p.x.push_back(normalise(v));
-  for (const Vec3& n : VertexNormals(current)) p.normals.push_back(n.cast<double>());
-  for (uint32_t v : nodes) p.g.push_back(p.x[v]);
-  p.binding = &binding;
-  p.q = binding.q;
-  for (uint32_t a = 0; a < graph.node_count(); ++a)
-    for (uint32_t b : graph.neighbours[a])
-      if (a < b) p.edges.emplace_back(a, b), p.rest_length.push_back((p.g[a] - p.g[b]).norm());
+  p.x.resize(current.vertex_count());
+  for (size_t v = 0; v < p.x.size(); ++v) p.x[v] = normalise(current.positions[v]);
+  const std::vector<Vec3> normals = VertexNormals(current);
+  p.normals.resize(normals.size());
+  for (size_t v = 0; v < normals.size(); ++v) p.normals[v] = normals[v].cast<double>();
+  for (uint32_t v : gof.node_vertices) p.g.push_back(p.x[v]);
+  for (const auto& [a, b] : gof.edges) p.rest_length.push_back((p.g[a] - p.g[b]).norm());
   double edge_sum = 0;
   for (const Face& f : current.faces)
     for (int k = 0; k < 3; ++k) edge_sum += (p.x[f[size_t(k)]] - p.x[f[size_t((k + 1) % 3)]]).norm();
   p.mean_edge = edge_sum / double(3 * current.faces.size());
-  FindBoundary(current, &p.source_boundary_vertex, nullptr);
 
   p.target = &target;
-  p.bvh = &bvh;
-  for (const Vec3& v : target.positions) p.target_x.push_back(normalise(v));
-  for (const Vec3& n : VertexNormals(target)) p.target_normals.push_back(n.cast<double>());
-  FindBoundary(target, &p.target_boundary_vertex, &p.target_boundary_edges);
-  p.target_rep = WeldCoincidentVertices(target);
+  const Mesh& t = *target.mesh;
+  p.target_x.resize(t.vertex_count());
+  p.target_normals.resize(t.vertex_count());
+  for (size_t v = 0; v < t.vertex_count(); ++v) {
+    p.target_x[v] = normalise(t.positions[v]);
+    p.target_normals[v] = target.normals[v].cast<double>();
+  }
   p.source_samples = Subsample(current.vertex_count(), o.max_source_samples);
-  p.target_samples = Subsample(target.vertex_count(), o.max_target_samples);
+  p.target_samples = Subsample(t.vertex_count(), o.max_target_samples);
   return p;
 }
 
-State InitialState(const Problem& p, const SolverOptions& o) {
+State InitialState(const Problem& p, const std::vector<NodeTransform>& initial) {
   State s;
   s.r.assign(p.g.size(), M3::Identity());
   s.t.assign(p.g.size(), V3::Zero());
-  for (size_t j = 0; j < o.initial.size(); ++j) {
-    s.r[j] = RotationFromVectorD(o.initial[j].rotation.cast<double>());
-    s.t[j] = o.initial[j].translation.cast<double>() / p.scale;
+  for (size_t j = 0; j < initial.size(); ++j) {
+    s.r[j] = RotationFromVectorD(initial[j].rotation.cast<double>());
+    s.t[j] = initial[j].translation.cast<double>() / p.scale;
   }
   return s;
 }
@@ -158,10 +157,17 @@ double StageDistance(const Problem& p, const SolverOptions& o, size_t k, size_t 
 
 bool Cancelled(const std::atomic<bool>* cancel) { return cancel && cancel->load(std::memory_order_relaxed); }
 
+// Mean distance of the pairs' deformed vertices to their target points, in mesh units.
+double MeanPairDistance(const Problem& p, const std::vector<V3>& deformed, const std::vector<Pair>& pairs) {
+  double sum = 0;
+  for (const Pair& pair : pairs) sum += (deformed[pair.vertex] - pair.point).norm();
+  return pairs.empty() ? 0 : sum / double(pairs.size()) * p.scale;
+}
+
 struct Loop {
   const Problem& p;
   const SolverOptions& o;
-  NormalEquations normal_equations;
+  NormalEquations& normal_equations;
   State state;
   double lambda;
   SolveStats stats;
@@ -189,7 +195,7 @@ struct Loop {
           state = std::move(next);
           energy = e;
           lambda = std::max(lambda / 3, 1e-9);
-          if (gain < 1e-4) return energy;  // converged on these pairs
+          if (gain < o.step_tolerance) return energy;  // converged on these pairs
         } else {
           lambda *= 4;
         }
@@ -216,6 +222,7 @@ struct Loop {
                                        o.target_to_source_weight, a_reg, a_reg * o.isometry_weight);
         EDMC_ASSIGN_OR_RETURN(const double e, Steps(last, w));
         stats.final_energy = e;
+        if (o.trace) stats.residual_trace.push_back(MeanPairDistance(p, DeformAll(p, state), last.s2t));
         if (previous < INFINITY && (previous - e) < o.stage_tolerance * previous) break;
         previous = e;
       }
@@ -226,38 +233,66 @@ struct Loop {
 
 }  // namespace
 
-Expected<SolveResult> SolveDeformation(const Mesh& current, const std::vector<uint32_t>& node_vertices,
-                                       const Binding& binding, const NodeGraph& graph, const Mesh& target,
-                                       const TriangleBvh& target_bvh, const SolverOptions& options,
-                                       const std::atomic<bool>* cancel) {
-  const auto start = std::chrono::steady_clock::now();
-  EDMC_RETURN_IF_ERROR(CheckInputs(current, node_vertices, binding, graph, target, target_bvh, options));
-  SolveResult result;
-  if (node_vertices.empty() || binding.q == 0) return result;
-  const Aabb box = BoundingBox(current);
-  if (!(box.diagonal() > 0)) return BadInput("solver: current frame has a zero-size bounding box");
+SolverTarget::SolverTarget(const Mesh& m)
+    : mesh(&m), normals(VertexNormals(m)), rep(WeldCoincidentVertices(m)), boundary(FindOpenBoundary(m, rep)),
+      vertices(m.positions), rings(BuildVertexFaces(m)) {
+}
 
-  const Problem p = BuildProblem(current, node_vertices, binding, graph, target, target_bvh, options);
-  Loop loop{p, options, NormalEquations(p), InitialState(p, options), options.initial_damping, {}, {}};
+DeformationSolver::DeformationSolver() = default;
+DeformationSolver::DeformationSolver(DeformationSolver&&) noexcept = default;
+DeformationSolver& DeformationSolver::operator=(DeformationSolver&&) noexcept = default;
+DeformationSolver::~DeformationSolver() = default;
+
+Expected<DeformationSolver> DeformationSolver::Create(const Mesh& reference, const std::vector<uint32_t>& node_vertices,
+                                                      const Binding& binding, const NodeGraph& graph,
+                                                      const SolverOptions& options) {
+  EDMC_RETURN_IF_ERROR(CheckGof(reference, node_vertices, binding, graph, options));
+  EDMC_RETURN_IF_ERROR(CheckInitial(options.initial, node_vertices.size()));
+  DeformationSolver s;
+  s.options_ = options;
+  s.gof_ = BuildGofData(reference, node_vertices, binding, graph);
+  if (!node_vertices.empty() && binding.q > 0) s.equations_ = std::make_unique<NormalEquations>(*s.gof_);
+  return s;
+}
+
+Expected<SolveResult> DeformationSolver::Solve(const Mesh& current, const SolverTarget& target,
+                                               const std::vector<NodeTransform>& initial,
+                                               const std::atomic<bool>* cancel) {
+  const auto start = std::chrono::steady_clock::now();
+  EDMC_RETURN_IF_ERROR(CheckFrame(*gof_, current, target));
+  EDMC_RETURN_IF_ERROR(CheckInitial(initial, gof_->node_count));
+  SolveResult result;
+  if (!equations_) return result;
+
+  const Problem p = BuildProblem(*gof_, current, target, options_);
+  Loop loop{p, options_, *equations_, InitialState(p, initial.empty() ? options_.initial : initial),
+            options_.initial_damping, {}, {}};
   EDMC_RETURN_IF_ERROR(loop.Run(cancel));
 
   // Output: float axis-angle and mesh-unit translations; stats from the last pairs.
-  result.transforms.resize(node_vertices.size());
-  for (size_t j = 0; j < node_vertices.size(); ++j) {
+  result.transforms.resize(gof_->node_count);
+  for (size_t j = 0; j < gof_->node_count; ++j) {
     const Vec3 w = VectorFromRotationD(loop.state.r[j]).cast<float>();
     const Vec3 t = (loop.state.t[j] * p.scale).cast<float>();
     if (!w.allFinite() || !t.allFinite()) return InternalError("solver: node " + std::to_string(j) + " transform is not finite");
     result.transforms[j] = {w, t};
   }
   result.stats = loop.stats;
-  double sum = 0;
-  const std::vector<V3> deformed = DeformAll(p, loop.state);
-  for (const Pair& pair : loop.last.s2t) sum += (deformed[pair.vertex] - pair.point).norm();
-  result.stats.mean_residual = loop.last.s2t.empty() ? 0 : sum / double(loop.last.s2t.size()) * p.scale;
+  result.stats.mean_residual = MeanPairDistance(p, DeformAll(p, loop.state), loop.last.s2t);
   result.stats.source_matches = loop.last.s2t.size();
   result.stats.target_matches = loop.last.t2s.size();
   result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+Expected<SolveResult> SolveDeformation(const Mesh& current, const std::vector<uint32_t>& node_vertices,
+                                       const Binding& binding, const NodeGraph& graph, const Mesh& target,
+                                       const SolverOptions& options,
+                                       const std::atomic<bool>* cancel) {
+  EDMC_ASSIGN_OR_RETURN(DeformationSolver solver, DeformationSolver::Create(current, node_vertices, binding, graph, options));
+  EDMC_RETURN_IF_ERROR(CheckFinite(target, "solver: target frame"));
+  const SolverTarget prepared(target);
+  return solver.Solve(current, prepared, {}, cancel);
 }
 
 }  // namespace edmc

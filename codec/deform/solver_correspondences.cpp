@@ -1,21 +1,27 @@
 // Correspondences of the extractor D (method.md section 4, non-rigid ICP data term):
-// source-to-target closest points on the target surface (TriangleBvh), target-to-source nearest
-// deformed source vertices (nanoflann kd-tree, rebuilt for every search since the source moves).
+// source-to-target closest points on the target surface, target-to-source nearest deformed
+// source vertices. The closest surface point of a deformed source vertex is searched on the faces
+// around its nearest target vertex (a k-d tree built once per target, then an exact
+// point-triangle projection on that one-ring): for a point near a reasonably meshed surface this
+// is where the closest point lies, and it costs a third of an exact BVH query (measured on
+// dancer: docs/results.md, "Solver speed"). The target-to-source tree is over the deformed
+// source, so it is rebuilt for every search. Both searches run over fixed chunks of samples in
+// parallel and keep the sample order, so the pairs are the same for any thread count.
 // Pairs are rejected when too far apart, when the normals disagree by more than the set angle,
 // or when they land on an open boundary (a hole's rim is not where the surface is).
-#include <nanoflann.hpp>
-
 #include <algorithm>
 #include <cmath>
 
+#include "codec/core/parallel.h"
 #include "codec/deform/solver_internal.h"
+#include "codec/geometry/bvh.h"
 
 namespace edmc::ed_internal {
 namespace {
 
 // Interpolated target normal at a hit; the face normal when the vertex normals cancel.
 V3 TargetNormalAt(const Problem& p, const ClosestHit& hit) {
-  const Face& f = p.target->faces[hit.face];
+  const Face& f = p.target->mesh->faces[hit.face];
   V3 n = V3::Zero();
   for (int k = 0; k < 3; ++k) n += double(hit.barycentric[k]) * p.target_normals[f[size_t(k)]];
   double len = n.norm();
@@ -27,71 +33,85 @@ V3 TargetNormalAt(const Problem& p, const ClosestHit& hit) {
 }
 
 bool IsBoundaryEdge(const Problem& p, uint32_t a, uint32_t b) {
-  for (uint32_t c : p.target_boundary_edges[a])  // welded indices
-    if (c == p.target_rep[b]) return true;
-  return false;
+  return p.target->boundary.IsEdge(p.target->rep[a], p.target->rep[b]);
 }
 
 // A closest point on a boundary edge or boundary vertex of the target.
 bool OnTargetBoundary(const Problem& p, const ClosestHit& hit) {
   constexpr float kEps = 1e-5f;
-  const Face& f = p.target->faces[hit.face];
+  const Face& f = p.target->mesh->faces[hit.face];
   int zeros = 0, inside = -1;
   for (int k = 0; k < 3; ++k) {
     if (hit.barycentric[k] <= kEps) ++zeros; else inside = k;
   }
   if (zeros == 0) return false;
-  if (zeros >= 2) return p.target_boundary_vertex[f[size_t(inside)]] != 0;
+  if (zeros >= 2) return p.target->boundary.on_boundary[f[size_t(inside)]] != 0;
   for (int k = 0; k < 3; ++k)
     if (hit.barycentric[k] <= kEps) return IsBoundaryEdge(p, f[size_t((k + 1) % 3)], f[size_t((k + 2) % 3)]);
   return false;
 }
 
+// Pairs found by chunk, concatenated in chunk order (the order of a sequential loop).
+template <typename Fn>
+void CollectPairs(size_t samples, size_t stride, std::vector<Pair>& out, const Fn& find) {
+  const size_t n = (samples + stride - 1) / stride;  // every stride-th sample
+  std::vector<std::vector<Pair>> parts(ChunkCount(n, kPairGrain));
+  ForEachChunk(n, kPairGrain, [&](size_t c, size_t begin, size_t end) {
+    parts[c].reserve(end - begin);
+    for (size_t i = begin; i < end; ++i) find(i * stride, parts[c]);
+  });
+  for (const std::vector<Pair>& part : parts) out.insert(out.end(), part.begin(), part.end());
+}
+
+// The closest point to `query` on the faces around target vertex v (ties: the first face).
+ClosestHit ClosestOnRing(const SolverTarget& t, uint32_t v, const Vec3& query) {
+  ClosestHit best;
+  for (uint32_t k = t.rings.start[v]; k < t.rings.start[v + 1]; ++k) {
+    const Face& f = t.mesh->faces[t.rings.faces[k]];
+    Vec3 bary;
+    const Vec3 point =
+        ClosestPointOnTriangle(query, t.mesh->positions[f[0]], t.mesh->positions[f[1]], t.mesh->positions[f[2]], &bary);
+    const float d = (point - query).norm();
+    if (d < best.distance) best = {point, d, t.rings.faces[k], bary};
+  }
+  return best;
+}
+
 void SourceToTarget(const Problem& p, const std::vector<V3>& deformed, const std::vector<V3>& normals,
                     double max_distance, double min_cos, size_t stride, std::vector<Pair>& out) {
   const float max_world = float(max_distance * p.scale);
-  for (size_t i = 0; i < p.source_samples.size(); i += stride) {
+  CollectPairs(p.source_samples.size(), stride, out, [&](size_t i, std::vector<Pair>& part) {
     const uint32_t v = p.source_samples[i];
-    if (normals[v].squaredNorm() == 0) continue;  // isolated vertex: no surface to compare
+    if (normals[v].squaredNorm() == 0) return;  // isolated vertex: no surface to compare
     const Vec3 query = p.centre + (p.scale * deformed[v]).cast<float>();
-    const ClosestHit hit = p.bvh->Closest(query, max_world);
-    if (!hit.found() || OnTargetBoundary(p, hit)) continue;
+    float d2 = 0;
+    const uint32_t near = p.target->vertices.Nearest(query, &d2);
+    if (near == UINT32_MAX || d2 > 4 * max_world * max_world) return;  // the surface is nearer than its vertices
+    const ClosestHit hit = ClosestOnRing(*p.target, near, query);
+    if (!hit.found() || hit.distance > max_world || OnTargetBoundary(p, hit)) return;
     const V3 n = TargetNormalAt(p, hit);
-    if (n.dot(normals[v]) < min_cos) continue;
-    out.push_back({v, (hit.point - p.centre).cast<double>() / p.scale, n});
-  }
+    if (n.dot(normals[v]) < min_cos) return;
+    part.push_back({v, (hit.point - p.centre).cast<double>() / p.scale, n});
+  });
 }
-
-// nanoflann's dataset interface over the deformed source vertices (floats are enough to find the
-// nearest vertex; the residual itself is computed in double).
-struct PointCloud {
-  std::vector<Vec3> pts;
-  size_t kdtree_get_point_count() const { return pts.size(); }
-  float kdtree_get_pt(size_t i, size_t dim) const { return pts[i][Eigen::Index(dim)]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
-};
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointCloud>, PointCloud, 3, uint32_t>;
 
 void TargetToSource(const Problem& p, const std::vector<V3>& deformed, const std::vector<V3>& normals,
                     double max_distance, double min_cos, size_t stride, std::vector<Pair>& out) {
   if (p.target_samples.empty()) return;
-  PointCloud cloud;
-  cloud.pts.reserve(deformed.size());
-  for (const V3& x : deformed) cloud.pts.push_back(x.cast<float>());
-  const KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  std::vector<Vec3> cloud(deformed.size());
+  for (size_t v = 0; v < deformed.size(); ++v) cloud[v] = deformed[v].cast<float>();
+  const PointIndex tree(std::move(cloud));  // floats find the nearest vertex; residuals use double
   const double max2 = max_distance * max_distance;
-  for (size_t i = 0; i < p.target_samples.size(); i += stride) {
+  CollectPairs(p.target_samples.size(), stride, out, [&](size_t i, std::vector<Pair>& part) {
     const uint32_t s = p.target_samples[i];
     const V3& n = p.target_normals[s];
-    if (n.squaredNorm() == 0) continue;
-    const Vec3 query = p.target_x[s].cast<float>();
-    uint32_t v = 0;
+    if (n.squaredNorm() == 0) return;
     float d2 = 0;
-    if (tree.knnSearch(query.data(), 1, &v, &d2) != 1 || double(d2) > max2) continue;
-    if (p.source_boundary_vertex[v] || normals[v].dot(n) < min_cos) continue;
-    out.push_back({v, p.target_x[s], n});
-  }
+    const uint32_t v = tree.Nearest(p.target_x[s].cast<float>(), &d2);
+    if (v == UINT32_MAX || double(d2) > max2) return;
+    if (p.gof->boundary_vertex[v] || normals[v].dot(n) < min_cos) return;
+    part.push_back({v, p.target_x[s], n});
+  });
 }
 
 }  // namespace

@@ -36,4 +36,68 @@ std::vector<uint32_t> WeldCoincidentVertices(const Mesh& mesh) {
   return rep;
 }
 
+VertexFaces BuildVertexFaces(const Mesh& mesh) {
+  const size_t n = mesh.vertex_count();
+  VertexFaces out;
+  out.start.assign(n + 1, 0);
+  auto valid = [&](const Face& f) { return f[0] < n && f[1] < n && f[2] < n; };
+  for (const Face& f : mesh.faces)
+    if (valid(f))
+      for (uint32_t v : f) ++out.start[v + 1];
+  for (size_t v = 0; v < n; ++v) out.start[v + 1] += out.start[v];
+  out.faces.resize(out.start[n]);
+  std::vector<uint32_t> at(out.start.begin(), out.start.end() - 1);
+  for (uint32_t i = 0; i < mesh.faces.size(); ++i)
+    if (valid(mesh.faces[i]))
+      for (uint32_t v : mesh.faces[i]) out.faces[at[v]++] = i;
+  return out;
+}
+
+OpenBoundary FindOpenBoundary(const Mesh& mesh, const std::vector<uint32_t>& rep) {
+  const size_t n = mesh.vertex_count();
+  // Every face edge {lo, hi} (welded, lo < hi) in the bucket of lo.
+  std::vector<uint32_t> bucket(n + 1, 0);
+  for (const Face& f : mesh.faces)
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = rep[f[size_t(k)]], b = rep[f[size_t((k + 1) % 3)]];
+      if (a != b) ++bucket[std::min(a, b) + 1];
+    }
+  for (size_t v = 0; v < n; ++v) bucket[v + 1] += bucket[v];
+  std::vector<uint32_t> fill(bucket.begin(), bucket.end() - 1), hi(bucket[n]);
+  for (const Face& f : mesh.faces)
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = rep[f[size_t(k)]], b = rep[f[size_t((k + 1) % 3)]];
+      if (a != b) hi[fill[std::min(a, b)]++] = std::max(a, b);
+    }
+  // An edge seen once in its (short) bucket is a boundary edge.
+  OpenBoundary out;
+  out.on_boundary.assign(n, 0);
+  std::vector<std::pair<uint32_t, uint32_t>> edges;
+  for (uint32_t lo = 0; lo < n; ++lo) {
+    uint32_t* first = hi.data() + bucket[lo];
+    uint32_t* last = hi.data() + bucket[lo + 1];
+    std::sort(first, last);
+    for (uint32_t* it = first; it != last;) {
+      uint32_t* end = it;
+      while (end != last && *end == *it) ++end;
+      if (end - it == 1) edges.emplace_back(lo, *it), out.on_boundary[lo] = out.on_boundary[*it] = 1;
+      it = end;
+    }
+  }
+  out.start.assign(n + 1, 0);
+  for (const auto& [a, b] : edges) ++out.start[a + 1], ++out.start[b + 1];
+  for (size_t v = 0; v < n; ++v) out.start[v + 1] += out.start[v];
+  out.next.resize(out.start[n]);
+  std::vector<uint32_t> at(out.start.begin(), out.start.end() - 1);
+  for (const auto& [a, b] : edges) out.next[at[a]++] = b, out.next[at[b]++] = a;
+  for (size_t v = 0; v < n; ++v) out.on_boundary[v] = out.on_boundary[rep[v]];
+  return out;
+}
+
+bool OpenBoundary::IsEdge(uint32_t a, uint32_t b) const {
+  for (uint32_t k = start[a]; k < start[a + 1]; ++k)
+    if (next[k] == b) return true;
+  return false;
+}
+
 }  // namespace edmc

@@ -4,6 +4,29 @@
 
 namespace edmc {
 
+Status SequenceEvaluator::Add(const Mesh& source, const Mesh& decoded, FrameInfo info) {
+  const size_t t = e_.frames.size();
+  if (source.empty() || decoded.empty()) return BadInput("frame " + std::to_string(t) + " is empty");
+  FrameEvaluation f;
+  f.info = info;
+  f.info.index = uint32_t(t);
+  f.info.source_vertices = uint32_t(source.vertex_count());
+  f.decoded_vertices = uint32_t(decoded.vertex_count());
+  f.error = CompareFrames(source, decoded, options_);
+  box_.extend(BoundingBox(source));
+  e_.source_vertices += source.vertex_count();
+  errors_.push_back(f.error);
+  e_.frames.push_back(f);
+  return Status::Ok();
+}
+
+SequenceEvaluation SequenceEvaluator::Finish(uint64_t stream_bits) const {
+  SequenceEvaluation e = e_;
+  e.summary = SummarizeSequence(errors_, box_.diagonal());
+  e.bits = stream_bits;
+  return e;
+}
+
 Expected<SequenceEvaluation> EvaluateSequence(const std::vector<Mesh>& source, const std::vector<const Mesh*>& decoded,
                                               const std::vector<FrameInfo>& infos, uint64_t stream_bits,
                                               const MetricOptions& options, Progress* progress) {
@@ -11,27 +34,13 @@ Expected<SequenceEvaluation> EvaluateSequence(const std::vector<Mesh>& source, c
     return BadInput("the source has " + std::to_string(source.size()) + " frames, the decoded sequence " +
                     std::to_string(decoded.size()));
   if (!infos.empty() && infos.size() != source.size()) return InternalError("frame info count mismatch");
-  SequenceEvaluation e;
-  Aabb box;
-  std::vector<FrameError> errors;
+  SequenceEvaluator evaluator(options);
   for (size_t t = 0; t < source.size(); ++t) {
     if (IsCancelled(progress)) return Cancelled();
     Report(progress, Stage::kEvaluating, int(t), int(source.size()));
-    if (source[t].empty() || decoded[t]->empty()) return BadInput("frame " + std::to_string(t) + " is empty");
-    FrameEvaluation f;
-    f.info = infos.empty() ? FrameInfo{} : infos[t];
-    f.info.index = uint32_t(t);
-    f.info.source_vertices = uint32_t(source[t].vertex_count());
-    f.decoded_vertices = uint32_t(decoded[t]->vertex_count());
-    f.error = CompareFrames(source[t], *decoded[t], options);
-    box.extend(BoundingBox(source[t]));
-    e.source_vertices += source[t].vertex_count();
-    errors.push_back(f.error);
-    e.frames.push_back(f);
+    EDMC_RETURN_IF_ERROR(evaluator.Add(source[t], *decoded[t], infos.empty() ? FrameInfo{} : infos[t]));
   }
-  e.summary = SummarizeSequence(errors, box.diagonal());
-  e.bits = stream_bits;
-  return e;
+  return evaluator.Finish(stream_bits);
 }
 
 }  // namespace edmc

@@ -25,7 +25,25 @@ struct SequenceEvaluation {
   double bpvf() const { return source_vertices ? double(bits) / double(source_vertices) : 0; }
 };
 
-// `infos` may be empty (decoded frames from files); `stream_bits` 0 if unknown.
+// A sequence's evaluation built frame by frame, so each frame can be dropped once compared
+// (memory O(1) frames). Frames are numbered in the order they are added.
+class SequenceEvaluator {
+ public:
+  explicit SequenceEvaluator(const MetricOptions& options) : options_(options) {}
+  // `info`: type and bits of the decoded frame (bits 0 when not from a stream). kBadInput for an
+  // empty mesh.
+  Status Add(const Mesh& source, const Mesh& decoded, FrameInfo info);
+  SequenceEvaluation Finish(uint64_t stream_bits) const;
+  size_t frames() const { return e_.frames.size(); }
+
+ private:
+  MetricOptions options_;
+  SequenceEvaluation e_;
+  std::vector<FrameError> errors_;
+  Aabb box_;
+};
+
+// All at once. `infos` may be empty (decoded frames from files); `stream_bits` 0 if unknown.
 Expected<SequenceEvaluation> EvaluateSequence(const std::vector<Mesh>& source, const std::vector<const Mesh*>& decoded,
                                               const std::vector<FrameInfo>& infos, uint64_t stream_bits,
                                               const MetricOptions& options, Progress* progress = nullptr);

@@ -2,12 +2,10 @@
 #include "codec/metrics/metro.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
-#include <system_error>
-#include <thread>
 
+#include "codec/core/parallel.h"
 #include "codec/geometry/surface_sampling.h"
 
 namespace edmc {
@@ -17,35 +15,12 @@ namespace {
 // thread count) fixes the summation order.
 constexpr size_t kChunk = 4096;
 
-int ResolveThreads(int threads) {
-  if (threads > 0) return threads;
-  unsigned hw = std::thread::hardware_concurrency();
-  return hw > 0 ? int(hw) : 1;
-}
-
-// Runs fn(chunk_index, begin, end) for every chunk of [0, n) on up to `threads` threads.
-// Chunks are handed out dynamically; callers write results per chunk, so the assignment of
-// chunks to threads never shows in the output.
+// Runs fn(chunk, begin, end) over the fixed chunks of [0, n) with `threads` threads (0 = the
+// caller's scope, core/parallel.h). Results are written per chunk and combined in chunk order.
 template <typename Fn>
 void ForEachChunk(size_t n, int threads, const Fn& fn) {
-  const size_t chunks = (n + kChunk - 1) / kChunk;
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t c = next++; c < chunks; c = next++) {
-      fn(c, c * kChunk, std::min(n, (c + 1) * kChunk));
-    }
-  };
-  std::vector<std::thread> pool;
-  const size_t extra = std::min<size_t>(size_t(ResolveThreads(threads)), chunks) - (chunks > 0);
-  for (size_t i = 0; i < extra; ++i) {
-    try {
-      pool.emplace_back(work);
-    } catch (const std::system_error&) {
-      break;  // no more threads available: the threads we have (and this one) do the rest
-    }
-  }
-  work();
-  for (std::thread& t : pool) t.join();
+  if (threads <= 0) return edmc::ForEachChunk(n, kChunk, fn);
+  RunWithThreads(threads, [&] { edmc::ForEachChunk(n, kChunk, fn); });
 }
 
 struct Partial {

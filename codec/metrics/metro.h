@@ -20,7 +20,7 @@ namespace edmc {
 struct MetricOptions {
   int samples_per_face = 10;  // samples on `from` = samples_per_face * its face count (>= 1)
   uint64_t seed = 1;
-  int threads = 0;  // 0 = std::thread::hardware_concurrency()
+  int threads = 0;  // 0 = the caller's thread scope (core/parallel.h: every core by default)
 };
 
 // Statistics of the distances from the samples of one surface to another.

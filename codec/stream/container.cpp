@@ -56,23 +56,30 @@ std::string ChunkTypeName(uint32_t type) {
   return name;
 }
 
-ContainerWriter::ContainerWriter() {
+std::vector<uint8_t> FileHeaderBytes() {
   ByteWriter w;
   w.Bytes(format::kMagic, 8);
   w.U16(format::kVersionMajor);
   w.U16(format::kVersionMinor);
   w.U32(Crc32(w.bytes().data(), 12));
-  bytes_ = w.take();
+  return w.take();
 }
 
-size_t ContainerWriter::AddChunk(uint32_t type, const std::vector<uint8_t>& payload) {
-  size_t offset = bytes_.size();
+std::vector<uint8_t> ChunkBytes(uint32_t type, const std::vector<uint8_t>& payload) {
   ByteWriter w;
   w.U32(type);
   w.U32(uint32_t(payload.size()));
   w.Bytes(payload.data(), payload.size());
   w.U32(ChunkCrc(w.bytes().data(), payload.data(), payload.size()));
-  bytes_.insert(bytes_.end(), w.bytes().begin(), w.bytes().end());
+  return w.take();
+}
+
+ContainerWriter::ContainerWriter() : bytes_(FileHeaderBytes()) {}
+
+size_t ContainerWriter::AddChunk(uint32_t type, const std::vector<uint8_t>& payload) {
+  const size_t offset = bytes_.size();
+  const std::vector<uint8_t> chunk = ChunkBytes(type, payload);
+  bytes_.insert(bytes_.end(), chunk.begin(), chunk.end());
   return offset;
 }
 

@@ -5,160 +5,15 @@
 #include <string>
 
 #include "codec/core/byte_io.h"
+#include "codec/stream/chunks.h"
 #include "codec/stream/container.h"
+#include "codec/stream/stream_writer.h"
 
 namespace edmc {
 
 using namespace format;
 
 namespace {
-
-// ---- sequence header -------------------------------------------------------------------------
-
-std::vector<uint8_t> EncodeHeader(const SequenceHeader& h) {
-  ByteWriter w;
-  w.U32(h.frame_count);
-  w.U32(h.gof_size);
-  w.U8(h.qp);
-  w.U8(h.level);
-  w.U8(h.binding_q);
-  w.U8(uint8_t(h.rt_coding));
-  w.F32(h.rotation_step);
-  w.F32(h.translation_step);
-  w.U64(h.source_vertices);
-  for (int i = 0; i < 3; ++i) w.F32(h.bbox.min[i]);
-  for (int i = 0; i < 3; ++i) w.F32(h.bbox.max[i]);
-  return w.take();
-}
-
-Expected<SequenceHeader> DecodeHeader(const ChunkView& c) {
-  ByteReader r(c.data, c.size);
-  SequenceHeader h;
-  EDMC_ASSIGN_OR_RETURN(h.frame_count, r.U32("frame count"));
-  EDMC_ASSIGN_OR_RETURN(h.gof_size, r.U32("gof size"));
-  EDMC_ASSIGN_OR_RETURN(h.qp, r.U8("qp"));
-  EDMC_ASSIGN_OR_RETURN(h.level, r.U8("level"));
-  EDMC_ASSIGN_OR_RETURN(h.binding_q, r.U8("binding q"));
-  EDMC_ASSIGN_OR_RETURN(uint8_t coding, r.U8("rt coding"));
-  EDMC_ASSIGN_OR_RETURN(h.rotation_step, r.F32("rotation step"));
-  EDMC_ASSIGN_OR_RETURN(h.translation_step, r.F32("translation step"));
-  EDMC_ASSIGN_OR_RETURN(h.source_vertices, r.U64("source vertices"));
-  for (Vec3* corner : {&h.bbox.min, &h.bbox.max}) {
-    for (int i = 0; i < 3; ++i) {
-      EDMC_ASSIGN_OR_RETURN((*corner)[i], r.F32("bounding box"));
-    }
-  }
-  if (h.frame_count == 0 || h.frame_count > kMaxFrames)
-    return CorruptStream("sequence header: frame count " + std::to_string(h.frame_count) + " out of range");
-  if (coding > uint8_t(RtCoding::kQuantizedAdaptive))
-    return CorruptStream("sequence header: unknown R/T coding " + std::to_string(coding));
-  h.rt_coding = RtCoding(coding);
-  if (h.binding_q < 1 || h.binding_q > 16)
-    return CorruptStream("sequence header: binding q " + std::to_string(h.binding_q) + " out of range");
-  bool quantised = h.rt_coding == RtCoding::kQuantizedAdaptive;
-  if (quantised && !(h.rotation_step > 0 && h.translation_step > 0 && std::isfinite(h.rotation_step) &&
-                     std::isfinite(h.translation_step)))
-    return CorruptStream("sequence header: invalid quantisation steps");
-  if (!r.at_end()) return CorruptStream("sequence header: unexpected trailing bytes");
-  return h;
-}
-
-// ---- GoF index ---------------------------------------------------------------------------------
-
-constexpr size_t kGofEntryBytes = 16;
-
-std::vector<uint8_t> EncodeGofIndex(const std::vector<GofEntry>& gofs) {
-  ByteWriter w;
-  w.U32(uint32_t(gofs.size()));
-  for (const GofEntry& g : gofs) {
-    w.U32(g.first_frame);
-    w.U32(g.frame_count);
-    w.U64(g.offset);
-  }
-  return w.take();
-}
-
-Expected<std::vector<GofEntry>> DecodeGofIndex(const ChunkView& c) {
-  ByteReader r(c.data, c.size);
-  EDMC_ASSIGN_OR_RETURN(uint32_t n, r.U32("gof count"));
-  if (uint64_t(n) * kGofEntryBytes != r.remaining())
-    return CorruptStream("GoF index: " + std::to_string(n) + " entries do not match its " +
-                         std::to_string(c.size) + " bytes");
-  std::vector<GofEntry> gofs(n);
-  for (GofEntry& g : gofs) {
-    g.first_frame = *r.U32("gof");
-    g.frame_count = *r.U32("gof");
-    g.offset = *r.U64("gof");
-  }
-  return gofs;
-}
-
-// ---- node sets: sorted indices sent as differences (method.md 6) --------------------------------
-
-std::vector<uint8_t> EncodeNodeSet(const NodeSet& s) {
-  ByteWriter w;
-  w.VarU(s.id);
-  w.VarU(s.vertices.size());
-  uint32_t prev = 0;
-  for (uint32_t v : s.vertices) {
-    w.VarU(v - prev);
-    prev = v;
-  }
-  return w.take();
-}
-
-Expected<NodeSet> DecodeNodeSet(const ChunkView& c) {
-  ByteReader r(c.data, c.size);
-  NodeSet s;
-  EDMC_ASSIGN_OR_RETURN(uint64_t id, r.VarU("node set id"));
-  EDMC_ASSIGN_OR_RETURN(uint64_t n, r.Count("node count", 1));
-  if (id > kMaxNodes || n == 0 || n > kMaxNodes)
-    return CorruptStream("node set: id " + std::to_string(id) + " / count " + std::to_string(n) + " out of range");
-  s.id = uint32_t(id);
-  s.vertices.reserve(n);
-  uint64_t v = 0;
-  for (uint64_t i = 0; i < n; ++i) {
-    EDMC_ASSIGN_OR_RETURN(uint64_t d, r.VarU("node index delta"));
-    if ((i > 0 && d == 0) || v + d >= kMaxVerticesPerFrame)
-      return CorruptStream("node set " + std::to_string(id) + ": node " + std::to_string(i) +
-                           " index not increasing or out of range");
-    v += d;
-    s.vertices.push_back(uint32_t(v));
-  }
-  if (!r.at_end()) return CorruptStream("node set: unexpected trailing bytes");
-  return s;
-}
-
-// ---- frames --------------------------------------------------------------------------------------
-
-std::vector<uint8_t> EncodeFrame(const FrameChunk& f) {
-  ByteWriter w;
-  w.VarU(f.index);
-  w.VarU(f.source_vertices);
-  if (f.type == FrameType::kPredicted) w.VarU(f.node_set);
-  w.Bytes(f.payload.data(), f.payload.size());
-  return w.take();
-}
-
-Expected<FrameChunk> DecodeFrame(const ChunkView& c) {
-  ByteReader r(c.data, c.size);
-  FrameChunk f;
-  f.type = c.type == kChunkIFrame ? FrameType::kIntra : FrameType::kPredicted;
-  EDMC_ASSIGN_OR_RETURN(uint64_t index, r.VarU("frame index"));
-  EDMC_ASSIGN_OR_RETURN(uint64_t verts, r.VarU("source vertex count"));
-  if (index >= kMaxFrames || verts > kMaxVerticesPerFrame)
-    return CorruptStream("frame chunk at byte " + std::to_string(c.offset) + ": index or vertex count out of range");
-  f.index = uint32_t(index);
-  f.source_vertices = uint32_t(verts);
-  if (f.type == FrameType::kPredicted) {
-    EDMC_ASSIGN_OR_RETURN(uint64_t set, r.VarU("node set id"));
-    if (set > kMaxNodes) return CorruptStream("frame " + std::to_string(index) + ": node set id out of range");
-    f.node_set = uint32_t(set);
-  }
-  f.payload.assign(r.cursor(), r.cursor() + r.remaining());
-  f.chunk_bytes = c.total_bytes();
-  return f;
-}
 
 // ---- consistency ---------------------------------------------------------------------------------
 
@@ -191,6 +46,23 @@ Status CheckGofs(const std::vector<GofEntry>& declared, const std::vector<GofEnt
   return Status::Ok();
 }
 
+// True if the P-frames of the GoF that starts at *iframe (and runs to the next I-frame) use
+// tables number `index` (1-based).
+bool NeedsTables(const StreamContent& s, const FrameChunk* iframe, uint32_t index) {
+  const FrameChunk* end = s.frames.data() + s.frames.size();
+  for (const FrameChunk* f = iframe + 1; f < end && f->type == FrameType::kPredicted; ++f)
+    if (f->tables == index) return true;
+  return false;
+}
+
+bool NextIsIFrame(const std::vector<ChunkView>& chunks, size_t i) {
+  for (size_t k = i + 1; k < chunks.size(); ++k) {
+    if (chunks[k].type == kChunkIFrame) return true;
+    if (chunks[k].type == kChunkPFrame) return false;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<GofEntry> GofsFromFrames(const std::vector<FrameChunk>& frames) {
@@ -203,27 +75,28 @@ std::vector<GofEntry> GofsFromFrames(const std::vector<FrameChunk>& frames) {
 }
 
 std::vector<uint8_t> WriteStream(StreamContent& s) {
-  ContainerWriter out;
-  out.AddChunk(kChunkSequenceHeader, EncodeHeader(s.header));
-  s.gofs = GofsFromFrames(s.frames);
-  size_t index_at = out.AddChunk(kChunkGofIndex, EncodeGofIndex(s.gofs));  // offsets patched below
-  if (!s.tables.empty()) out.AddChunk(kChunkEntropyTables, s.tables);
-  std::map<uint32_t, const NodeSet*> pending;
-  for (const NodeSet& n : s.node_sets) pending[n.id] = &n;
-  size_t gof = 0;
+  Expected<StreamWriter> made = StreamWriter::Create(/*temp_file=*/false);
+  StreamWriter& out = *made;  // an in-memory writer cannot fail to start, nor to append
+  std::map<uint32_t, const NodeSet*> pending_sets;
+  for (const NodeSet& n : s.node_sets) pending_sets[n.id] = &n;
+  uint32_t tables_written = 0;
   for (FrameChunk& f : s.frames) {
-    size_t before = out.size();
-    uint32_t type = f.type == FrameType::kIntra ? kChunkIFrame : kChunkPFrame;
-    if (f.type == FrameType::kPredicted && pending.count(f.node_set)) {  // a set precedes first use
-      out.AddChunk(kChunkNodeSet, EncodeNodeSet(*pending[f.node_set]));
-      pending.erase(f.node_set);
+    if (f.type == FrameType::kIntra) {
+      // A segment's tables come before its first GoF that needs them (tables are 1-based).
+      while (tables_written < s.tables.size() && NeedsTables(s, &f, tables_written + 1))
+        (void)out.AddTables(s.tables[tables_written++]);
     }
-    size_t at = out.AddChunk(type, EncodeFrame(f));
-    if (f.type == FrameType::kIntra) s.gofs[gof++].offset = at;
-    f.chunk_bytes = out.size() - before;  // node sets are charged to the frame that needs them
+    if (f.type == FrameType::kPredicted && pending_sets.count(f.node_set)) {  // a set precedes first use
+      (void)out.AddNodeSet(*pending_sets[f.node_set]);
+      pending_sets.erase(f.node_set);
+    }
+    f.chunk_bytes = *out.AddFrame(f);
   }
-  out.ReplacePayload(index_at, EncodeGofIndex(s.gofs));
-  return out.Finish();
+  s.gofs = out.gofs();
+  std::vector<uint8_t> bytes = *out.FinishToMemory(s.header);
+  const size_t body_start = bytes.size() - out.body_bytes() - kChunkOverheadBytes;
+  for (GofEntry& g : s.gofs) g.offset += body_start;
+  return bytes;
 }
 
 Expected<StreamContent> ReadStream(const uint8_t* data, size_t size) {
@@ -231,25 +104,33 @@ Expected<StreamContent> ReadStream(const uint8_t* data, size_t size) {
   if (chunks.size() < 2 || chunks[0].type != kChunkSequenceHeader || chunks[1].type != kChunkGofIndex)
     return CorruptStream("stream does not start with a sequence header and a GoF index");
   StreamContent s;
-  EDMC_ASSIGN_OR_RETURN(s.header, DecodeHeader(chunks[0]));
-  EDMC_ASSIGN_OR_RETURN(std::vector<GofEntry> declared, DecodeGofIndex(chunks[1]));
-  uint64_t pending_node_bytes = 0;
+  s.version_minor = uint16_t(data[10] | data[11] << 8);  // ParseContainer checked the file header
+  EDMC_ASSIGN_OR_RETURN(s.header, chunks::DecodeHeader(chunks[0]));
+  EDMC_ASSIGN_OR_RETURN(std::vector<GofEntry> declared, chunks::DecodeGofIndex(chunks[1]));
+  uint64_t pending_bytes = 0;  // node sets and tables, charged to the next frame
+  bool tables_open = false;    // a TABL may only come before an IFRM
   for (size_t i = 2; i < chunks.size(); ++i) {
     const ChunkView& c = chunks[i];
     if (c.type == kChunkEntropyTables) {
-      if (!s.frames.empty() || !s.tables.empty()) return CorruptStream("misplaced entropy tables chunk");
-      s.tables.assign(c.data, c.data + c.size);
+      if (tables_open || (!s.frames.empty() && !NextIsIFrame(chunks, i)))
+        return CorruptStream("misplaced entropy tables chunk at byte " + std::to_string(c.offset));
+      if (s.tables.size() >= kMaxFrames) return CorruptStream("too many entropy tables");
+      s.tables.emplace_back(c.data, c.data + c.size);
+      tables_open = true;
+      pending_bytes += c.total_bytes();
     } else if (c.type == kChunkNodeSet) {
-      EDMC_ASSIGN_OR_RETURN(NodeSet n, DecodeNodeSet(c));
+      EDMC_ASSIGN_OR_RETURN(NodeSet n, chunks::DecodeNodeSet(c));
       for (const NodeSet& o : s.node_sets)
         if (o.id == n.id) return CorruptStream("node set " + std::to_string(n.id) + " defined twice");
       s.node_sets.push_back(std::move(n));
-      pending_node_bytes += c.total_bytes();
+      pending_bytes += c.total_bytes();
     } else if (c.type == kChunkIFrame || c.type == kChunkPFrame) {
       if (s.frames.size() >= s.header.frame_count) return CorruptStream("more frames than the header declares");
-      EDMC_ASSIGN_OR_RETURN(FrameChunk f, DecodeFrame(c));
-      f.chunk_bytes += pending_node_bytes;
-      pending_node_bytes = 0;
+      EDMC_ASSIGN_OR_RETURN(FrameChunk f, chunks::DecodeFrame(c));
+      if (f.type == FrameType::kPredicted) f.tables = uint32_t(s.tables.size());
+      f.chunk_bytes += pending_bytes;
+      pending_bytes = 0;
+      tables_open = false;
       s.frames.push_back(std::move(f));
     } else {
       return CorruptStream("misplaced " + ChunkTypeName(c.type) + " chunk at byte " + std::to_string(c.offset));

@@ -23,7 +23,10 @@ struct SequenceHeader {
   float rotation_step = 0;    // quantisation steps (kQuantizedAdaptive only)
   float translation_step = 0;
   uint64_t source_vertices = 0;  // sum over frames (bpvf denominator)
-  Aabb bbox;                  // of the whole source sequence
+  Aabb bbox;                  // of the whole source sequence (every shard of it: --bbox-from)
+  // Since 1.1 (older streams read as 0 and 0):
+  uint32_t first_frame = 0;     // position of frame 0 in the source sequence (shards)
+  uint32_t segment_frames = 0;  // a segment (no state carried into it) starts every this many frames; 0 = one segment
 
   RtParams rt() const { return {rt_coding, rotation_step, translation_step}; }
 };
@@ -44,20 +47,23 @@ struct FrameChunk {
   uint32_t index = 0;
   uint32_t source_vertices = 0;  // of the source frame (for bpvf)
   uint32_t node_set = 0;         // P-frames: id of the NodeSet they use
+  uint32_t tables = 0;           // P-frames: 1-based index into StreamContent::tables, 0 = none
   std::vector<uint8_t> payload;  // Draco bytes (I) or coded R/T (P)
   uint64_t chunk_bytes = 0;      // on disk, with chunk overhead (filled by ReadStream/WriteStream)
 };
 
 struct StreamContent {
+  uint16_t version_minor = format::kVersionMinor;  // of the file read (ReadStream)
   SequenceHeader header;
   std::vector<GofEntry> gofs;       // derived from frames on write
-  std::vector<uint8_t> tables;      // entropy tables shared by all P-frames (may be empty)
+  std::vector<std::vector<uint8_t>> tables;  // entropy tables (TABL), one per segment that needs them
   std::vector<NodeSet> node_sets;
   std::vector<FrameChunk> frames;
 };
 
-// Lays out chunks: SEQH, GOFX, TABL?, then per GoF: IFRM, its NODE sets, its PFRMs; END.
-// Fills gofs and each frame's chunk_bytes.
+// Lays out chunks: SEQH, GOFX, then per GoF: the TABL its P-frames use (where first used), IFRM,
+// and per P-frame the NODE set it uses (where first used) and the PFRM; END. Fills gofs and
+// each frame's chunk_bytes. The same layout as StreamWriter (codec/stream/stream_writer.h).
 std::vector<uint8_t> WriteStream(StreamContent& content);
 
 // Parses and validates the whole stream (structure, ranges, consistency of frames, GoFs, nodes).

@@ -26,7 +26,7 @@ StreamContent SmallStream() {
   s.header.level = 7;
   s.header.bbox.extend(Vec3(-1, 0, -1));
   s.header.bbox.extend(Vec3(1, 2, 1));
-  s.tables = {1, 2, 3};
+  s.tables = {{1, 2, 3}};
   s.node_sets = {{1, {3, 7, 20}}, {2, {0, 5}}};
   for (uint32_t t = 0; t < 4; ++t) {
     FrameChunk f;
@@ -34,6 +34,7 @@ StreamContent SmallStream() {
     f.index = t;
     f.source_vertices = 100 + t;
     f.node_set = t % 2 ? (t < 2 ? 1 : 2) : 0;
+    f.tables = t % 2 ? 1 : 0;
     f.payload.assign(10 + t, uint8_t(t * 17));
     s.header.source_vertices += f.source_vertices;
     s.frames.push_back(f);
@@ -124,7 +125,7 @@ TEST(Stream, UnknownMajorVersionIsUnsupported) {
   StreamContent in = SmallStream();
   Expected<StreamContent> out = ReadStream(WithVersion(WriteStream(in), 2));
   ASSERT_FALSE(out.ok());
-  EXPECT_NE(out.status().message().find("unsupported stream version 2.0"), std::string::npos);
+  EXPECT_NE(out.status().message().find("unsupported stream version 2."), std::string::npos);
 }
 
 // Inserts a chunk just before END.

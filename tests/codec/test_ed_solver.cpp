@@ -68,8 +68,7 @@ TEST(EdSolver, RecoversBendAndTwistAgainstRetessellatedTarget) {
   const Mesh target = Moved(test::MakeCapsule(Vec3(0, 0.15f, 0), Vec3(0, 0.85f, 0), 0.15f, 7, 29), Bend);
   ASSERT_NE(source.vertex_count(), target.vertex_count());
   const Model m = BuildModel(source, 60);
-  const TriangleBvh bvh(target);
-  auto solved = SolveDeformation(source, m.nodes, m.binding, m.graph, target, bvh, SolverOptions{});
+  auto solved = SolveDeformation(source, m.nodes, m.binding, m.graph, target, SolverOptions{});
   ASSERT_TRUE(solved.ok()) << solved.status().message();
   const double before = SymmetricRms(target, source);
   const double after = SymmetricRms(target, Deformed(source, m, solved->transforms));
@@ -88,8 +87,7 @@ TEST(EdSolver, FollowsAWalkingFigureWithChangingTessellation) {
   const Mesh target = test::MakeFigure(0.14f, 3);
   ASSERT_NE(source.vertex_count(), target.vertex_count());
   const Model m = BuildModel(source, 80);
-  const TriangleBvh bvh(target);
-  auto solved = SolveDeformation(source, m.nodes, m.binding, m.graph, target, bvh, SolverOptions{});
+  auto solved = SolveDeformation(source, m.nodes, m.binding, m.graph, target, SolverOptions{});
   ASSERT_TRUE(solved.ok()) << solved.status().message();
   const double before = SymmetricRms(target, source);
   const double after = SymmetricRms(target, Deformed(source, m, solved->transforms));
@@ -100,8 +98,7 @@ TEST(EdSolver, FollowsAWalkingFigureWithChangingTessellation) {
 TEST(EdSolver, IdenticalTargetGivesNearIdentity) {
   const Mesh source = test::MakeCapsule(Vec3(0, 0, 0), Vec3(0, 1, 0), 0.2f, 8, 24);
   const Model m = BuildModel(source, 30);
-  const TriangleBvh bvh(source);
-  auto solved = SolveDeformation(source, m.nodes, m.binding, m.graph, source, bvh, SolverOptions{});
+  auto solved = SolveDeformation(source, m.nodes, m.binding, m.graph, source, SolverOptions{});
   ASSERT_TRUE(solved.ok()) << solved.status().message();
   for (const NodeTransform& t : solved->transforms) {
     EXPECT_LT(t.rotation.norm(), 1e-3f);
@@ -113,9 +110,8 @@ TEST(EdSolver, IsDeterministic) {
   const Mesh source = test::MakeFigure(0.3f, 1);
   const Mesh target = test::MakeFigure(0.33f, 2);
   const Model m = BuildModel(source, 40);
-  const TriangleBvh bvh(target);
-  auto a = SolveDeformation(source, m.nodes, m.binding, m.graph, target, bvh, SolverOptions{});
-  auto b = SolveDeformation(source, m.nodes, m.binding, m.graph, target, bvh, SolverOptions{});
+  auto a = SolveDeformation(source, m.nodes, m.binding, m.graph, target, SolverOptions{});
+  auto b = SolveDeformation(source, m.nodes, m.binding, m.graph, target, SolverOptions{});
   ASSERT_TRUE(a.ok() && b.ok());
   for (size_t j = 0; j < m.nodes.size(); ++j) {
     EXPECT_EQ(a->transforms[j].rotation, b->transforms[j].rotation);
@@ -133,9 +129,8 @@ TEST(EdSolver, ScaleInvariant) {
     return m;
   };
   const Model m = BuildModel(source, 40);
-  const TriangleBvh bvh(target), bvh10(scaled(target));
-  auto a = SolveDeformation(source, m.nodes, m.binding, m.graph, target, bvh, SolverOptions{});
-  auto b = SolveDeformation(scaled(source), m.nodes, m.binding, m.graph, scaled(target), bvh10, SolverOptions{});
+  auto a = SolveDeformation(source, m.nodes, m.binding, m.graph, target, SolverOptions{});
+  auto b = SolveDeformation(scaled(source), m.nodes, m.binding, m.graph, scaled(target), SolverOptions{});
   ASSERT_TRUE(a.ok() && b.ok());
   double rot = 0, trans = 0;
   for (size_t j = 0; j < m.nodes.size(); ++j) {
@@ -149,46 +144,46 @@ TEST(EdSolver, ScaleInvariant) {
 TEST(EdSolver, RejectsBadInputWithoutNaN) {
   const Mesh source = test::MakeCapsule(Vec3(0, 0, 0), Vec3(0, 1, 0), 0.2f, 6, 16);
   const Model m = BuildModel(source, 20);
-  const TriangleBvh bvh(source);
   Mesh nan_source = source;
   nan_source.positions[5].x() = NAN;
-  auto r = SolveDeformation(nan_source, m.nodes, m.binding, m.graph, source, bvh, SolverOptions{});
+  auto r = SolveDeformation(nan_source, m.nodes, m.binding, m.graph, source, SolverOptions{});
   EXPECT_EQ(r.status().code(), ErrorCode::kBadInput);
   EXPECT_NE(r.status().message().find("vertex 5"), std::string::npos) << r.status().message();
   Mesh inf_target = source;
   inf_target.positions[2].y() = INFINITY;
-  EXPECT_EQ(SolveDeformation(source, m.nodes, m.binding, m.graph, inf_target, bvh, SolverOptions{}).status().code(),
+  EXPECT_EQ(SolveDeformation(source, m.nodes, m.binding, m.graph, inf_target, SolverOptions{}).status().code(),
             ErrorCode::kBadInput);
   NodeGraph small = m.graph;
   small.neighbours.pop_back();
-  EXPECT_EQ(SolveDeformation(source, m.nodes, m.binding, small, source, bvh, SolverOptions{}).status().code(),
+  EXPECT_EQ(SolveDeformation(source, m.nodes, m.binding, small, source, SolverOptions{}).status().code(),
             ErrorCode::kBadInput);
   std::vector<uint32_t> bad_nodes = m.nodes;
   bad_nodes[0] = 1000000;
-  EXPECT_EQ(SolveDeformation(source, bad_nodes, m.binding, m.graph, source, bvh, SolverOptions{}).status().code(),
+  EXPECT_EQ(SolveDeformation(source, bad_nodes, m.binding, m.graph, source, SolverOptions{}).status().code(),
             ErrorCode::kBadInput);
-  const TriangleBvh other(test::MakeIcosphere(1, 1.0f));
-  EXPECT_EQ(SolveDeformation(source, m.nodes, m.binding, m.graph, source, other, SolverOptions{}).status().code(),
-            ErrorCode::kBadInput);
+  // A GoF's solver refuses a frame without the GoF's topology.
+  auto solver = DeformationSolver::Create(source, m.nodes, m.binding, m.graph, SolverOptions{});
+  ASSERT_TRUE(solver.ok());
+  const Mesh other = test::MakeIcosphere(1, 1.0f);
+  EXPECT_EQ(solver->Solve(other, SolverTarget(source)).status().code(), ErrorCode::kBadInput);
   SolverOptions bad;
   bad.initial.resize(3);
-  EXPECT_EQ(SolveDeformation(source, m.nodes, m.binding, m.graph, source, bvh, bad).status().code(), ErrorCode::kUsage);
+  EXPECT_EQ(SolveDeformation(source, m.nodes, m.binding, m.graph, source, bad).status().code(), ErrorCode::kUsage);
   bad = SolverOptions{};
   bad.reg_schedule = {1.0, NAN};
-  EXPECT_EQ(SolveDeformation(source, m.nodes, m.binding, m.graph, source, bvh, bad).status().code(), ErrorCode::kUsage);
+  EXPECT_EQ(SolveDeformation(source, m.nodes, m.binding, m.graph, source, bad).status().code(), ErrorCode::kUsage);
 }
 
 TEST(EdSolver, WarmStartFromTheAnswerStaysThere) {
   const Mesh source = test::MakeCapsule(Vec3(0, 0.15f, 0), Vec3(0, 0.85f, 0), 0.15f, 8, 30);
   const Mesh target = Moved(test::MakeCapsule(Vec3(0, 0.15f, 0), Vec3(0, 0.85f, 0), 0.15f, 6, 23), Bend);
   const Model m = BuildModel(source, 40);
-  const TriangleBvh bvh(target);
-  auto cold = SolveDeformation(source, m.nodes, m.binding, m.graph, target, bvh, SolverOptions{});
+  auto cold = SolveDeformation(source, m.nodes, m.binding, m.graph, target, SolverOptions{});
   ASSERT_TRUE(cold.ok());
   SolverOptions warm_options;
   warm_options.initial = cold->transforms;
   warm_options.reg_schedule = {0.001};  // only the soft stage: it must not walk away
-  auto warm = SolveDeformation(source, m.nodes, m.binding, m.graph, target, bvh, warm_options);
+  auto warm = SolveDeformation(source, m.nodes, m.binding, m.graph, target, warm_options);
   ASSERT_TRUE(warm.ok());
   const double cold_error = SymmetricRms(target, Deformed(source, m, cold->transforms));
   const double warm_error = SymmetricRms(target, Deformed(source, m, warm->transforms));
@@ -196,7 +191,7 @@ TEST(EdSolver, WarmStartFromTheAnswerStaysThere) {
   // Without the warm start, the soft stage alone from the identity does worse on this motion.
   SolverOptions soft_only;
   soft_only.reg_schedule = {0.001};
-  auto soft = SolveDeformation(source, m.nodes, m.binding, m.graph, target, bvh, soft_only);
+  auto soft = SolveDeformation(source, m.nodes, m.binding, m.graph, target, soft_only);
   ASSERT_TRUE(soft.ok());
   EXPECT_GT(SymmetricRms(target, Deformed(source, m, soft->transforms)), 1.5 * warm_error);
 }
@@ -207,8 +202,7 @@ TEST(EdSolver, FarTargetLeavesTheMeshInPlace) {
   Mesh far = source;
   for (Vec3& p : far.positions) p += Vec3(50, 0, 0);
   const Model m = BuildModel(source, 20);
-  const TriangleBvh bvh(far);
-  auto r = SolveDeformation(source, m.nodes, m.binding, m.graph, far, bvh, SolverOptions{});
+  auto r = SolveDeformation(source, m.nodes, m.binding, m.graph, far, SolverOptions{});
   ASSERT_TRUE(r.ok()) << r.status().message();
   EXPECT_EQ(r->stats.source_matches, 0u);
   for (const NodeTransform& t : r->transforms) {
@@ -221,9 +215,8 @@ TEST(EdSolver, Cancels) {
   const Mesh source = test::MakeFigure(0.1f, 1);
   const Mesh target = test::MakeFigure(0.15f, 1);
   const Model m = BuildModel(source, 30);
-  const TriangleBvh bvh(target);
   std::atomic<bool> cancel{true};
-  EXPECT_EQ(SolveDeformation(source, m.nodes, m.binding, m.graph, target, bvh, SolverOptions{}, &cancel).status().code(),
+  EXPECT_EQ(SolveDeformation(source, m.nodes, m.binding, m.graph, target, SolverOptions{}, &cancel).status().code(),
             ErrorCode::kCancelled);
 }
 
@@ -238,8 +231,7 @@ TEST(EdSolver, DancerFrame5To6) {
   ASSERT_TRUE(current.ok()) << current.status().message();
   ASSERT_TRUE(target.ok()) << target.status().message();
   const Model m = BuildModel(*current, 150);
-  const TriangleBvh bvh(*target);
-  auto solved = SolveDeformation(*current, m.nodes, m.binding, m.graph, *target, bvh, SolverOptions{});
+  auto solved = SolveDeformation(*current, m.nodes, m.binding, m.graph, *target, SolverOptions{});
   ASSERT_TRUE(solved.ok()) << solved.status().message();
   const double before = SymmetricRms(*target, *current);
   const double after = SymmetricRms(*target, Deformed(*current, m, solved->transforms));

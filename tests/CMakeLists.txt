@@ -9,6 +9,7 @@ target_include_directories(edmc_test_support PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(edmc_test_support PUBLIC
   EDMC_SHARED_DATA_DIR="${EDMC_SHARED_DATA_DIR}"
   EDMC_ASSETS_DIR="${EDMC_ASSETS_DIR}"
+  EDMC_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
   EDMC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 

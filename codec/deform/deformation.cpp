@@ -47,28 +47,37 @@ struct Adjacency {
   std::vector<double> length;
 };
 
-// Over welded vertices (`rep`), so paths cross texture seams.
+// Over welded vertices (`rep`), so paths cross texture seams. Built by bucketing each face's
+// edges under both ends (no global sort: this runs on both sides for every GoF), then sorting
+// and deduplicating each vertex's short list. Lengths are float distances, widened to double.
 Adjacency BuildAdjacency(const Mesh& m, const std::vector<uint32_t>& rep) {
   const size_t n = m.vertex_count();
-  std::vector<std::pair<uint32_t, uint32_t>> half;
-  for (const Face& f : m.faces) {
-    if (f[0] >= n || f[1] >= n || f[2] >= n) continue;
-    for (int k = 0; k < 3; ++k) {
-      const uint32_t a = rep[f[size_t(k)]], b = rep[f[size_t((k + 1) % 3)]];
-      if (a == b) continue;
-      half.emplace_back(a, b);
-      half.emplace_back(b, a);
+  auto for_each_edge = [&](auto&& fn) {
+    for (const Face& f : m.faces) {
+      if (f[0] >= n || f[1] >= n || f[2] >= n) continue;
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t a = rep[f[size_t(k)]], b = rep[f[size_t((k + 1) % 3)]];
+        if (a != b) fn(a, b), fn(b, a);
+      }
     }
-  }
-  std::sort(half.begin(), half.end());
-  half.erase(std::unique(half.begin(), half.end()), half.end());
+  };
+  std::vector<uint32_t> start(n + 1, 0);
+  for_each_edge([&](uint32_t a, uint32_t) { ++start[a + 1]; });
+  for (size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<uint32_t> next(start[n]), fill(start.begin(), start.end() - 1);
+  for_each_edge([&](uint32_t a, uint32_t b) { next[fill[a]++] = b; });
   Adjacency adj;
   adj.start.assign(n + 1, 0);
-  for (const auto& e : half) ++adj.start[e.first + 1];
-  for (size_t v = 0; v < n; ++v) adj.start[v + 1] += adj.start[v];
-  for (const auto& e : half) {
-    adj.next.push_back(e.second);
-    adj.length.push_back(double((m.positions[e.first] - m.positions[e.second]).norm()));
+  adj.next.reserve(next.size() / 2);
+  adj.length.reserve(next.size() / 2);
+  for (uint32_t a = 0; a < n; ++a) {
+    uint32_t* first = next.data() + start[a];
+    uint32_t* last = std::unique(first, (std::sort(first, next.data() + start[a + 1]), next.data() + start[a + 1]));
+    for (uint32_t* b = first; b != last; ++b) {
+      adj.next.push_back(*b);
+      adj.length.push_back(double((m.positions[a] - m.positions[*b]).norm()));
+    }
+    adj.start[a + 1] = uint32_t(adj.next.size());
   }
   return adj;
 }
@@ -81,6 +90,7 @@ struct Labels {  // up to `keep` (distance, node) labels per vertex, nearest fir
   size_t keep = 0;
   std::vector<uint8_t> count;
   std::vector<NodeDistance> slot;
+  std::vector<uint32_t> node;  // slot[i].node again, packed: the search's hot test reads one cache line
   const NodeDistance* of(size_t v) const { return &slot[v * keep]; }
 };
 
@@ -98,21 +108,64 @@ Labels NearestNodesGeodesic(const Mesh& m, const std::vector<uint32_t>& node_ver
   labels.keep = keep;
   labels.count.assign(m.vertex_count(), 0);
   labels.slot.resize(m.vertex_count() * keep);
+  labels.node.resize(m.vertex_count() * keep);
   auto open = [&](uint32_t v, uint32_t j) {  // v can still take a label from node j
     if (labels.count[v] >= keep) return false;
     for (size_t i = 0; i < labels.count[v]; ++i)
-      if (labels.slot[v * keep + i].node == j) return false;
+      if (labels.node[v * keep + i] == j) return false;
     return true;
   };
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  for (uint32_t j = 0; j < node_vertex.size(); ++j) queue.push({0.0, j, rep[node_vertex[j]]});
+  // Pruning that keeps the result of pushing everything, with a fraction of the queue work. Each
+  // vertex records the entries queued for it (best per node, up to kPending). An entry is not
+  // pushed when (a) one for the same node and vertex, no farther, is queued: that one pops first
+  // and settles the pair either way; or (b) the vertex's labels plus its queued entries that pop
+  // before this one already make `keep`: the vertex is full by then, so this one would be refused.
+  constexpr size_t kPending = 8;
+  struct Pending {
+    double d;
+    uint32_t node;
+  };
+  std::vector<Pending> pending(m.vertex_count() * kPending);
+  std::vector<uint8_t> pending_count(m.vertex_count(), 0);
+  auto before = [](double d1, uint32_t j1, double d2, uint32_t j2) { return d1 < d2 || (d1 == d2 && j1 < j2); };
+  auto worth_pushing = [&](uint32_t v, uint32_t j, double d) {  // records (j, d) at v when it is
+    Pending* p = &pending[size_t(v) * kPending];
+    size_t earlier = labels.count[v], same = kPending;
+    for (size_t i = 0; i < pending_count[v]; ++i) {
+      if (p[i].node == j) same = i;
+      else if (before(p[i].d, p[i].node, d, j)) ++earlier;
+    }
+    if (same < kPending && p[same].d <= d) return false;  // (a)
+    if (earlier >= keep) return false;                    // (b)
+    if (same < kPending) p[same].d = d;
+    else if (pending_count[v] < kPending) p[pending_count[v]++] = {d, j};
+    return true;
+  };
+  auto popped = [&](uint32_t v, uint32_t j, double d) {  // forgets the record of a popped entry
+    Pending* p = &pending[size_t(v) * kPending];
+    for (size_t i = 0; i < pending_count[v]; ++i)
+      if (p[i].node == j && p[i].d == d) {
+        p[i] = p[--pending_count[v]];
+        return;
+      }
+  };
+  std::vector<Entry> storage;
+  storage.reserve(m.vertex_count() * keep);
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue(std::greater<Entry>(), std::move(storage));
+  for (uint32_t j = 0; j < node_vertex.size(); ++j)
+    if (worth_pushing(rep[node_vertex[j]], j, 0.0)) queue.push({0.0, j, rep[node_vertex[j]]});
   while (!queue.empty()) {
     const Entry e = queue.top();
     queue.pop();
+    popped(e.vertex, e.node, e.d);
     if (!open(e.vertex, e.node)) continue;
+    labels.node[e.vertex * keep + labels.count[e.vertex]] = e.node;
     labels.slot[e.vertex * keep + labels.count[e.vertex]++] = {e.d, e.node};
-    for (uint32_t k = adj.start[e.vertex]; k < adj.start[e.vertex + 1]; ++k)
-      if (open(adj.next[k], e.node)) queue.push({e.d + adj.length[k], e.node, adj.next[k]});
+    for (uint32_t k = adj.start[e.vertex]; k < adj.start[e.vertex + 1]; ++k) {
+      const uint32_t u = adj.next[k];
+      const double d = e.d + adj.length[k];
+      if (open(u, e.node) && worth_pushing(u, e.node, d)) queue.push({d, e.node, u});
+    }
   }
   for (size_t v = 0; v < rep.size(); ++v)
     if (rep[v] != v) {

@@ -1,8 +1,5 @@
-// edmc-bench: measures what docs/results.md reports, in one run so every figure is comparable:
-// rate-distortion points of the ED codec at several node counts and GoF sizes next to Draco
-// all-intra at qp 8, 10, 12, and P-frame encode / decode time per frame.
-//
-//   edmc-bench [--data DIR] [--seq NAME[,NAME]] [--frames N] [--out FILE]
+// edmc-bench rd: rate-distortion points of the ED codec at several node counts and GoF sizes next
+// to Draco all-intra at qp 8, 10, 12, and P-frame encode / decode time per frame.
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -15,10 +12,11 @@
 #include "codec/metrics/evaluation.h"
 #include "codec/core/file_util.h"
 #include "codec/io/sequence.h"
+#include "bench/bench.h"
+
+namespace edmc::bench {
 
 namespace {
-
-using namespace edmc;
 
 struct Point {
   std::string label;
@@ -26,13 +24,6 @@ struct Point {
   double bpvf = 0, rmse_over_diag = 0, hausdorff_over_diag = 0;
   double p_encode_ms = 0, p_decode_ms = 0;  // per P-frame
   double worst_ratio = 0;                   // max over P-frames of rms_sym / repeat-previous rms_sym
-};
-
-struct Options {
-  std::string data = EDMC_SHARED_DATA_DIR;
-  std::vector<std::string> sequences = {"tvm/dancer", "samba"};
-  int frames = 20;
-  std::string out;
 };
 
 double Mean(double sum, int n) { return n ? sum / n : 0; }
@@ -114,49 +105,18 @@ std::string Table(const std::string& name, const Sequence& seq, const Options& o
   return out.str();
 }
 
-bool ParseOptions(int argc, char** argv, Options* o) {
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto next = [&](std::string* v) { return i + 1 < argc ? (*v = argv[++i], true) : false; };
-    std::string v;
-    if (a == "--data" && next(&v)) o->data = v;
-    else if (a == "--out" && next(&v)) o->out = v;
-    else if (a == "--frames" && next(&v)) o->frames = std::atoi(v.c_str());
-    else if (a == "--seq" && next(&v)) {
-      o->sequences.clear();
-      std::stringstream ss(v);
-      for (std::string s; std::getline(ss, s, ',');) o->sequences.push_back(s);
-    } else {
-      std::fprintf(stderr, "usage: edmc-bench [--data DIR] [--seq tvm/dancer,samba] [--frames N] [--out FILE]\n");
-      return false;
-    }
-  }
-  return o->frames > 1;
-}
-
 }  // namespace
 
-int main(int argc, char** argv) {
-  Options o;
-  if (!ParseOptions(argc, argv, &o)) return 1;
-  std::string report = "## Rate-distortion and speed (edmc-bench)\n\nCommand: `edmc-bench";
-  for (int i = 1; i < argc; ++i) report += std::string(" ") + argv[i];
-  report += "`\n\nRMSE is the paper's sequence RMSE (method.md 8) over the bbox diagonal; P-frame times are per\n"
-            "frame, single-threaded solver, on this machine (2 cores). The last column is the largest, over\n"
-            "P-frames, of the frame's symmetric RMS error divided by that of repeating the previous\n"
-            "reconstructed frame (issue 3 asks for at most 1/3 on dancer, GoF 10, 150 nodes).\n";
+std::string RdReport(const Options& o) {
+  std::string report = "RMSE is the paper's sequence RMSE (method.md 8) over the bbox diagonal; P-frame times are per\n"
+                       "frame on this machine (2 cores). The last column is the largest, over P-frames, of the frame's\n"
+                       "symmetric RMS error divided by that of repeating the previous reconstructed frame.\n";
   for (const std::string& name : o.sequences) {
     Expected<Sequence> seq = LoadSequence(o.data + "/" + name, FrameRange{0, o.frames, 1});
-    if (!seq.ok()) {
-      std::fprintf(stderr, "edmc-bench: %s\n", seq.status().message().c_str());
-      return 2;
-    }
+    if (!seq.ok()) return "rd: " + seq.status().message() + "\n";
     report += Table(name, *seq, o);
   }
-  std::fputs(report.c_str(), stdout);
-  if (!o.out.empty()) {
-    Status s = WriteFileAtomic(o.out, report, true);
-    if (!s.ok()) return std::fprintf(stderr, "edmc-bench: %s\n", s.message().c_str()), 4;
-  }
-  return 0;
+  return report;
 }
+
+}  // namespace edmc::bench

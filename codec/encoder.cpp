@@ -180,7 +180,7 @@ class SequenceEncoder {
   // decoder will read (quantised in the quantised mode).
   Expected<EncodedFrame> CodePredicted(const Mesh& src, PendingFrame* pending) {
     GofCoder& gof = *gof_;
-    const SolverTarget target(src);
+    const SurfaceIndex target(src);
     const std::vector<NodeTransform> none;
     EDMC_ASSIGN_OR_RETURN(SolveResult solved,
                           gof.solver.Solve(previous_.mesh, target, s_.warm_start ? gof.last : none,

@@ -69,7 +69,7 @@ Status CheckInitial(const std::vector<NodeTransform>& initial, size_t nodes) {
   return Status::Ok();
 }
 
-Status CheckFrame(const GofData& gof, const Mesh& current, const SolverTarget& target) {
+Status CheckFrame(const GofData& gof, const Mesh& current, const SurfaceIndex& target) {
   EDMC_RETURN_IF_ERROR(CheckFinite(current, "solver: current frame"));
   EDMC_RETURN_IF_ERROR(CheckFinite(*target.mesh, "solver: target frame"));
   if (current.vertex_count() != gof.vertex_count)
@@ -105,7 +105,7 @@ std::unique_ptr<GofData> BuildGofData(const Mesh& reference, const std::vector<u
   return gof;
 }
 
-Problem BuildProblem(const GofData& gof, const Mesh& current, const SolverTarget& target, const SolverOptions& o) {
+Problem BuildProblem(const GofData& gof, const Mesh& current, const SurfaceIndex& target, const SolverOptions& o) {
   Problem p;
   p.gof = &gof;
   const Aabb box = BoundingBox(current);
@@ -233,11 +233,6 @@ struct Loop {
 
 }  // namespace
 
-SolverTarget::SolverTarget(const Mesh& m)
-    : mesh(&m), normals(VertexNormals(m)), rep(WeldCoincidentVertices(m)), boundary(FindOpenBoundary(m, rep)),
-      vertices(m.positions), rings(BuildVertexFaces(m)) {
-}
-
 DeformationSolver::DeformationSolver() = default;
 DeformationSolver::DeformationSolver(DeformationSolver&&) noexcept = default;
 DeformationSolver& DeformationSolver::operator=(DeformationSolver&&) noexcept = default;
@@ -255,7 +250,7 @@ Expected<DeformationSolver> DeformationSolver::Create(const Mesh& reference, con
   return s;
 }
 
-Expected<SolveResult> DeformationSolver::Solve(const Mesh& current, const SolverTarget& target,
+Expected<SolveResult> DeformationSolver::Solve(const Mesh& current, const SurfaceIndex& target,
                                                const std::vector<NodeTransform>& initial,
                                                const std::atomic<bool>* cancel) {
   const auto start = std::chrono::steady_clock::now();
@@ -291,7 +286,7 @@ Expected<SolveResult> SolveDeformation(const Mesh& current, const std::vector<ui
                                        const std::atomic<bool>* cancel) {
   EDMC_ASSIGN_OR_RETURN(DeformationSolver solver, DeformationSolver::Create(current, node_vertices, binding, graph, options));
   EDMC_RETURN_IF_ERROR(CheckFinite(target, "solver: target frame"));
-  const SolverTarget prepared(target);
+  const SurfaceIndex prepared(target);
   return solver.Solve(current, prepared, {}, cancel);
 }
 

@@ -20,8 +20,7 @@
 
 #include "codec/deform/deformation.h"
 #include "codec/geometry/mesh.h"
-#include "codec/geometry/point_index.h"
-#include "codec/geometry/topology.h"
+#include "codec/geometry/surface_index.h"
 #include "codec/deform/node_graph.h"
 #include "codec/core/status.h"
 
@@ -88,20 +87,6 @@ struct SolveResult {
   SolveStats stats;
 };
 
-// A target frame prepared for the solver, once, and reused by every solve against it: vertex
-// normals, open boundary and seam welds, a k-d tree over its vertices and each vertex's faces
-// (the closest surface point to a deformed source vertex is searched on the faces of its nearest
-// target vertex). `mesh` is borrowed and must outlive it.
-struct SolverTarget {
-  explicit SolverTarget(const Mesh& mesh);
-  const Mesh* mesh;
-  std::vector<Vec3> normals;
-  std::vector<uint32_t> rep;  // WeldCoincidentVertices(mesh)
-  OpenBoundary boundary;      // over welded vertices
-  PointIndex vertices;
-  VertexFaces rings;
-};
-
 namespace ed_internal {
 struct GofData;
 class NormalEquations;
@@ -124,7 +109,7 @@ class DeformationSolver {
 
   // Finds R, T for `current` (same topology as the reference) against `target`. `initial`
   // (empty, or one per node) overrides options.initial as the warm start.
-  Expected<SolveResult> Solve(const Mesh& current, const SolverTarget& target,
+  Expected<SolveResult> Solve(const Mesh& current, const SurfaceIndex& target,
                               const std::vector<NodeTransform>& initial = {},
                               const std::atomic<bool>* cancel = nullptr);
 

@@ -63,20 +63,6 @@ void CollectPairs(size_t samples, size_t stride, std::vector<Pair>& out, const F
   for (const std::vector<Pair>& part : parts) out.insert(out.end(), part.begin(), part.end());
 }
 
-// The closest point to `query` on the faces around target vertex v (ties: the first face).
-ClosestHit ClosestOnRing(const SolverTarget& t, uint32_t v, const Vec3& query) {
-  ClosestHit best;
-  for (uint32_t k = t.rings.start[v]; k < t.rings.start[v + 1]; ++k) {
-    const Face& f = t.mesh->faces[t.rings.faces[k]];
-    Vec3 bary;
-    const Vec3 point =
-        ClosestPointOnTriangle(query, t.mesh->positions[f[0]], t.mesh->positions[f[1]], t.mesh->positions[f[2]], &bary);
-    const float d = (point - query).norm();
-    if (d < best.distance) best = {point, d, t.rings.faces[k], bary};
-  }
-  return best;
-}
-
 void SourceToTarget(const Problem& p, const std::vector<V3>& deformed, const std::vector<V3>& normals,
                     double max_distance, double min_cos, size_t stride, std::vector<Pair>& out) {
   const float max_world = float(max_distance * p.scale);
@@ -87,7 +73,7 @@ void SourceToTarget(const Problem& p, const std::vector<V3>& deformed, const std
     float d2 = 0;
     const uint32_t near = p.target->vertices.Nearest(query, &d2);
     if (near == UINT32_MAX || d2 > 4 * max_world * max_world) return;  // the surface is nearer than its vertices
-    const ClosestHit hit = ClosestOnRing(*p.target, near, query);
+    const ClosestHit hit = p.target->ClosestAround(near, query);
     if (!hit.found() || hit.distance > max_world || OnTargetBoundary(p, hit)) return;
     const V3 n = TargetNormalAt(p, hit);
     if (n.dot(normals[v]) < min_cos) return;

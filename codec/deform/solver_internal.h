@@ -49,7 +49,7 @@ struct Problem {
   std::vector<double> rest_length;  // |g_a - g_b| per edge
   double mean_edge = 0;             // of the current mesh
 
-  const SolverTarget* target = nullptr;
+  const SurfaceIndex* target = nullptr;
   std::vector<V3> target_x;        // target vertices, normalised
   std::vector<V3> target_normals;  // target vertex normals
   std::vector<uint32_t> source_samples;  // vertices used by the source-to-target term

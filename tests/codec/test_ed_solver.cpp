@@ -165,7 +165,7 @@ TEST(EdSolver, RejectsBadInputWithoutNaN) {
   auto solver = DeformationSolver::Create(source, m.nodes, m.binding, m.graph, SolverOptions{});
   ASSERT_TRUE(solver.ok());
   const Mesh other = test::MakeIcosphere(1, 1.0f);
-  EXPECT_EQ(solver->Solve(other, SolverTarget(source)).status().code(), ErrorCode::kBadInput);
+  EXPECT_EQ(solver->Solve(other, SurfaceIndex(source)).status().code(), ErrorCode::kBadInput);
   SolverOptions bad;
   bad.initial.resize(3);
   EXPECT_EQ(SolveDeformation(source, m.nodes, m.binding, m.graph, source, bad).status().code(), ErrorCode::kUsage);

@@ -9,7 +9,7 @@ PACKAGES=(
   libmeshoptimizer-dev libstb-dev libglm-dev
   libglfw3-dev libimgui-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev libopengl-dev libglx-dev libgl1-mesa-dri
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth fonts-dejavu-core
+  xvfb xauth fonts-dejavu-core ffmpeg
 )
 
 missing=()

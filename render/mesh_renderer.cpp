@@ -1,6 +1,7 @@
 // MeshRenderer: the mesh programs, the colormap texture and the draw call (see mesh_renderer.h).
 #include "render/mesh_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -13,11 +14,11 @@ namespace {
 constexpr int kColormapTexels = 256;
 
 // The shader samples this texture, built from the CPU colormap, so a legend drawn with
-// ColormapTurbo shows exactly the rendered colours.
-GLuint MakeColormapTexture() {
+// ColormapRgb shows exactly the rendered colours.
+GLuint MakeColormapTexture(Colormap map) {
   uint8_t texels[kColormapTexels * 4];
   for (int i = 0; i < kColormapTexels; ++i) {
-    const Rgb c = ColormapTurbo(float(i) / float(kColormapTexels - 1));
+    const Rgb c = ColormapRgb(map, float(i) / float(kColormapTexels - 1));
     texels[4 * i] = static_cast<uint8_t>(std::lround(c.r * 255.0f));
     texels[4 * i + 1] = static_cast<uint8_t>(std::lround(c.g * 255.0f));
     texels[4 * i + 2] = static_cast<uint8_t>(std::lround(c.b * 255.0f));
@@ -61,31 +62,33 @@ Result<MeshRenderer> MeshRenderer::Create() {
   MeshRenderer r;
   r.solid_ = std::move(*solid);
   r.wireframe_ = std::move(*wire);
-  r.colormap_tex_ = MakeColormapTexture();
+  for (int m = 0; m < kColormapCount; ++m) r.colormap_tex_[m] = MakeColormapTexture(Colormap(m));
   return r;
 }
 
 MeshRenderer::MeshRenderer(MeshRenderer&& other) noexcept
     : solid_(std::move(other.solid_)),
       wireframe_(std::move(other.wireframe_)),
-      colormap_tex_(std::exchange(other.colormap_tex_, 0)) {}
+      colormap_tex_() {
+  for (int m = 0; m < kColormapCount; ++m) colormap_tex_[m] = std::exchange(other.colormap_tex_[m], 0);
+}
 
 MeshRenderer& MeshRenderer::operator=(MeshRenderer&& other) noexcept {
   if (this != &other) {
-    if (colormap_tex_) glDeleteTextures(1, &colormap_tex_);
+    if (colormap_tex_[0]) glDeleteTextures(kColormapCount, colormap_tex_);
     solid_ = std::move(other.solid_);
     wireframe_ = std::move(other.wireframe_);
-    colormap_tex_ = std::exchange(other.colormap_tex_, 0);
+    for (int m = 0; m < kColormapCount; ++m) colormap_tex_[m] = std::exchange(other.colormap_tex_[m], 0);
   }
   return *this;
 }
 
 MeshRenderer::~MeshRenderer() {
-  if (colormap_tex_) glDeleteTextures(1, &colormap_tex_);
+  if (colormap_tex_[0]) glDeleteTextures(kColormapCount, colormap_tex_);
 }
 
 void MeshRenderer::Draw(const GpuMesh& mesh, const ViewParams& view, const MeshStyle& style) {
-  if (mesh.empty() || mesh.vao_ == 0 || colormap_tex_ == 0) return;
+  if (mesh.empty() || mesh.vao_ == 0 || colormap_tex_[0] == 0) return;
   GlProgram& p = style.wireframe ? wireframe_ : solid_;
   ColorMode mode = style.color_mode;
   if ((mode == ColorMode::kScalar && !mesh.has_[GpuMesh::kScalar]) || (mode == ColorMode::kTint && !mesh.has_[GpuMesh::kTint]))
@@ -104,6 +107,8 @@ void MeshRenderer::Draw(const GpuMesh& mesh, const ViewParams& view, const MeshS
   p.Set("u_no_data_color", palette::kNoData);
   p.Set("u_flat", style.shading == Shading::kFlat ? 1 : 0);
   p.Set("u_highlight_color", style.highlight_color);
+  p.Set("u_highlight_outline", style.highlight_outline ? 1 : 0);
+  p.Set("u_outline_color", style.outline_color);
   p.Set("u_specular", style.specular);
   if (style.wireframe) {
     p.Set("u_viewport", glm::vec2(view.viewport));
@@ -112,7 +117,8 @@ void MeshRenderer::Draw(const GpuMesh& mesh, const ViewParams& view, const MeshS
     p.Set("u_wire_width", style.wire_width_px);
   }
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, colormap_tex_);
+  const int map = std::clamp(static_cast<int>(style.colormap), 0, kColormapCount - 1);
+  glBindTexture(GL_TEXTURE_2D, colormap_tex_[map]);
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);

@@ -16,6 +16,7 @@
 
 #include <glm/glm.hpp>
 
+#include "render/colormap.h"
 #include "render/gl_program.h"
 #include "render/palette.h"
 #include "render/result.h"
@@ -103,6 +104,7 @@ struct MeshStyle {
   glm::vec3 base_color = palette::kMaterial;  // sRGB, for kUniform
   float scalar_min = 0.0f;                    // kScalar: maps to the colormap's start
   float scalar_max = 1.0f;                    // ... and end (values outside are clamped)
+  Colormap colormap = Colormap::kTurbo;       // kScalar: which map
   float specular = 0.22f;
 
   bool wireframe = false;
@@ -113,6 +115,11 @@ struct MeshStyle {
   bool use_highlight_mask = false;  // highlight vertices marked by GpuMesh::SetHighlightMask
   int highlight_region = -1;        // highlight vertices with this region id; -1: none
   glm::vec3 highlight_color = palette::kHighlight;
+  // Outline instead of fill: the highlighted part keeps its colours (a heatmap stays readable)
+  // and a line of outline_color is drawn where the highlight ends (the 0.5 level of the
+  // highlight interpolated over the triangles, about 2 px wide).
+  bool highlight_outline = false;
+  glm::vec3 outline_color{1.0f, 1.0f, 1.0f};
 };
 
 // Programs and the colormap texture shared by all meshes. Needs a current GL 3.3+ context for
@@ -135,7 +142,7 @@ class MeshRenderer {
  private:
   GlProgram solid_;      // mesh.vert + mesh.frag
   GlProgram wireframe_;  // mesh.vert + mesh.geom + mesh.frag with WIREFRAME
-  unsigned colormap_tex_ = 0;
+  unsigned colormap_tex_[kColormapCount] = {};
 };
 
 }  // namespace edmc::render

@@ -25,6 +25,8 @@ uniform sampler2D u_colormap; // 256 x 1, sRGB
 uniform vec3 u_no_data_color; // sRGB, for NaN scalars
 uniform int u_flat;
 uniform vec3 u_highlight_color;  // sRGB
+uniform int u_highlight_outline; // 1: outline the highlighted part instead of tinting it
+uniform vec3 u_outline_color;    // sRGB
 uniform float u_specular;
 
 out vec4 frag_color;
@@ -52,15 +54,27 @@ void main() {
     if (!gl_FrontFacing) n = -n;
   }
   vec3 albedo = SrgbToLinear(Albedo());
-  albedo = mix(albedo, SrgbToLinear(u_highlight_color), 0.7 * fin.highlight);
+  float fill = u_highlight_outline != 0 ? 0.0 : fin.highlight;
+  albedo = mix(albedo, SrgbToLinear(u_highlight_color), 0.7 * fill);
   float specular = u_specular;
   if (!gl_FrontFacing) {
     // The inside of a hole reads darker, greyer and matte, so it is not mistaken for outer surface.
     albedo = mix(albedo, vec3(dot(albedo, vec3(0.2126, 0.7152, 0.0722))), 0.5) * 0.5;
     specular *= 0.2;
   }
-  vec3 c = Shade(albedo, n, v, specular, 40.0) + SrgbToLinear(u_highlight_color) * 0.12 * fin.highlight;
+  vec3 c = Shade(albedo, n, v, specular, 40.0) + SrgbToLinear(u_highlight_color) * 0.12 * fill;
   vec3 srgb = LinearToSrgb(c);
+  if (u_highlight_outline != 0) {
+    // The highlight is 1 on the region's vertices and 0 elsewhere, interpolated: its 0.5 level
+    // runs through the triangles on the region's border. fwidth turns the distance to that
+    // level into pixels, so the line is as wide on a far region as on a near one.
+    float w = fwidth(fin.highlight);
+    float px = w > 1e-6 ? abs(fin.highlight - 0.5) / w : 1e6;
+    float core = 1.0 - smoothstep(0.8, 1.6, px);
+    float halo = 1.0 - smoothstep(1.6, 2.6, px);
+    srgb = mix(srgb, vec3(0.05), 0.7 * halo);
+    srgb = mix(srgb, u_outline_color, core);
+  }
 #ifdef WIREFRAME
   float d = min(g_edge_dist.x, min(g_edge_dist.y, g_edge_dist.z));
   float line = 1.0 - smoothstep(0.5 * u_wire_width - 0.5, 0.5 * u_wire_width + 0.75, d);

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <thread>
 
 #include "app/studio/region_colors.h"
 #include "codec/deform/deformation.h"
+#include "codec/geometry/bvh.h"
 
 namespace edmc::studio {
 
@@ -40,6 +42,54 @@ float RobustMax(const std::vector<float>& values) {
   return finite[k];
 }
 
+namespace {
+
+// RMS of the error over each node's region (the regions overlap: a vertex counts for each node
+// that moves it, as the highlight shows it).
+std::vector<float> RegionRms(const GofOverlay& o, const std::vector<float>& error) {
+  std::vector<float> rms(o.regions.size(), 0.0f);
+  for (size_t j = 0; j < o.regions.size(); ++j) {
+    double sq = 0;
+    size_t n = 0;
+    for (uint32_t v : o.regions[j])
+      if (v < error.size() && std::isfinite(error[v])) sq += double(error[v]) * error[v], ++n;
+    rms[j] = n ? float(std::sqrt(sq / double(n))) : 0.0f;
+  }
+  return rms;
+}
+
+}  // namespace
+
+void ComputeSignedErrors(const std::vector<Mesh>& source, CodingResult* r) {
+  r->signed_error.assign(r->frames.size(), {});
+  if (source.size() != r->frames.size()) return;
+  // Frames are independent: two threads (the worker's machine has two cores shared with the UI).
+  auto run = [&](size_t from, size_t step) {
+    for (size_t t = from; t < r->frames.size(); t += step) {
+      const EncodedFrame& f = r->frames[t];
+      if (f.vertex_error.size() != f.mesh.vertex_count() || source[t].faces.empty()) continue;
+      const TriangleBvh bvh(source[t]);
+      std::vector<float>& out = r->signed_error[t];
+      out.resize(f.mesh.vertex_count());
+      for (size_t v = 0; v < out.size(); ++v) {
+        const Vec3& p = f.mesh.positions[v];
+        const ClosestHit h = bvh.Closest(p);
+        float sign = 1;
+        if (h.found()) {
+          const Face& face = source[t].faces[h.face];
+          const Vec3 n = (source[t].positions[face[1]] - source[t].positions[face[0]])
+                             .cross(source[t].positions[face[2]] - source[t].positions[face[0]]);
+          sign = n.dot(p - h.point) < 0 ? -1.0f : 1.0f;
+        }
+        out[v] = sign * f.vertex_error[v];
+      }
+    }
+  };
+  std::thread other(run, 1, 2);
+  run(0, 2);
+  other.join();
+}
+
 void PrepareDerivedData(CodingResult* r) {
   std::map<const GofModel*, std::shared_ptr<const GofOverlay>> made;
   r->overlay.assign(r->frames.size(), nullptr);
@@ -53,6 +103,10 @@ void PrepareDerivedData(CodingResult* r) {
     }
     r->frame_error_scale[t] = RobustMax(f.vertex_error);
   }
+  r->region_rms.assign(r->frames.size(), {});
+  for (size_t t = 0; t < r->frames.size(); ++t)
+    if (r->overlay[t] && r->frames[t].vertex_error.size() == r->frames[t].mesh.vertex_count())
+      r->region_rms[t] = RegionRms(*r->overlay[t], r->frames[t].vertex_error);
   std::vector<float> all;
   for (const EncodedFrame& f : r->frames) all.insert(all.end(), f.vertex_error.begin(), f.vertex_error.end());
   r->sequence_error_scale = RobustMax(all);

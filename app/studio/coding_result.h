@@ -41,6 +41,12 @@ struct CodingResult {
   // the others, and the drift along a GoF shows as the colours warm up).
   std::vector<float> frame_error_scale;
   float sequence_error_scale = 0;
+  // Per frame, per key node: the RMS of the vertex errors over its control region (drift
+  // inspection); empty rows for frames without key nodes or errors.
+  std::vector<std::vector<float>> region_rms;
+  // Per frame: the vertex error with a sign, + outside the source surface, - inside (the side of
+  // the closest source triangle's face normal); empty when not computed.
+  std::vector<std::vector<float>> signed_error;
 
   int frame_count() const { return int(frames.size()); }
   int pframe_count() const;
@@ -52,6 +58,10 @@ GofOverlay MakeGofOverlay(const GofModel& model, size_t vertex_count);
 
 // Fills overlay (one GofOverlay per distinct model, shared by its frames) and the heatmap scales.
 void PrepareDerivedData(CodingResult* result);
+
+// The signed vertex errors (signed_error) against the source frames; frames whose count
+// differs from the source's are left empty.
+void ComputeSignedErrors(const std::vector<Mesh>& source, CodingResult* result);
 
 // The 98th percentile of the finite values (0 for none): the heatmap's upper end ignores the
 // few outliers (a stray sliver of the capture) that would wash out everything else.

@@ -33,13 +33,26 @@ std::function<void(std::string)> OnException(Model& model, std::string what) {
   return [&model, what](std::string e) { model.Error(what + " failed: " + e); };
 }
 
-void ApplyResult(Model& model, std::shared_ptr<const CodingResult> r, const char* verb) {
+void ApplyResult(Model& model, std::shared_ptr<const CodingResult> r, const char* verb,
+                 RunOrigin origin = RunOrigin::kEncode) {
   std::string text = std::string(verb) + " " + r->label + ": " + std::to_string(r->frame_count()) + " frames, " +
                      Number(r->bpvf()) + " bpvf";
   if (r->evaluated) text += ", RMSE " + Number(r->summary.rmse_seq);
   if (r->encode_seconds >= 0) text += ", " + Seconds(r->encode_seconds);
-  model.SetResult(std::move(r));
-  model.Info(text);
+  const int id = model.AddResult(std::move(r), origin);
+  model.Info("run #" + std::to_string(id) + ": " + text);
+}
+
+// Loads `source_path` if given (else takes `current`), decodes `path` against it.
+Expected<CodingResult> DecodeAgainst(const std::string& path, const std::string& source_path,
+                                     std::shared_ptr<const LoadedSequence>* source, Progress& progress,
+                                     std::string* note) {
+  if (!source_path.empty() && !*source) {
+    Expected<LoadedSequence> loaded = LoadSequenceJob(source_path, FrameRange{}, progress);
+    if (!loaded.ok()) return loaded.status().WithContext("loading the source");
+    *source = std::make_shared<const LoadedSequence>(std::move(*loaded));
+  }
+  return DecodeJob(path, source->get(), /*check_box=*/source_path.empty(), StudioMetricOptions(), progress, note);
 }
 
 bool StartOpenStream(Model& model, Worker& worker, const std::string& path, const std::string& source_path) {
@@ -68,7 +81,7 @@ bool StartOpenStream(Model& model, Worker& worker, const std::string& path, cons
       const SolverOptions solver = model.settings.solver;  // not in the stream: keep the studio's
       model.settings = shared->settings;
       model.settings.solver = solver;
-      ApplyResult(model, shared, "Opened");
+      ApplyResult(model, shared, "Opened", RunOrigin::kStream);
     });
   };
   return worker.Start("Decoding", job, OnException(model, "Decoding"));
@@ -110,6 +123,59 @@ bool StartEncode(Model& model, Worker& worker) {
   return worker.Start("Encoding", job, OnException(model, "Encoding"));
 }
 
+int DracoRunAt(const Model& model, int qp) {
+  for (const Run& r : model.runs.runs)
+    if (r.intra() && r.settings.iframe.qp == qp) return r.id;
+  return -1;
+}
+
+bool StartDracoReference(Model& model, Worker& worker) {
+  const Run* a = model.runs.Find(model.runs.a);
+  if (!model.sequence || worker.busy() || !a || DracoRunAt(model, a->settings.iframe.qp) >= 0) return false;
+  std::shared_ptr<const LoadedSequence> seq = model.sequence;
+  EncoderSettings settings = a->settings;
+  settings.intra_only = true;
+  auto job = [&model, seq, settings](Progress& progress, RunQueue& queue) {
+    Expected<CodingResult> r = EncodeJob(*seq, settings, StudioMetricOptions(), progress, false);
+    auto shared = r.ok() ? std::make_shared<const CodingResult>(std::move(*r)) : nullptr;
+    queue.Post([&model, seq, shared, status = r.status()] {
+      if (!shared) return ReportFailure(model, "Draco reference", status);
+      if (model.sequence == seq) ApplyResult(model, shared, "Measured", RunOrigin::kSweep);
+    });
+  };
+  return worker.Start("Draco reference", job, OnException(model, "Draco reference"));
+}
+
+bool StartCompare(Model& model, Worker& worker, const std::string& a, const std::string& b,
+                  const std::string& source_path) {
+  std::shared_ptr<const LoadedSequence> current = source_path.empty() ? model.sequence : nullptr;
+  auto job = [&model, a, b, source_path, current](Progress& progress, RunQueue& queue) {
+    std::shared_ptr<const LoadedSequence> source = current;
+    std::string note_a, note_b;
+    Expected<CodingResult> ra = DecodeAgainst(a, source_path, &source, progress, &note_a);
+    if (!ra.ok()) return queue.Post([&model, s = ra.status()] { ReportFailure(model, "Decoding A", s); });
+    Expected<CodingResult> rb = DecodeAgainst(b, source_path, &source, progress, &note_b);
+    if (!rb.ok()) return queue.Post([&model, s = rb.status()] { ReportFailure(model, "Decoding B", s); });
+    if (!ra->evaluated && !rb->evaluated) source.reset();  // not their source: the streams alone
+    auto sa = std::make_shared<const CodingResult>(std::move(*ra));
+    auto sb = std::make_shared<const CodingResult>(std::move(*rb));
+    queue.Post([&model, sa, sb, source, note_a, note_b] {
+      if (source != model.sequence) model.SetSequence(source);
+      for (const std::string& n : {note_a, note_b})
+        if (!n.empty()) model.Info(n);
+      model.SetCompare(false);
+      ApplyResult(model, sa, "Opened", RunOrigin::kStream);
+      ApplyResult(model, sb, "Opened", RunOrigin::kStream);  // A becomes B: swap back below
+      model.SetPair(model.runs.b, model.runs.a);
+      model.SetCompare(true);
+      const SolverOptions solver = model.settings.solver;
+      model.settings = sa->settings;
+      model.settings.solver = solver;
+    });
+  };
+  return worker.Start("Decoding A/B", job, OnException(model, "Decoding A/B"));
+}
+
 bool StartRdSweep(Model& model, Worker& worker) {
   if (!model.sequence || worker.busy()) return false;
   std::shared_ptr<const LoadedSequence> seq = model.sequence;
@@ -117,21 +183,28 @@ bool StartRdSweep(Model& model, Worker& worker) {
   size_t min_vertices = SIZE_MAX;
   for (const Mesh& m : seq->frames) min_vertices = std::min(min_vertices, m.vertex_count());
   const std::vector<RdPoint> plan = PlanRdSweep(base, min_vertices);
-  model.rd.points.clear();
   model.rd.planned = int(plan.size());
-  auto job = [&model, seq, base, plan](Progress& progress, RunQueue& queue) {
+  model.rd.done = 0;
+  model.rd.status = "starting";
+  Worker* w = &worker;
+  auto job = [&model, w, seq, base, plan](Progress& progress, RunQueue& queue) {
     for (size_t i = 0; i < plan.size(); ++i) {
-      queue.Post([&model, i, n = plan.size()] { model.rd.status = "point " + std::to_string(i + 1) + " of " + std::to_string(n); });
-      Expected<RdPoint> p = RdPointJob(*seq, base, plan[i], StudioMetricOptions(), progress);
-      if (!p.ok()) {
-        queue.Post([&model, s = p.status()] {
+      w->SetStep(int(i), int(plan.size()));
+      const EncoderSettings s = RdPointSettings(base, plan[i]);
+      Expected<CodingResult> r = EncodeJob(*seq, s, StudioMetricOptions(), progress, /*timed_decode=*/false);
+      if (!r.ok()) {
+        queue.Post([&model, s = r.status()] {
           model.rd.status = s.code() == ErrorCode::kCancelled ? "cancelled" : "failed";
           ReportFailure(model, "RD sweep", s);
         });
         return;
       }
-      queue.Post([&model, seq, point = *p] {
-        if (model.sequence == seq) model.rd.points.push_back(point);
+      auto shared = std::make_shared<const CodingResult>(std::move(*r));
+      queue.Post([&model, seq, shared, i, n = plan.size()] {
+        if (model.sequence != seq) return;
+        model.AddResult(shared, RunOrigin::kSweep);
+        model.rd.done = int(i + 1);
+        model.rd.status = std::to_string(i + 1) + " of " + std::to_string(n);
       });
     }
     queue.Post([&model] { model.rd.status = "done"; });

@@ -18,8 +18,18 @@ bool StartOpen(Model& model, Worker& worker, const std::string& path, const Fram
                const std::string& source = "");
 // Encodes the open sequence with model.settings (false if busy or nothing is open).
 bool StartEncode(Model& model, Worker& worker);
-// Sweeps key-node counts and the all-intra baseline in the background (false if busy).
+// Sweeps key-node counts and the Draco all-intra baseline in the background (false if busy);
+// every point becomes a run.
 bool StartRdSweep(Model& model, Worker& worker);
+// Opens two streams of one sequence as an A/B pair (compare on). `source` names their source
+// sequence; empty: the open sequence when it matches, else the streams alone.
+bool StartCompare(Model& model, Worker& worker, const std::string& a, const std::string& b,
+                  const std::string& source = "");
+// Encodes Draco all-intra at run A's qp (the reference of its bpvf ratio), as a run that is
+// listed but not shown; false if busy, nothing is open, or such a run exists already.
+bool StartDracoReference(Model& model, Worker& worker);
+// The listed Draco run at `qp` (-1 if none).
+int DracoRunAt(const Model& model, int qp);
 
 // The metric settings every studio job uses (the same METRO sampling as `edmc eval`).
 MetricOptions StudioMetricOptions();

@@ -83,7 +83,10 @@ Expected<LoadedSequence> LoadSequenceJob(const std::string& input, const FrameRa
   };
   Report(&progress, Stage::kLoading, 0, 0);
   EDMC_ASSIGN_OR_RETURN(Sequence loaded, LoadSequence(input, range, report));
-  return MakeLoadedSequence(std::move(loaded.frames), input, ShortName(input));
+  LoadedSequence s = MakeLoadedSequence(std::move(loaded.frames), input, ShortName(input));
+  s.paths = std::move(loaded.paths);
+  for (const std::string& p : s.paths) s.file_numbers.push_back(FileNumber(p));
+  return s;
 }
 
 LoadedSequence MakeLoadedSequence(std::vector<Mesh> frames, std::string input, std::string name) {
@@ -100,8 +103,10 @@ LoadedSequence MakeLoadedSequence(std::vector<Mesh> frames, std::string input, s
 }
 
 Expected<CodingResult> EncodeJob(const LoadedSequence& sequence, const EncoderSettings& settings,
-                                 const MetricOptions& metrics, Progress& progress) {
-  EDMC_ASSIGN_OR_RETURN(EncodeResult encoded, EncodeSequence(sequence.frames, settings, &progress));
+                                 const MetricOptions& metrics, Progress& progress, bool timed_decode) {
+  EncoderSettings s = settings;
+  s.vertex_errors = true;  // the heatmap
+  EDMC_ASSIGN_OR_RETURN(EncodeResult encoded, EncodeSequence(sequence.frames, s, &progress));
   CodingResult r;
   r.label = DescribeSettings(settings);
   r.from_encoder = true;
@@ -109,13 +114,14 @@ Expected<CodingResult> EncodeJob(const LoadedSequence& sequence, const EncoderSe
   r.stream_bytes = encoded.stream.size();
   r.source_vertices = encoded.source_vertices;
   r.encode_seconds = encoded.seconds;
-  {
+  if (timed_decode) {
     // Decoding our own stream times the decoder and proves the stream reads back.
     EDMC_ASSIGN_OR_RETURN(DecodeResult decoded, DecodeSequence(encoded.stream, &progress));
     r.decode_seconds = decoded.seconds;
   }
   r.frames = std::move(encoded.frames);
   EDMC_RETURN_IF_ERROR(Evaluate(sequence.frames, metrics, progress, &r));
+  ComputeSignedErrors(sequence.frames, &r);
   PrepareDerivedData(&r);
   return r;
 }
@@ -150,6 +156,7 @@ Expected<CodingResult> DecodeJob(const std::string& path, const LoadedSequence* 
       r.frames[t].vertex_error = VertexDistances(r.frames[t].mesh, TriangleBvh(source->frames[t]));
     }
     EDMC_RETURN_IF_ERROR(Evaluate(source->frames, metrics, progress, &r));
+    ComputeSignedErrors(source->frames, &r);
   } else if (source && note) {
     *note = why + ": no error heatmap";
   }
@@ -170,31 +177,24 @@ std::vector<RdPoint> PlanRdSweep(const EncoderSettings& base, size_t min_vertice
   return plan;
 }
 
-Expected<RdPoint> RdPointJob(const LoadedSequence& sequence, const EncoderSettings& base, RdPoint point,
-                             const MetricOptions& metrics, Progress& progress) {
+EncoderSettings RdPointSettings(const EncoderSettings& base, const RdPoint& point) {
   EncoderSettings s = base;
-  s.vertex_errors = false;  // the sweep needs rate and RMSE only
   s.iframe.qp = point.qp;
-  if (point.kind == RdPoint::kIntra) {
-    s.intra_only = true;
-  } else {
-    s.intra_only = false;
-    s.nodes = point.nodes;
-  }
-  EDMC_ASSIGN_OR_RETURN(EncodeResult encoded, EncodeSequence(sequence.frames, s, &progress));
-  CodingResult r;
-  r.stream_bytes = encoded.stream.size();
-  r.source_vertices = encoded.source_vertices;
-  r.frames = std::move(encoded.frames);
-  EDMC_RETURN_IF_ERROR(Evaluate(sequence.frames, metrics, progress, &r));
-  point.bpvf = r.bpvf();
-  point.rmse = r.summary.rmse_seq;
-  point.rmse_over_diag = r.summary.rmse_seq_over_diag;
-  return point;
+  s.intra_only = point.kind == RdPoint::kIntra;
+  if (!s.intra_only) s.nodes = point.nodes;
+  return s;
+}
+
+int FileNumber(const std::string& path) {
+  const std::string stem = std::filesystem::path(path).stem().string();
+  size_t i = stem.size();
+  while (i > 0 && std::isdigit(static_cast<unsigned char>(stem[i - 1]))) --i;
+  if (i == stem.size() || stem.size() - i > 9) return -1;
+  return std::stoi(stem.substr(i));
 }
 
 std::string DescribeSettings(const EncoderSettings& s) {
-  if (s.intra_only) return "all-intra, qp " + std::to_string(s.iframe.qp);
+  if (s.intra_only) return "Draco, qp " + std::to_string(s.iframe.qp);
   return "GoF " + std::to_string(s.gof_size) + ", " + std::to_string(s.nodes) + " nodes, qp " +
          std::to_string(s.iframe.qp);
 }

@@ -25,9 +25,10 @@ LoadedSequence MakeLoadedSequence(std::vector<Mesh> frames, std::string input, s
 Expected<LoadedSequence> LoadSequenceJob(const std::string& input, const FrameRange& range, Progress& progress);
 
 // Encodes (kIFrame / kPFrame / kEntropy), decodes the stream again to time the decoder and to
-// be sure it reads (kDecoding), then measures METRO errors against the source (kEvaluating).
+// be sure it reads (kDecoding; skipped with !timed_decode, as sweep points do), then measures
+// METRO errors and the signed vertex errors against the source (kEvaluating).
 Expected<CodingResult> EncodeJob(const LoadedSequence& sequence, const EncoderSettings& settings,
-                                 const MetricOptions& metrics, Progress& progress);
+                                 const MetricOptions& metrics, Progress& progress, bool timed_decode = true);
 
 // Decodes a .edm file. With a source of the same frame count (and, if check_box, the bounding
 // box the stream header records, within 1% of the diagonal) it also computes the per-vertex
@@ -41,11 +42,13 @@ Expected<CodingResult> DecodeJob(const std::string& path, const LoadedSequence* 
 // the reference measured in the same run). Node counts stay below the smallest frame's size.
 std::vector<RdPoint> PlanRdSweep(const EncoderSettings& base, size_t min_vertices);
 
-// Encodes and evaluates one planned point; fills bpvf and rmse.
-Expected<RdPoint> RdPointJob(const LoadedSequence& sequence, const EncoderSettings& base, RdPoint point,
-                             const MetricOptions& metrics, Progress& progress);
+// The settings of one planned point: `base` with its node count, or Draco all-intra at its qp.
+EncoderSettings RdPointSettings(const EncoderSettings& base, const RdPoint& point);
 
-// "GoF 10, 150 nodes, qp 11" (or "all-intra, qp 11").
+// The number at the end of a frame file's name ("cesiumman_0010.obj" -> 10), -1 if none.
+int FileNumber(const std::string& path);
+
+// "GoF 10, 150 nodes, qp 11" (or "Draco, qp 11" for all-intra).
 std::string DescribeSettings(const EncoderSettings& s);
 
 }  // namespace edmc::studio

@@ -3,12 +3,13 @@
 #include "app/studio/camera_home.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace edmc::studio {
 
 int Model::frame_count() const {
-  if (result) return result->frame_count();
+  if (result) return std::max(result->frame_count(), result_b ? result_b->frame_count() : 0);
   return sequence ? int(sequence->frames.size()) : 0;
 }
 
@@ -17,14 +18,16 @@ const Mesh* Model::source_frame() const {
   return &sequence->frames[size_t(frame())];
 }
 
-const EncodedFrame* Model::coded_frame() const {
-  if (!result || frame() < 0 || frame() >= result->frame_count()) return nullptr;
-  return &result->frames[size_t(frame())];
+const EncodedFrame* Model::coded_frame(int side) const {
+  const CodingResult* r = result_of(side);
+  if (!r || frame() < 0 || frame() >= r->frame_count()) return nullptr;
+  return &r->frames[size_t(frame())];
 }
 
-const GofOverlay* Model::overlay() const {
-  if (!result || frame() < 0 || frame() >= int(result->overlay.size())) return nullptr;
-  return result->overlay[size_t(frame())].get();
+const GofOverlay* Model::overlay(int side) const {
+  const CodingResult* r = result_of(side);
+  if (!r || frame() < 0 || frame() >= int(r->overlay.size())) return nullptr;
+  return r->overlay[size_t(frame())].get();
 }
 
 double Model::diag() const {
@@ -41,18 +44,73 @@ void Model::SetSequence(std::shared_ptr<const LoadedSequence> seq) {
   ++sequence_generation;
   ++result_generation;
   hovered_node = selected_node = -1;
-  rd = RdSweep{};  // its points measured the old sequence
+  const bool log_axes = rd.log_axes;
+  rd = RdSweep{};  // its points measured the old sequence, and so did the runs
+  rd.log_axes = log_axes;
+  runs = RunList{};
+  result_b.reset();
+  compare = CompareState{};
   SeekFrame(playback, playback.frame, frame_count());
   if (sequence) ResetCamera(*this);
 }
 
-void Model::SetResult(std::shared_ptr<const CodingResult> res) {
-  result = std::move(res);
+namespace {
+
+// 1, 2 or 5 times a power of ten, the nearest at or above v (a lock value one can read).
+double NiceAbove(double v) {
+  if (!(v > 0) || !std::isfinite(v)) return 0;
+  const double mag = std::pow(10.0, std::floor(std::log10(v)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * mag >= v * (1 - 1e-9)) return m * mag;
+  return 10 * mag;
+}
+
+}  // namespace
+
+int Model::AddResult(std::shared_ptr<const CodingResult> res, RunOrigin origin) {
+  if (!res) return -1;
+  // The lock is chosen once, from the first run measured against a source.
+  if (view.lock_fraction <= 0 && res->evaluated && res->sequence_error_scale > 0 && res->summary.diag > 0)
+    view.lock_fraction = NiceAbove(res->sequence_error_scale / res->summary.diag);
+  const int id = AddRun(runs, res, origin);
+  if (origin == RunOrigin::kSweep) {
+    if (runs.a < 0) runs.a = id;
+  } else if (compare.on && runs.a >= 0) {
+    runs.b = id;
+  } else {
+    runs.b = runs.a;
+    runs.a = id;
+  }
+  DropOldReconstructions(runs, 8);
+  SyncShown();
+  return id;
+}
+
+void Model::SetPair(int a, int b) {
+  runs.a = a;
+  runs.b = b;
+  SyncShown();
+}
+
+void Model::SetCompare(bool on) {
+  compare.on = on;
+  SyncShown();
+}
+
+void Model::SyncShown() {
+  const Run* a = runs.Find(runs.a);
+  const Run* b = compare.on ? runs.Find(runs.b) : nullptr;
+  std::shared_ptr<const CodingResult> ra = a ? a->result : nullptr, rb = b ? b->result : nullptr;
+  if (ra == result && rb == result_b) return;
+  const bool had = result != nullptr;
+  result = std::move(ra);
+  result_b = std::move(rb);
   ++result_generation;
   hovered_node = -1;
-  if (!overlay() || selected_node >= int(overlay()->regions.size())) selected_node = -1;
+  if (selected_side == 1 && !result_b) selected_node = -1;
+  if (!overlay(selected_side) || selected_node >= int(overlay(selected_side)->regions.size())) selected_node = -1;
   SeekFrame(playback, playback.frame, frame_count());
-  if (!sequence && result && !result->frames.empty()) ResetCamera(*this);
+  if (!had && !sequence && result && !result->frames.empty()) ResetCamera(*this);
 }
 
 void Model::Info(std::string text) {
@@ -84,7 +142,10 @@ Aabb SceneBox(const Model& m) {
 
 }  // namespace
 
-void ResetCamera(Model& model) { HomeCamera(model.camera, SceneBox(model), FirstMesh(model)); }
+void ResetCamera(Model& model) {
+  HomeCamera(model.camera, SceneBox(model), FirstMesh(model));
+  model.front_yaw = model.camera.yaw() - render::Camera().yaw();  // home is a turn off the front
+}
 
 void FitCamera(Model& model) {
   const Aabb box = SceneBox(model);

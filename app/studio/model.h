@@ -11,10 +11,12 @@
 
 #include "app/studio/coding_result.h"
 #include "app/studio/playback.h"
+#include "app/studio/runs.h"
 #include "codec/geometry/mesh.h"
 #include "codec/settings.h"
 #include "codec/core/status.h"
 #include "render/camera.h"
+#include "render/colormap.h"
 
 namespace edmc::studio {
 
@@ -22,12 +24,17 @@ struct LoadedSequence {
   std::string input;   // as opened (folder, pattern or file)
   std::string name;    // short name for titles
   std::vector<Mesh> frames;
+  std::vector<std::string> paths;  // the file of each frame (empty when made in memory)
+  std::vector<int> file_numbers;   // the number in each file's name (-1: none), for the timeline
   Aabb box;            // over all frames
   double diag = 0;     // its diagonal (the heatmap's relative unit)
   uint64_t vertices = 0;
 };
 
 enum class HeatRangeMode : int { kSequence = 0, kFrame = 1, kCustom = 2 };
+// Locked: the heatmap's top is a fixed fraction of the bbox diagonal, the same for every run, so
+// runs compare by colour. Auto locks while two runs are compared.
+enum class HeatLock : int { kAuto = 0, kOn = 1, kOff = 2 };
 
 struct ViewSettings {
   bool show_nodes = true;
@@ -38,22 +45,34 @@ struct ViewSettings {
   float node_scale = 1.0f;
   HeatRangeMode heat_mode = HeatRangeMode::kSequence;
   float custom_min = 0.0f, custom_max = 0.01f;  // scene units
+  HeatLock heat_lock = HeatLock::kAuto;
+  double lock_fraction = 0;  // the locked top / bbox diagonal; 0: taken from the first run
+  render::Colormap colormap = render::Colormap::kTurbo;
+  bool signed_error = false;  // heatmap of the signed distance (outside +, inside -)
+  bool file_numbers = false;  // timeline and titles number frames by their files
   bool show_timings = true;  // golden tests hide times, which differ from run to run
 };
 
+// One planned point of a rate-distortion sweep; finished points become runs.
 struct RdPoint {
   enum Kind { kDeformation, kIntra } kind = kDeformation;
   int nodes = 0;  // kDeformation
   int qp = 0;
-  double bpvf = 0;
-  double rmse = 0;            // the paper's sequence RMSE (method.md 8), scene units
-  double rmse_over_diag = 0;
 };
 
 struct RdSweep {
-  std::vector<RdPoint> points;
   int planned = 0;  // points in the running (or last) sweep
+  int done = 0;
   std::string status;
+  bool log_axes = true;  // the RD plot's axes (bpvf spans 1 to 20: linear squeezes the ED curve)
+};
+
+// Two runs side by side: the decoded and error views split into A | B, or (flip) one of them
+// at full size, switched with one key.
+struct CompareState {
+  bool on = false;
+  bool flip = false;    // one run at a time instead of side by side
+  bool show_b = false;  // flip: B is shown
 };
 
 // The file browser's state: the folder shown, its listing (cached: refreshed on a change of
@@ -90,29 +109,51 @@ struct Model {
   render::Camera camera;
   int hovered_node = -1;
   int selected_node = -1;
+  int hovered_side = 0, selected_side = 0;  // 0: run A, 1: run B (node ids are per run and GoF)
   RdSweep rd;
+  RunList runs;
+  CompareState compare;
+  std::shared_ptr<const CodingResult> result_b;  // run B while comparing, else null
   std::vector<Message> messages;
   Status first_error;  // the first failure since startup (the headless exit code)
 
   bool show_help = false;
   bool show_browser = false;
+  bool present = false;          // the presentation layout (views and a caption)
+  bool turntable = false;        // the camera turns around the person
+  float turntable_seconds = 12;  // one whole turn
+  float front_yaw = 0;           // the camera yaw that faces the person (set by ResetCamera)
+  std::vector<std::string> recent;  // recently opened sequences and streams, newest first
   int sidebar = -1;  // -1: shown when the window is wide enough; 0 hidden, 1 shown (Tab)
   BrowserState browser;
 
-  // Frames on the timeline: the result's if there is one, else the sequence's.
+  // Frames on the timeline: the result's if there is one (the longer of A and B), else the
+  // sequence's.
   int frame_count() const;
   int frame() const { return playback.frame; }
-  // Null when there is none for the current frame.
+  // Null when there is none for the current frame. Side 0 is run A (the shown result), 1 is B.
   const Mesh* source_frame() const;
-  const EncodedFrame* coded_frame() const;
-  const GofOverlay* overlay() const;
+  const CodingResult* result_of(int side) const { return side == 1 ? result_b.get() : result.get(); }
+  const EncodedFrame* coded_frame(int side = 0) const;
+  const GofOverlay* overlay(int side = 0) const;
+  // Comparing, and both runs have a reconstruction to show.
+  bool comparing() const { return compare.on && result && result_b; }
   // Bounding-box diagonal of what is shown (sequence, else the reconstruction).
   double diag() const;
 
   // Replaces the sequence; drops the result (it belonged to the old one) and fits the camera.
   void SetSequence(std::shared_ptr<const LoadedSequence> seq);
-  // Replaces the result at once (the old one stays valid for whoever still holds it).
-  void SetResult(std::shared_ptr<const CodingResult> res);
+  // A finished result becomes a run. Encodes and streams are shown at once: as A (the previous A
+  // becomes B, ready to compare), or while comparing as B against the A kept as the reference.
+  // Sweep points are only listed. Returns the run's id.
+  int AddResult(std::shared_ptr<const CodingResult> res, RunOrigin origin = RunOrigin::kEncode);
+  // The same, shown at once (tests and the stream loader).
+  void SetResult(std::shared_ptr<const CodingResult> res) { AddResult(std::move(res)); }
+  // Makes runs a and b the pair (either may be -1) and shows them.
+  void SetPair(int a, int b);
+  void SetCompare(bool on);
+  // Points `result` and `result_b` at the pair's reconstructions after any change to the runs.
+  void SyncShown();
   void Info(std::string text);
   void Error(std::string text, ErrorCode code = ErrorCode::kInternal);
 };

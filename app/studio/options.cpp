@@ -1,9 +1,12 @@
 #include "app/studio/options.h"
 
 #include <charconv>
+#include <cstdlib>
+#include <vector>
 
 #include "app/common/args.h"
 #include "app/common/encoder_flags.h"
+#include "render/colormap.h"
 
 namespace edmc::studio {
 
@@ -30,6 +33,14 @@ cli::CommandSpec StudioSpec(size_t positionals) {
       {"--sweep", "", "", "then run the rate-distortion sweep (node counts and all-intra)"},
       {"--record", "", "DIR", "write DIR/frame_0000.png ... of one playback, then quit"},
       {"--quit-after", "", "N", "quit N frames after opening (and --encode) finished (tests)"},
+      {"--compare", "", "A.edm B.edm", "open two streams of one sequence as an A/B pair (SEQ or --source: their source)"},
+      {"--video", "", "FILE.mp4", "export playback as MP4 through ffmpeg (PNG frames if ffmpeg is missing), then quit"},
+      {"--turntable", "", "", "turn the camera around the person (with --video: one whole turn)"},
+      {"--fps", "", "N", "frame rate of --video (default 30; one sequence frame per video frame)"},
+      {"--present", "", "", "presentation layout: views and a caption (bpvf, ratio to Draco, RMSE)"},
+      {"--camera", "", "NAME", "start from a camera preset: front, side, top or three-quarter"},
+      {"--colormap", "", "NAME", "heatmap colours: turbo, viridis or coolwarm (diverging: signed error)"},
+      {"--lock", "", "F", "lock the heatmap top at F x bbox diagonal (e.g. 0.001 or 0.1%)"},
   };
   for (const cli::FlagSpec& f : cli::EncoderFlagSpecs()) spec.flags.push_back(f);
   return spec;
@@ -49,7 +60,35 @@ Status ParseViewName(const std::string& name, int* view) {
       *view = v;
       return Status::Ok();
     }
-  return UsageError("--view must be source, decoded or error (got '" + name + "')");
+  return UsageError("--view must be source, decoded, error, decoded-b or error-b (got '" + name + "')");
+}
+
+template <typename Enum, int N>
+Status ParseName(const std::string& flag, const std::string& name, const char* (*name_of)(Enum), int* out) {
+  std::string all;
+  for (int v = 0; v < N; ++v) {
+    if (name == name_of(Enum(v))) {
+      *out = v;
+      return Status::Ok();
+    }
+    all += std::string(v ? ", " : "") + name_of(Enum(v));
+  }
+  return UsageError(flag + " must be one of " + all + " (got '" + name + "')");
+}
+
+const char* MapName(render::Colormap m) { return render::ColormapName(m); }
+
+// "0.001" or "0.1%": a fraction of the bbox diagonal in (0, 1].
+Status ParseFraction(const std::string& text, double* out) {
+  std::string t = text;
+  const bool percent = !t.empty() && t.back() == '%';
+  if (percent) t.pop_back();
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (t.empty() || end != t.c_str() + t.size() || !(v > 0)) return UsageError("--lock expects a positive fraction, e.g. 0.001 or 0.1% (got '" + text + "')");
+  *out = percent ? v / 100 : v;
+  if (*out > 1) return UsageError("--lock is a fraction of the bbox diagonal, at most 1 (got '" + text + "')");
+  return Status::Ok();
 }
 
 Status ReadOptions(const cli::Args& args, StudioOptions* o) {
@@ -73,6 +112,17 @@ Status ReadOptions(const cli::Args& args, StudioOptions* o) {
     EDMC_RETURN_IF_ERROR(ParseViewName(args.get("--view"), &o->view_only));
     if (o->screenshot.empty()) return UsageError("--view needs --screenshot");
   }
+  o->video = args.get("--video");
+  o->turntable = args.has("--turntable");
+  o->present = args.has("--present");
+  EDMC_ASSIGN_OR_RETURN(o->fps, args.GetInt("--fps", 30));
+  if (o->fps < 1 || o->fps > 120) return UsageError("--fps must be 1..120");
+  if (args.has("--camera"))
+    EDMC_RETURN_IF_ERROR((ParseName<CameraPreset, 4>("--camera", args.get("--camera"), CameraPresetName, &o->camera)));
+  if (args.has("--colormap"))
+    EDMC_RETURN_IF_ERROR(
+        (ParseName<render::Colormap, render::kColormapCount>("--colormap", args.get("--colormap"), MapName, &o->colormap)));
+  if (args.has("--lock")) EDMC_RETURN_IF_ERROR(ParseFraction(args.get("--lock"), &o->lock));
   return cli::ApplyEncoderFlags(args, &o->settings);
 }
 
@@ -83,6 +133,18 @@ const char* ViewName(ViewId v) {
     case ViewId::kSource: return "source";
     case ViewId::kDecoded: return "decoded";
     case ViewId::kError: return "error";
+    case ViewId::kDecodedB: return "decoded-b";
+    case ViewId::kErrorB: return "error-b";
+  }
+  return "?";
+}
+
+const char* CameraPresetName(CameraPreset p) {
+  switch (p) {
+    case CameraPreset::kFront: return "front";
+    case CameraPreset::kSide: return "side";
+    case CameraPreset::kTop: return "top";
+    case CameraPreset::kThreeQuarter: return "three-quarter";
   }
   return "?";
 }
@@ -101,6 +163,21 @@ Status ParseSize(std::string_view text, int* width, int* height) {
 }
 
 Expected<StudioOptions> ParseStudioOptions(int argc, char** argv) {
+  // --compare takes two values, which the shared parser cannot: take them out first.
+  std::vector<char*> rest;
+  std::string compare_a, compare_b;
+  for (int i = 0; i < argc; ++i) {
+    if (std::string(argv[i]) != "--compare") {
+      rest.push_back(argv[i]);
+      continue;
+    }
+    if (i + 2 >= argc || argv[i + 1][0] == '-' || argv[i + 2][0] == '-')
+      return UsageError("--compare expects two streams: --compare A.edm B.edm");
+    compare_a = argv[i + 1], compare_b = argv[i + 2];
+    i += 2;
+  }
+  argc = int(rest.size());
+  argv = rest.data();
   // The input is optional, and the shared parser wants an exact count: try one, then none.
   Expected<cli::Args> args = cli::ParseArgs(StudioSpec(1), argc, argv);
   if (!args.ok()) {
@@ -111,6 +188,16 @@ Expected<StudioOptions> ParseStudioOptions(int argc, char** argv) {
   StudioOptions options;
   Status read = ReadOptions(*args, &options);
   if (!read.ok()) return UsageError(Rename(read.message()));
+  if (!compare_a.empty()) {
+    // SEQ --compare A B: SEQ is their source (as --source would say).
+    if (!options.input.empty() && !options.source.empty())
+      return UsageError("--compare: give the source once, as SEQ or as --source");
+    if (options.source.empty()) options.source = options.input;
+    options.input.clear();
+    options.compare_a = compare_a;
+    options.compare_b = compare_b;
+    return options;
+  }
   if (options.input.empty()) options.input = DefaultSequence();
   return options;
 }

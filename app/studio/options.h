@@ -11,9 +11,15 @@
 
 namespace edmc::studio {
 
-enum class ViewId : int { kSource = 0, kDecoded = 1, kError = 2 };
-inline constexpr int kViewCount = 3;
-const char* ViewName(ViewId v);  // "source", "decoded", "error" (the --view values)
+// The images the scene draws. B ones show run B while two runs are compared side by side.
+enum class ViewId : int { kSource = 0, kDecoded = 1, kError = 2, kDecodedB = 3, kErrorB = 4 };
+inline constexpr int kViewCount = 5;
+// "source", "decoded", "error", "decoded-b", "error-b" (the --view values)
+const char* ViewName(ViewId v);
+
+// Where the camera looks from, relative to the way the person faces (camera_home.h).
+enum class CameraPreset : int { kFront = 0, kSide = 1, kTop = 2, kThreeQuarter = 3 };
+const char* CameraPresetName(CameraPreset p);  // "front", "side", "top", "three-quarter"
 
 struct StudioOptions {
   std::string input;          // sequence (folder, pattern, mesh file) or .edm stream
@@ -29,6 +35,14 @@ struct StudioOptions {
   EncoderSettings settings;   // --gof, --nodes, --qp, --level, --intra, --rt
   std::string record_dir;     // --record DIR: PNG of every frame of one playback, then quit
   int quit_after = -1;        // --quit-after N: quit N frames after the startup jobs finish
+  std::string compare_a, compare_b;  // --compare A.edm B.edm: open two streams as an A/B pair
+  std::string video;          // --video FILE.mp4: export playback (ffmpeg; PNG frames without it)
+  bool turntable = false;     // --turntable: the camera turns (with --video: one whole turn)
+  int fps = 30;               // --fps N: the video's frame rate (one sequence frame per video frame)
+  bool present = false;       // --present: the presentation layout
+  int camera = -1;            // --camera NAME: a CameraPreset to start from, -1: home
+  int colormap = -1;          // --colormap NAME: render::Colormap, -1: default
+  double lock = 0;            // --lock F: lock the heatmap top at F x bbox diagonal (0: not given)
   bool help = false;
 };
 

@@ -19,8 +19,12 @@ render::MeshArrays Arrays(const Mesh& m) {
   return {m.position_data(), m.vertex_count(), m.faces.empty() ? nullptr : m.faces[0].data(), m.face_count()};
 }
 
-// A node hovered in the views previews its region; a selected node wins over the hover.
-int HighlightedNode(const Model& model) { return model.selected_node >= 0 ? model.selected_node : model.hovered_node; }
+// A node hovered in the views previews its region; a selected node wins over the hover. Node ids
+// belong to one run: the other side highlights nothing.
+int HighlightedNode(const Model& model, int side) {
+  if (model.selected_node >= 0) return model.selected_side == side ? model.selected_node : -1;
+  return model.hovered_side == side ? model.hovered_node : -1;
+}
 
 }  // namespace
 
@@ -32,9 +36,11 @@ render::Result<std::unique_ptr<Scene>> Scene::Create(int samples) {
   auto background = render::Background::Create();
   if (!background) return render::Error{"background: " + background.error()};
   s->background_ = std::move(*background);
-  auto glyphs = render::NodeGlyphs::Create();
-  if (!glyphs) return render::Error{"node glyphs: " + glyphs.error()};
-  s->glyphs_ = std::move(*glyphs);
+  for (CodedSide& side : s->sides_) {
+    auto glyphs = render::NodeGlyphs::Create();
+    if (!glyphs) return render::Error{"node glyphs: " + glyphs.error()};
+    side.glyphs = std::move(*glyphs);
+  }
   for (ViewSet* set : {&s->fine_, &s->fast_})
     for (View& v : *set) {
       auto fb = render::Framebuffer::Create(1, 1, set == &s->fine_ ? samples : 0);
@@ -78,47 +84,74 @@ void Scene::UploadSource(const Model& model) {
   }
 }
 
-void Scene::UploadCoded(const Model& model) {
-  const EncodedFrame* f = model.coded_frame();
-  const uint64_t key = f ? Key(model.result_generation, model.frame()) : 0;
-  if (key == coded_key_) return;
-  coded_key_ = key;
-  mask_key_ = 0;  // the mask belongs to the mesh; re-send it
+int Scene::SideOf(const Model& model, ViewId view) {
+  switch (view) {
+    case ViewId::kSource: return -1;
+    case ViewId::kDecodedB:
+    case ViewId::kErrorB: return 1;
+    default: break;
+  }
+  return model.comparing() && model.compare.flip && model.compare.show_b ? 1 : 0;
+}
+
+void Scene::UploadCoded(const Model& model, int side) {
+  CodedSide& c = sides_[side];
+  const EncodedFrame* f = model.coded_frame(side);
+  const uint64_t key = f ? Key(model.result_generation * 2 + uint64_t(side), model.frame()) : 0;
+  if (key == c.key) return;
+  c.key = key;
+  c.mask_key = 0;  // the mask and the scalars belong to the mesh; re-send them
+  c.signed_scalars = false;
   if (!f || f->mesh.empty()) {
-    coded_mesh_ = render::GpuMesh();
-    coded_topology_ = 0;
-    nodes_drawn_ = 0;
+    c.mesh = render::GpuMesh();
+    c.topology = 0;
+    c.nodes_drawn = 0;
     return;
   }
   // Every frame of a GoF has the decoded I-frame's topology: only positions change.
-  const uint64_t topology = Key(model.result_generation, int(f->info.gof));
-  const bool same = topology == coded_topology_ && coded_mesh_.vertex_count() == f->mesh.vertex_count();
-  const bool ok = same ? coded_mesh_.UpdatePositions(f->mesh.position_data(), f->mesh.vertex_count()).ok()
-                       : coded_mesh_.Upload(Arrays(f->mesh)).ok();
+  const uint64_t topology = Key(model.result_generation * 2 + uint64_t(side), int(f->info.gof));
+  const bool same = topology == c.topology && c.mesh.vertex_count() == f->mesh.vertex_count();
+  const bool ok = same ? c.mesh.UpdatePositions(f->mesh.position_data(), f->mesh.vertex_count()).ok()
+                       : c.mesh.Upload(Arrays(f->mesh)).ok();
   if (!ok) {
-    coded_mesh_ = render::GpuMesh();
-    coded_topology_ = 0;
+    c.mesh = render::GpuMesh();
+    c.topology = 0;
     return;
   }
-  coded_topology_ = topology;
+  c.topology = topology;
   if (!same)
-    if (const GofOverlay* o = model.overlay(); o && o->tints.size() == 3 * f->mesh.vertex_count())
-      (void)coded_mesh_.SetTints(o->tints.data(), f->mesh.vertex_count());
-  if (f->vertex_error.size() == f->mesh.vertex_count())
-    (void)coded_mesh_.SetScalars(f->vertex_error.data(), f->vertex_error.size());
-  const std::vector<float> centres = NodeCentres(model);
-  nodes_drawn_ = centres.size() / 3;
-  if (!centres.empty()) (void)glyphs_.Update(centres.data(), nodes_drawn_, nullptr, NodeRadius(model) / model.view.node_scale);
+    if (const GofOverlay* o = model.overlay(side); o && o->tints.size() == 3 * f->mesh.vertex_count())
+      (void)c.mesh.SetTints(o->tints.data(), f->mesh.vertex_count());
+  UploadScalars(model, side);
+  const std::vector<float> centres = NodeCentres(model, side);
+  c.nodes_drawn = centres.size() / 3;
+  if (!centres.empty()) (void)c.glyphs.Update(centres.data(), c.nodes_drawn, nullptr, NodeRadius(model) / model.view.node_scale);
 }
 
-void Scene::UploadMask(const Model& model, int node) {
-  const uint64_t key = coded_key_ ^ (uint64_t(node + 2) << 48);
-  if (key == mask_key_ || coded_mesh_.empty()) return;
-  mask_key_ = key;
-  mask_node_ = node;
-  std::vector<uint8_t> mask = RegionMask(model, node);
-  if (mask.size() != coded_mesh_.vertex_count()) mask.assign(coded_mesh_.vertex_count(), 0);
-  (void)coded_mesh_.SetHighlightMask(mask.data(), mask.size());
+// The heatmap's values: the distance, or the signed distance when that is shown and known.
+void Scene::UploadScalars(const Model& model, int side) {
+  CodedSide& c = sides_[side];
+  const EncodedFrame* f = model.coded_frame(side);
+  const CodingResult* r = model.result_of(side);
+  if (!f || c.mesh.empty()) return;
+  const size_t t = size_t(model.frame());
+  const bool want_signed = model.view.signed_error && r && t < r->signed_error.size() &&
+                           r->signed_error[t].size() == f->mesh.vertex_count();
+  if (want_signed) (void)c.mesh.SetScalars(r->signed_error[t].data(), f->mesh.vertex_count());
+  else if (f->vertex_error.size() == f->mesh.vertex_count())
+    (void)c.mesh.SetScalars(f->vertex_error.data(), f->vertex_error.size());
+  c.signed_scalars = want_signed;
+}
+
+void Scene::UploadMask(const Model& model, int side, int node) {
+  CodedSide& c = sides_[side];
+  const uint64_t key = c.key ^ (uint64_t(node + 2) << 48);
+  if (key == c.mask_key || c.mesh.empty()) return;
+  c.mask_key = key;
+  c.mask_node = node;
+  std::vector<uint8_t> mask = RegionMask(model, node, side);
+  if (mask.size() != c.mesh.vertex_count()) mask.assign(c.mesh.vertex_count(), 0);
+  (void)c.mesh.SetHighlightMask(mask.data(), mask.size());
 }
 
 Scene::ViewState Scene::StateOf(const Model& model, ViewId view) const {
@@ -129,22 +162,26 @@ Scene::ViewState Scene::StateOf(const Model& model, ViewId view) const {
   s.projection = vp.projection;
   s.wireframe = model.view.wireframe;
   s.flat = model.view.flat;
-  if (view == ViewId::kSource) {
+  s.side = SideOf(model, view);
+  if (s.side < 0) {
     s.source_key = source_key_;
     return s;
   }
-  s.coded_key = coded_key_;
-  if (view == ViewId::kDecoded) {
-    s.mask_key = mask_key_;
+  const CodedSide& c = sides_[s.side];
+  s.coded_key = c.key;
+  s.mask_key = c.mask_key;
+  s.highlighted = HighlightedNode(model, s.side);
+  if (view == ViewId::kDecoded || view == ViewId::kDecodedB) {
     s.regions = model.view.show_regions;
     s.nodes = model.view.show_nodes;
     s.hidden_nodes = model.view.show_hidden_nodes;
     s.node_scale = model.view.node_scale;
-    s.highlighted = HighlightedNode(model);
   } else {
     const HeatRange r = CurrentHeatRange(model);
     s.heat_min = r.min;
     s.heat_max = r.max;
+    s.colormap = int(model.view.colormap);
+    s.signed_error = c.signed_scalars;
   }
   return s;
 }
@@ -164,27 +201,34 @@ void Scene::Draw(const Model& model, ViewId view) {
   v.target.Clear({0, 0, 0, 1});
   background_.Draw();
   render::MeshStyle style = BaseStyle(model);
-  if (view == ViewId::kSource) {
+  const int side = SideOf(model, view);
+  if (side < 0) {
     renderer_.Draw(source_mesh_, vp, style);
-  } else if (view == ViewId::kDecoded) {
+  } else if (view == ViewId::kDecoded || view == ViewId::kDecodedB) {
+    CodedSide& c = sides_[side];
     style.color_mode = model.view.show_regions ? render::ColorMode::kTint : render::ColorMode::kUniform;
-    style.use_highlight_mask = mask_node_ >= 0;
-    renderer_.Draw(coded_mesh_, vp, style);
-    if (model.view.show_nodes && nodes_drawn_ > 0 && !coded_mesh_.empty()) {
+    style.use_highlight_mask = c.mask_node >= 0;
+    renderer_.Draw(c.mesh, vp, style);
+    if (model.view.show_nodes && c.nodes_drawn > 0 && !c.mesh.empty()) {
       render::NodeStyle ns;
       ns.radius_scale = model.view.node_scale;
-      ns.highlighted = HighlightedNode(model);
+      ns.highlighted = HighlightedNode(model, side);
       ns.show_occluded = model.view.show_hidden_nodes;
-      glyphs_.Draw(vp, ns);
+      c.glyphs.Draw(vp, ns);
     }
   } else {
+    CodedSide& c = sides_[side];
     const HeatRange r = CurrentHeatRange(model);
     style.color_mode = render::ColorMode::kScalar;
     style.scalar_min = r.min;
     style.scalar_max = r.max;
+    style.colormap = model.view.colormap;
     style.specular = 0.1f;  // highlights would read as error colours
-    const EncodedFrame* f = model.coded_frame();
-    if (f && f->vertex_error.size() == f->mesh.vertex_count()) renderer_.Draw(coded_mesh_, vp, style);
+    // The selected region as an outline: a tint would change the error colours under it.
+    style.use_highlight_mask = c.mask_node >= 0;
+    style.highlight_outline = true;
+    const EncodedFrame* f = model.coded_frame(side);
+    if (f && f->vertex_error.size() == f->mesh.vertex_count()) renderer_.Draw(c.mesh, vp, style);
   }
   v.target.Resolve();
   ++redraws_;
@@ -192,8 +236,15 @@ void Scene::Draw(const Model& model, ViewId view) {
 
 void Scene::Render(const Model& model) {
   UploadSource(model);
-  UploadCoded(model);
-  UploadMask(model, HighlightedNode(model));
+  for (int side = 0; side < 2; ++side) {
+    UploadCoded(model, side);
+    CodedSide& c = sides_[side];
+    const size_t t = size_t(model.frame());
+    const CodingResult* r = model.result_of(side);
+    const bool can_sign = r && t < r->signed_error.size() && !r->signed_error[t].empty();
+    if (c.signed_scalars != (model.view.signed_error && can_sign)) UploadScalars(model, side);
+    UploadMask(model, side, HighlightedNode(model, side));
+  }
   for (int i = 0; i < kViewCount; ++i) {
     View& v = (*active_)[size_t(i)];
     const ViewState state = StateOf(model, ViewId(i));

@@ -1,6 +1,6 @@
 // The GL side of the studio: GpuMesh objects uploaded from the Model's plain arrays, the key-node
-// glyphs, and the three views (source M_t, decoded M'_t, error heatmap) drawn into their own
-// Framebuffers, which the views panel shows with ImGui::Image. A view is redrawn only when what
+// glyphs, and the views (source M_t, decoded M'_t, error heatmap, and the decoded and error
+// views of run B while comparing) drawn into their own Framebuffers, which the views panel shows with ImGui::Image. A view is redrawn only when what
 // it shows changed (software GL is slow). Main thread only, with the GL context current; destroy
 // it before the context.
 #pragma once
@@ -41,7 +41,7 @@ class Scene {
   unsigned texture(ViewId view) const { return (*active_)[Index(view)].target.color_texture(); }
   glm::ivec2 size(ViewId view) const;
   render::Image ReadView(ViewId view) const { return (*active_)[Index(view)].target.ReadImage(); }
-  size_t nodes_drawn() const { return nodes_drawn_; }
+  size_t nodes_drawn(int side = 0) const { return sides_[side & 1].nodes_drawn; }
   int redraws() const { return redraws_; }  // views drawn so far (to check the caching)
 
  private:
@@ -49,10 +49,19 @@ class Scene {
   struct ViewState {
     uint64_t source_key = 0, coded_key = 0, mask_key = 0;
     glm::mat4 view{0.0f}, projection{0.0f};
-    bool wireframe = false, flat = false, regions = false, nodes = false, hidden_nodes = false;
+    bool wireframe = false, flat = false, regions = false, nodes = false, hidden_nodes = false, signed_error = false;
     float node_scale = 0, heat_min = 0, heat_max = 0;
-    int highlighted = -2;
+    int highlighted = -2, side = -1, colormap = 0;
     bool operator==(const ViewState&) const = default;
+  };
+  // What one run (A or B) shows of the current frame: its mesh on the GPU and its key nodes.
+  struct CodedSide {
+    render::GpuMesh mesh;
+    render::NodeGlyphs glyphs;
+    uint64_t key = 0, topology = 0, mask_key = 0;
+    int mask_node = -1;
+    bool signed_scalars = false;
+    size_t nodes_drawn = 0;
   };
   struct View {
     render::Framebuffer target;
@@ -62,23 +71,26 @@ class Scene {
 
   Scene() = default;
   static size_t Index(ViewId v) { return size_t(v); }
+ public:
+  // Which run a view shows: -1 the source, 0 run A, 1 run B (the B views, or flipped to B).
+  static int SideOf(const Model& model, ViewId view);
+ private:
   void UploadSource(const Model& model);
-  void UploadCoded(const Model& model);
-  void UploadMask(const Model& model, int node);
+  void UploadCoded(const Model& model, int side);
+  void UploadScalars(const Model& model, int side);
+  void UploadMask(const Model& model, int side, int node);
   ViewState StateOf(const Model& model, ViewId view) const;
   void Draw(const Model& model, ViewId view);
   render::MeshStyle BaseStyle(const Model& model) const;
 
   render::MeshRenderer renderer_;
   render::Background background_;
-  render::NodeGlyphs glyphs_;
   using ViewSet = std::array<View, kViewCount>;
   ViewSet fine_, fast_;
   ViewSet* active_ = &fine_;
-  render::GpuMesh source_mesh_, coded_mesh_;
-  uint64_t source_key_ = 0, coded_key_ = 0, coded_topology_ = 0, mask_key_ = 0;
-  int mask_node_ = -1;
-  size_t nodes_drawn_ = 0;
+  render::GpuMesh source_mesh_;
+  uint64_t source_key_ = 0;
+  CodedSide sides_[2];
   int redraws_ = 0;
 };
 

@@ -5,7 +5,9 @@
 #include <filesystem>
 
 #include "app/studio/controller.h"
+#include "codec/core/file_util.h"
 #include "render/image_io.h"
+#include "app/studio/ui/theme.h"
 
 namespace edmc::studio {
 
@@ -16,15 +18,30 @@ Expected<std::unique_ptr<StudioApp>> StudioApp::Create(const StudioOptions& opti
   auto scene = Scene::Create();
   if (!scene) return InternalError("cannot set up the renderer: " + scene.error());
   app->scene_ = std::move(*scene);
-  if (!options.input.empty()) (void)StartOpen(app->model_, app->worker_, options.input, options.range, options.source);
+  if (!options.compare_a.empty())
+    (void)StartCompare(app->model_, app->worker_, options.compare_a, options.compare_b, options.source);
+  else if (!options.input.empty())
+    (void)StartOpen(app->model_, app->worker_, options.input, options.range, options.source);
   return app;
 }
 
 StudioApp::StudioApp(const StudioOptions& options) : options_(options) {
   model_.settings = options.settings;
   model_.playback.frame = options.frame;  // clamped once the sequence is open
+  model_.present = options.present;
+  model_.turntable = options.turntable && options.video.empty();  // a video turns by its plan
+  if (options.colormap >= 0) model_.view.colormap = render::Colormap(options.colormap);
+  if (options.lock > 0) model_.view.lock_fraction = options.lock, model_.view.heat_lock = HeatLock::kOn;
   pending_encode_ = options.encode;
   pending_sweep_ = options.sweep;
+  pending_draco_ = options.present;
+}
+
+// --camera once there is something to look at (opening resets the camera).
+void StudioApp::ApplyStartupView() {
+  if (startup_view_applied_ || (!model_.sequence && !model_.result)) return;
+  startup_view_applied_ = true;
+  if (options_.camera >= 0) ApplyCameraPreset(model_, CameraPreset(options_.camera));
 }
 
 StudioApp::~StudioApp() {
@@ -33,7 +50,7 @@ StudioApp::~StudioApp() {
 }
 
 bool StudioApp::idle() const {
-  return !worker_.busy() && queue_.pending() == 0 && !pending_encode_ && !pending_sweep_;
+  return !worker_.busy() && queue_.pending() == 0 && !pending_encode_ && !pending_sweep_ && !pending_draco_;
 }
 
 void StudioApp::RequestCapture(const std::string& path, int view) {
@@ -42,11 +59,34 @@ void StudioApp::RequestCapture(const std::string& path, int view) {
   capture_status_ = Status::Ok();
 }
 
-void StudioApp::StartRecording(const std::string& dir) {
-  record_dir_ = dir;
+void StudioApp::StartSink(Expected<std::unique_ptr<FrameSink>> sink, bool turntable, int fps) {
+  if (!sink.ok()) {
+    record_status_ = sink.status();
+    model_.Error("Recording failed: " + sink.status().message(), sink.status().code());
+    return;
+  }
+  sink_ = std::move(*sink);
+  record_status_ = Status::Ok();
+  plan_ = VideoPlan::Make(model_.frame_count(), turntable, fps, model_.turntable_seconds, model_.camera.yaw());
   record_index_ = 0;
   model_.playback.playing = false;
-  SeekFrame(model_.playback, 0, model_.frame_count());
+  model_.Info("Recording " + std::to_string(plan_.total) + " frames to " + sink_->where());
+}
+
+void StudioApp::StartRecording(const std::string& dir) { StartSink(OpenPngSink(dir), false, 30); }
+
+void StudioApp::StartVideo(const std::string& path, bool turntable, int fps) {
+  std::string note;
+  Expected<std::unique_ptr<FrameSink>> sink = OpenVideoSink(path, fps, &note);
+  if (!note.empty()) model_.Info(note), std::fprintf(stderr, "edmc-studio: %s\n", note.c_str());
+  StartSink(std::move(sink), turntable, fps);
+}
+
+// The sequence frame and camera of the next recorded frame (the plan, not the clock).
+void StudioApp::PrepareRecordedFrame() {
+  SeekFrame(model_.playback, plan_.FrameAt(record_index_), model_.frame_count());
+  if (plan_.turntable)
+    model_.camera.set_orbit(plan_.YawAt(record_index_), model_.camera.pitch(), model_.camera.distance());
 }
 
 void StudioApp::BeforeFrame(Platform& platform) {
@@ -56,6 +96,11 @@ void StudioApp::BeforeFrame(Platform& platform) {
 
 void StudioApp::Pump() {
   queue_.RunAll();
+  ApplyStartupView();
+  if (model_.recent.size() != recent_seen_ || (!model_.recent.empty() && recent_seen_ == 0)) {
+    recent_seen_ = model_.recent.size();
+    if (on_recent_changed) on_recent_changed(model_.recent);
+  }
   // Key nodes are numbered per GoF: a selection does not carry over to the next GoF's nodes.
   const EncodedFrame* f = model_.coded_frame();
   const uint64_t gof = f ? (model_.result_generation << 32) | f->info.gof : UINT64_MAX;
@@ -74,23 +119,40 @@ void StudioApp::Pump() {
     pending_sweep_ = false;
     if (model_.sequence) StartRdSweep(model_, worker_);
   }
+  if (pending_draco_ && !pending_encode_ && !pending_sweep_ && !worker_.busy() && queue_.pending() == 0) {
+    pending_draco_ = false;
+    (void)StartDracoReference(model_, worker_);  // false (nothing to do) when it exists or nothing is open
+  }
 }
 
 void StudioApp::DrawUi() {
   const ImGuiIO& io = ImGui::GetIO();
-  layout_ = ComputeLayout(io.DisplaySize.x, io.DisplaySize.y, ImGui::GetFrameHeight(), ImGui::GetTextLineHeight(),
-                          model_.sidebar);
+  LayoutOptions lo;
+  lo.sidebar = model_.sidebar;
+  lo.split = model_.comparing() && !model_.compare.flip;
+  lo.present = model_.present;
+  lo.caption_line = LargeFont()->FontSize;
+  const float menu = model_.present ? 0 : ImGui::GetFrameHeight();
+  layout_ = ComputeLayout(io.DisplaySize.x, io.DisplaySize.y, menu, ImGui::GetTextLineHeight(), lo);
   for (int v = 0; v < kViewCount; ++v) {
     const Rect& r = layout_.images[size_t(v)];
     (void)scene_->SetViewSize(ViewId(v), int(r.w), int(r.h));
   }
-  scene_->SetInteractive(moving_);
+  scene_->SetInteractive(moving_ && !recording());
   PanelContext c{model_, worker_, *scene_, layout_, requests_};
   HandleShortcuts(c);
-  if (!recording()) AdvancePlayback(model_.playback, io.DeltaTime, model_.frame_count());
-  DrawMenuBar(c);
+  if (!recording()) {
+    AdvancePlayback(model_.playback, io.DeltaTime, model_.frame_count());
+    if (model_.turntable && model_.turntable_seconds > 0)  // one turn per turntable_seconds
+      model_.camera.set_orbit(model_.camera.yaw() + 6.2831853f * io.DeltaTime / model_.turntable_seconds,
+                              model_.camera.pitch(), model_.camera.distance());
+  }
+  if (!model_.present) DrawMenuBar(c);
+  if (model_.present) ImGui::PushFont(LargeFont());
   DrawViewsPanel(c);  // first: it sets the hovered node the sidebar describes
-  DrawTimelinePanel(c);
+  if (model_.present) ImGui::PopFont();
+  if (model_.present) DrawCaption(c);
+  if (!layout_.timeline.empty()) DrawTimelinePanel(c);
   if (!layout_.plots[0].empty()) {
     DrawDriftPlot(c);
     DrawBitsPlot(c);
@@ -103,12 +165,14 @@ void StudioApp::DrawUi() {
 
 void StudioApp::Frame(Platform& platform) {
   BeforeFrame(platform);
+  if (recording()) PrepareRecordedFrame();
   platform.NewFrame();
   DrawUi();
   ImGui::Render();
   scene_->Render(model_);
   const glm::mat4 view = model_.camera.View();
-  moving_ = model_.playback.playing || view != last_view_;
+  // Recording wants every frame anti-aliased, however the camera moves.
+  moving_ = !recording() && (model_.playback.playing || view != last_view_);
   last_view_ = view;
   const bool capture = requests_.screenshot || recording() || (capture_pending() && capture_view_ < 0);
   render::Image shot;
@@ -134,22 +198,13 @@ void StudioApp::WriteCapture(const render::Image& shot) {
 }
 
 void StudioApp::Record(const render::Image& shot) {
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%04d.png", record_index_);
-  std::error_code ec;
-  fs::create_directories(record_dir_, ec);
-  render::Status st = render::WritePng((fs::path(record_dir_) / name).string(), shot);
-  const int n = model_.frame_count();
-  if (!st) {
-    model_.Error("Recording failed: " + st.error(), ErrorCode::kIoError);
-  } else if (model_.frame() + 1 < n) {
-    ++record_index_;
-    SeekFrame(model_.playback, model_.frame() + 1, n);
-    return;
-  } else {
-    model_.Info("Recorded " + std::to_string(record_index_ + 1) + " frames into " + record_dir_);
-  }
-  record_dir_.clear();
+  Status st = sink_->Write(shot);
+  if (st.ok() && ++record_index_ < plan_.total) return;
+  if (st.ok()) st = sink_->Finish();
+  record_status_ = st;
+  if (st.ok()) model_.Info("Recorded " + std::to_string(sink_->frames()) + " frames to " + sink_->where());
+  else model_.Error("Recording failed: " + st.message(), st.code());
+  sink_.reset();
 }
 
 void StudioApp::AfterFrame(const render::Image& shot) {
@@ -174,6 +229,22 @@ void StudioApp::AfterFrame(const render::Image& shot) {
     dir.resize(dir.size() - 4);  // no ".png"
     StartRecording(dir);
   }
+  if ((r.video || r.turntable_video) && !recording()) {
+    std::string path = NewScreenshotPath(r.turntable_video ? "turntable" : "playback");
+    path.replace(path.size() - 4, 4, ".mp4");
+    StartVideo(path, r.turntable_video, 30);
+  }
+  if (r.export_runs) ExportRuns();
+  if (r.draco_reference && !worker_.busy()) StartDracoReference(model_, worker_);
+}
+
+void StudioApp::ExportRuns() {
+  std::string path = NewScreenshotPath("runs");
+  path.replace(path.size() - 4, 4, ".csv");
+  const std::string csv = RunsCsv(model_.runs);
+  Status st = WriteFileAtomic(path, csv, /*overwrite=*/false);
+  if (st.ok()) model_.Info("Saved " + std::to_string(model_.runs.runs.size()) + " runs to " + path);
+  else model_.Error("Exporting the runs failed: " + st.message(), st.code());
 }
 
 }  // namespace edmc::studio

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -14,6 +15,7 @@
 #include "app/studio/scene.h"
 #include "app/studio/ui/layout.h"
 #include "app/studio/ui/panels.h"
+#include "app/studio/video.h"
 #include "app/studio/worker.h"
 
 namespace edmc::studio {
@@ -42,7 +44,14 @@ class StudioApp {
   bool capture_pending() const { return !capture_path_.empty(); }
   // Writes dir/frame_0000.png ... one per frame of the timeline, one per Frame call, from frame 0.
   void StartRecording(const std::string& dir);
-  bool recording() const { return !record_dir_.empty(); }
+  // Writes an MP4 (PNG frames without ffmpeg, video.h) of one playback from frame 0, or with
+  // `turntable` of one whole turn of the camera; one video frame per Frame call.
+  void StartVideo(const std::string& path, bool turntable, int fps);
+  bool recording() const { return sink_ != nullptr; }
+  // The status of the last recording once it ended (ok while none ended badly).
+  const Status& record_status() const { return record_status_; }
+  // Called when the recent list changed (the window platform saves it).
+  std::function<void(const std::vector<std::string>&)> on_recent_changed;
 
   Model& model() { return model_; }
   Worker& worker() { return worker_; }
@@ -58,7 +67,11 @@ class StudioApp {
   void AfterFrame(const render::Image& shot);
   void WriteCapture(const render::Image& shot);
   void Record(const render::Image& shot);
+  void PrepareRecordedFrame();
+  void StartSink(Expected<std::unique_ptr<FrameSink>> sink, bool turntable, int fps);
+  void ApplyStartupView();
   std::string NewScreenshotPath(const std::string& what) const;
+  void ExportRuns();
 
   StudioOptions options_;
   RunQueue queue_;
@@ -69,6 +82,7 @@ class StudioApp {
   UiRequests requests_;
   bool pending_encode_ = false;
   bool pending_sweep_ = false;
+  bool pending_draco_ = false;  // --present: the caption's Draco reference, after the startup jobs
   uint64_t shown_gof_ = UINT64_MAX;  // (result, GoF) of the last frame: node ids are per GoF
   bool moving_ = false;         // the picture changed by itself last frame (drag, playback)
   glm::mat4 last_view_{0.0f};   // the camera at the end of the last frame
@@ -76,8 +90,12 @@ class StudioApp {
   std::string capture_path_;
   int capture_view_ = -1;
   Status capture_status_;
-  std::string record_dir_;
+  std::unique_ptr<FrameSink> sink_;
+  VideoPlan plan_;
   int record_index_ = 0;
+  Status record_status_;
+  bool startup_view_applied_ = false;
+  size_t recent_seen_ = 0;
 };
 
 }  // namespace edmc::studio

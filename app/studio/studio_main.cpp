@@ -30,10 +30,15 @@ bool Finished(StudioApp& app, const StudioOptions& o, StartupActions& s, bool he
       return true;
     }
     if (!o.record_dir.empty()) app.StartRecording(o.record_dir);
+    if (!o.video.empty()) app.StartVideo(o.video, o.turntable, o.fps);
     return false;
   }
   ++s.frames_after;
   if (app.recording()) return false;
+  if ((!o.record_dir.empty() || !o.video.empty()) && !app.record_status().ok()) {
+    *exit_code = cli::ExitCodeFor(app.record_status());
+    return true;
+  }
   if (!o.screenshot.empty() && !s.capture_requested && s.frames_after >= s.warmup) {
     app.RequestCapture(o.screenshot, o.view_only);
     s.capture_requested = true;

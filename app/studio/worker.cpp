@@ -16,6 +16,8 @@ bool Worker::Start(std::string label, Job job, std::function<void(std::string)> 
   label_ = std::move(label);
   progress_.cancel.store(false);
   progress_.Set(Stage::kIdle, 0, 0);
+  SetStep(0, 0);
+  started_ = std::chrono::steady_clock::now();
   busy_.store(true);
   thread_ = std::thread([this, job = std::move(job), on_exception = std::move(on_exception)] {
     try {

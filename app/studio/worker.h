@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <string>
 #include <thread>
@@ -34,11 +35,22 @@ class Worker {
   bool busy() const { return busy_.load(); }
   const std::string& label() const { return label_; }
   const Progress& progress() const { return progress_; }
+  // A job made of several encodes (the sweep) says which one runs: step i of n (any thread).
+  void SetStep(int i, int n) {
+    steps_.store(n);
+    step_.store(i);
+  }
+  int step() const { return step_.load(); }
+  int steps() const { return steps_.load(); }
+  // Seconds since the current (or last) job started.
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count(); }
 
  private:
   RunQueue* queue_;
   Progress progress_;
   std::atomic<bool> busy_{false};
+  std::atomic<int> step_{0}, steps_{0};
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   std::string label_;
   std::thread thread_;
 };

@@ -110,6 +110,9 @@ inline std::shared_ptr<const CodingResult> SyntheticResult(const LoadedSequence&
     r->frames.push_back(std::move(f));
   }
   r->label = "synthetic";
+  r->settings.gof_size = gof;
+  r->settings.nodes = 24;
+  r->settings.iframe.qp = 10;
   r->evaluated = r->from_encoder = true;
   r->summary.diag = seq.diag;
   r->summary.rmse_seq = rms_sum / double(seq.frames.size());

@@ -8,6 +8,7 @@ namespace edmc::studio::keys {
 inline constexpr int kSpace = 32;
 inline constexpr int kMinus = 45;
 inline constexpr int kEqual = 61;  // the '+' key without shift
+inline constexpr int kRightBracket = 93;
 inline constexpr int kEscape = 256;
 inline constexpr int kEnter = 257;
 inline constexpr int kTab = 258;

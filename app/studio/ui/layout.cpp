@@ -5,12 +5,45 @@
 
 namespace edmc::studio {
 
-Layout ComputeLayout(float width, float height, float menu_height, float line, int sidebar) {
+namespace {
+
+// Comparing side by side: the decoded and error images each give their right half to B.
+void SplitColumns(Layout& l) {
+  for (int i : {1, 2}) {
+    Rect& a = l.images[size_t(i)];
+    const float half = std::floor((a.w - 2) / 2);
+    l.images[size_t(i + 2)] = {a.x + half + 2, a.y, std::max(1.0f, a.w - half - 2), a.h};
+    a.w = std::max(1.0f, half);
+  }
+}
+
+// Views across the whole window under an optional menu bar, and a caption band under them.
+Layout PresentationLayout(Layout l, float width, float top, float avail_h, float line, const LayoutOptions& o) {
+  const float caption_line = o.caption_line > 0 ? o.caption_line : 2 * line;
+  const float caption_h = std::floor(std::min(0.3f * avail_h, (o.split ? 2.6f : 1.6f) * caption_line + 20));
+  const float views_h = std::max(2.0f * line, avail_h - caption_h);
+  const float third = std::floor(width / 3.0f);
+  const float title_h = std::floor(caption_line + 10.0f);
+  for (int i = 0; i < 3; ++i) {
+    const float x = float(i) * third, w = i == 2 ? width - 2 * third : third;
+    l.views[size_t(i)] = {x, top, w, views_h};
+    l.images[size_t(i)] = {x + 1, top + title_h, std::max(1.0f, std::floor(w - 2)), std::max(1.0f, views_h - title_h - 1)};
+  }
+  l.caption = {0, top + views_h, width, caption_h};
+  if (o.split) SplitColumns(l);
+  return l;
+}
+
+}  // namespace
+
+Layout ComputeLayout(float width, float height, float menu_height, float line, const LayoutOptions& o) {
   Layout l;
+  l.split = o.split;
   const float top = menu_height;
   const float avail_h = std::max(1.0f, height - top);
+  if (o.present) return PresentationLayout(l, width, top, avail_h, line, o);
   const bool roomy = width >= kMinWidthForSidebar;
-  const bool show_sidebar = sidebar < 0 ? roomy : sidebar == 1;
+  const bool show_sidebar = o.sidebar < 0 ? roomy : o.sidebar == 1;
   const float sidebar_w = std::floor(std::clamp(0.21f * width, std::min(290.0f, 0.8f * width), 350.0f));
   if (show_sidebar) l.sidebar = {0, top, sidebar_w, avail_h};
   l.sidebar_over_views = show_sidebar && !roomy;
@@ -35,6 +68,7 @@ Layout ComputeLayout(float width, float height, float menu_height, float line, i
     if (footer_h > 0) l.footers[size_t(i)] = {x, top + title_h + image_h, w, footer_h};
     if (plots) l.plots[size_t(i)] = {x, top + views_h + timeline_h, w, plots_h};
   }
+  if (o.split) SplitColumns(l);
   return l;
 }
 

@@ -14,21 +14,37 @@ struct Rect {
   bool empty() const { return w <= 0 || h <= 0; }
 };
 
+// The images, by ViewId: source, decoded, error, and (comparing side by side) decoded B and
+// error B, which then take the right half of the decoded and error columns.
+inline constexpr int kImageCount = 5;
+
 struct Layout {
   Rect sidebar;                // empty when hidden
-  std::array<Rect, 3> views;   // each view's panel (title row + image)
-  std::array<Rect, 3> images;  // the image inside each view panel, in whole pixels
-  std::array<Rect, 3> footers; // under each image: legend and facts; empty on small windows
-  Rect timeline;
+  std::array<Rect, 3> views;   // each view column's panel (title row + image(s))
+  std::array<Rect, kImageCount> images;  // the images in whole pixels; [3], [4] empty unless split
+  std::array<Rect, 3> footers; // under each column: legend and facts; empty on small windows
+  Rect timeline;               // empty in the presentation layout
   std::array<Rect, 3> plots;   // drift, bits per frame, rate-distortion; empty when hidden
+  Rect caption;                // the presentation layout's caption; empty otherwise
   bool sidebar_over_views = false;  // a sidebar shown on a small window floats over the views
+  bool split = false;          // decoded and error columns show A | B
+};
+
+struct LayoutOptions {
+  int sidebar = -1;       // -1 automatic (by width), 0 hidden, 1 shown
+  bool split = false;     // comparing two runs side by side
+  bool present = false;   // presentation: views and a caption, no sidebar, timeline or plots
+  float caption_line = 0; // presentation: the caption font's line height
 };
 
 // Below these the sidebar and the plots are hidden by default.
 inline constexpr float kMinWidthForSidebar = 860, kMinHeightForPlots = 420;
 
-// `menu_height`: the menu bar's height; `line`: the font's line height (rows scale with it).
-// `sidebar`: -1 automatic (by width), 0 hidden, 1 shown.
-Layout ComputeLayout(float width, float height, float menu_height, float line, int sidebar = -1);
+// `menu_height`: the menu bar's height (0 in the presentation layout); `line`: the font's line
+// height (rows scale with it).
+Layout ComputeLayout(float width, float height, float menu_height, float line, const LayoutOptions& options);
+inline Layout ComputeLayout(float width, float height, float menu_height, float line, int sidebar = -1) {
+  return ComputeLayout(width, height, menu_height, line, LayoutOptions{sidebar});
+}
 
 }  // namespace edmc::studio

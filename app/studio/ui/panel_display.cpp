@@ -11,10 +11,49 @@ namespace edmc::studio {
 
 namespace {
 
+// The lock: one top for every run, as a share of the bbox diagonal (a figure that does not
+// depend on the run), chosen once from the first run or typed in.
+void LockControls(Model& m) {
+  ViewSettings& v = m.view;
+  bool locked = HeatLocked(m);
+  if (ImGui::Checkbox("Lock top at", &locked)) {
+    v.heat_lock = locked ? HeatLock::kOn : HeatLock::kOff;
+    if (locked && v.lock_fraction <= 0 && m.result && m.diag() > 0)
+      v.lock_fraction = std::max(1e-6, double(m.result->sequence_error_scale) / m.diag());
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The same colour scale for every run (and the drift plot's axis).\n"
+                      "By default locked while two runs are compared.");
+  ImGui::SameLine();
+  double percent = 100 * v.lock_fraction;
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("% diag").x - 12);
+  if (ImGui::InputDouble("% diag", &percent, 0, 0, "%.4g", ImGuiInputTextFlags_EnterReturnsTrue) && percent > 0) {
+    v.lock_fraction = std::min(percent, 100.0) / 100;
+    v.heat_lock = HeatLock::kOn;
+  }
+  if (v.heat_lock == HeatLock::kAuto) ImGui::TextDisabled("auto: locked while comparing");
+}
+
+void ColourControls(Model& m) {
+  ViewSettings& v = m.view;
+  int map = int(v.colormap);
+  const char* names[] = {"Turbo", "Viridis", "Cool-warm (diverging)"};
+  ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Colours").x - 12);
+  if (ImGui::Combo("Colours", &map, names, render::kColormapCount)) v.colormap = render::Colormap(map);
+  if (ImGui::Checkbox("Signed error (outside +, inside -)", &v.signed_error) && v.signed_error)
+    v.colormap = render::Colormap::kCoolWarm;  // a signed value wants the diverging map
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Distance with the side of the source surface: where the reconstruction\n"
+                      "bulges out (+, red) or sinks in (-, blue)");
+}
+
 void HeatRangeControls(Model& m) {
   ViewSettings& v = m.view;
   int mode = int(v.heat_mode);
   ImGui::TextUnformatted("Heatmap range");
+  LockControls(m);
+  ColourControls(m);
+  ImGui::BeginDisabled(HeatLocked(m));
   ImGui::RadioButton("Sequence", &mode, int(HeatRangeMode::kSequence));
   ImGui::SameLine();
   ImGui::RadioButton("Frame", &mode, int(HeatRangeMode::kFrame));
@@ -24,8 +63,9 @@ void HeatRangeControls(Model& m) {
     v.custom_min = r.min;
     v.custom_max = r.max;
   }
+  ImGui::EndDisabled();
   v.heat_mode = HeatRangeMode(mode);
-  if (v.heat_mode != HeatRangeMode::kCustom) return;
+  if (v.heat_mode != HeatRangeMode::kCustom || HeatLocked(m)) return;
   ImGui::PushItemWidth(0.5f * (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x));
   ImGui::InputFloat("##min", &v.custom_min, 0, 0, "min %.4g");
   ImGui::SameLine();

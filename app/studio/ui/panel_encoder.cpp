@@ -82,8 +82,8 @@ void Actions(PanelContext& c) {
     Hint("Encode at several key-node counts and Draco all-intra in the background; see the RD plot.");
     return;
   }
-  const std::string text = c.worker.label() + ": " + ProgressText(c.worker.progress());
-  ImGui::ProgressBar(ProgressFraction(c.worker.progress()), {-1, 0}, text.c_str());
+  const std::string text = JobProgressText(c.worker);
+  ImGui::ProgressBar(JobFraction(c.worker), {-1, 0}, text.c_str());
   if (ImGui::Button("Cancel", {-1, 0})) c.requests.cancel = true;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "app/studio/options.h"
 #include "app/studio/ui/keys.h"
 #include "app/studio/ui/panels.h"
 #include "app/studio/ui/theme.h"
@@ -23,8 +24,15 @@ constexpr KeyHelp kKeys[] = {
     {"Home / End", "first / last frame"},
     {"L", "loop on / off"},
     {"- / +", "slower / faster playback"},
-    {"E", "encode with the encoder panel's settings"},
-    {"Esc", "cancel the running job, close help, clear the selection"},
+    {"E", "encode with the encoder panel's settings (a new run)"},
+    {"V", "compare runs A and B (decoded and error views split A | B)"},
+    {"B", "flip: show A or B at full size, one key to switch"},
+    {"G / Shift+G", "go to the worst frame of the sequence / of this GoF"},
+    {"]", "select the next worse control region (worst first)"},
+    {"1 2 3 4", "camera: front, side, top, three-quarter"},
+    {"T", "turntable on / off"},
+    {"D", "presentation layout (Esc leaves it)"},
+    {"Esc", "cancel the job; else close help, leave presentation, clear the selection"},
     {"N", "key nodes on / off"},
     {"C", "control regions (tint by dominant node)"},
     {"W", "wireframe"},
@@ -82,6 +90,22 @@ void PlaybackKeys(Model& m) {
   if (Pressed(keys::kEqual, true) || Pressed(keys::kKeypadAdd, true)) ScaleSpeed(m.playback, 1.25f);
 }
 
+// A/B, drift jumps, camera presets, turntable and the presentation layout.
+void CompareKeys(Model& m) {
+  if (Pressed('V')) m.SetCompare(!m.compare.on);
+  if (Pressed('B') && m.comparing()) {
+    // From side by side, B first shows B alone; then it switches between the two.
+    if (!m.compare.flip) m.compare.flip = true, m.compare.show_b = true;
+    else m.compare.show_b = !m.compare.show_b;
+  }
+  if (Pressed('G')) GoToWorstFrame(m, ImGui::GetIO().KeyShift);
+  if (Pressed(keys::kRightBracket, true)) SelectNextWorseRegion(m);
+  for (int p = 0; p < 4; ++p)
+    if (Pressed('1' + p)) ApplyCameraPreset(m, CameraPreset(p));
+  if (Pressed('T')) m.turntable = !m.turntable;
+  if (Pressed('D')) m.present = !m.present;
+}
+
 }  // namespace
 
 void HandleShortcuts(PanelContext& c) {
@@ -94,6 +118,7 @@ void HandleShortcuts(PanelContext& c) {
   }
   PlaybackKeys(m);
   ViewKeys(m);
+  CompareKeys(m);
   if (Pressed('E') && !c.worker.busy() && m.sequence) c.requests.encode = true;
   if (Pressed('O')) m.show_browser = !m.show_browser;
   if (Pressed('P')) c.requests.screenshot = true;
@@ -102,6 +127,7 @@ void HandleShortcuts(PanelContext& c) {
   if (Pressed(keys::kEscape)) {
     if (c.worker.busy()) c.requests.cancel = true;
     else if (m.show_help || m.show_browser) m.show_help = m.show_browser = false;
+    else if (m.present) m.present = false;
     else m.selected_node = -1;
   }
 }

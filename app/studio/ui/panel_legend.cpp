@@ -1,6 +1,6 @@
-// The heatmap's colour legend: the Turbo bar (the same function the shader's colormap texture is
+// The heatmap's colour legend: the colormap's bar (the same function the shader's texture is
 // built from) with ticks in scene units, and the top of the range relative to the bounding-box
-// diagonal. In the error view's footer, or as a thin strip over the image on small windows.
+// diagonal, marked when it is locked. In the error view's footer, or as a thin strip over the image on small windows.
 #include <imgui.h>
 
 #include <algorithm>
@@ -17,13 +17,16 @@ namespace edmc::studio {
 
 namespace {
 
-ImU32 Turbo(float t) {
-  const render::Rgb c = render::ColormapTurbo(t);
+render::Colormap g_map = render::Colormap::kTurbo;  // the map of the legend being drawn
+
+ImU32 MapColor(float t) {
+  const render::Rgb c = render::ColormapRgb(g_map, t);
   return ImGui::ColorConvertFloat4ToU32({c.r, c.g, c.b, 1.0f});
 }
 
-const char* ModeText(HeatRangeMode m) {
-  switch (m) {
+const char* ModeText(const Model& model) {
+  if (HeatLocked(model)) return "locked";
+  switch (model.view.heat_mode) {
     case HeatRangeMode::kSequence: return "range fixed over the sequence";
     case HeatRangeMode::kFrame: return "range of this frame";
     case HeatRangeMode::kCustom: return "custom range";
@@ -35,14 +38,16 @@ void Bar(ImDrawList* d, float x0, float x1, float y, float h) {
   const int segments = 32;
   for (int i = 0; i < segments; ++i) {
     const float a = float(i) / segments, b = float(i + 1) / segments;
-    d->AddRectFilledMultiColor({x0 + a * (x1 - x0), y}, {x0 + b * (x1 - x0) + 0.5f, y + h}, Turbo(a), Turbo(b), Turbo(b),
-                               Turbo(a));
+    d->AddRectFilledMultiColor({x0 + a * (x1 - x0), y}, {x0 + b * (x1 - x0) + 0.5f, y + h}, MapColor(a), MapColor(b), MapColor(b),
+                               MapColor(a));
   }
 }
 
 // Tick labels under the bar, thinned so they never overlap.
 void Ticks(ImDrawList* d, const HeatRange& r, float x0, float x1, float y) {
-  const std::vector<double> ticks = NiceTicks(r.min, r.max, std::max(2, int((x1 - x0) / 80)));
+  // As many ticks as labels fit: a narrow legend (1024 px windows) still gets two or three.
+  const float label_w = ImGui::CalcTextSize(TickLabel(r.max, (r.max - r.min) / 4).c_str()).x + 12;
+  const std::vector<double> ticks = NiceTicks(r.min, r.max, std::max(1, int((x1 - x0) / std::max(40.0f, 1.6f * label_w))));
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : r.max - r.min;
   float last_right = -1e9f;
   for (double v : ticks) {
@@ -61,6 +66,7 @@ void Ticks(ImDrawList* d, const HeatRange& r, float x0, float x1, float y) {
 
 void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
   const HeatRange r = CurrentHeatRange(c.model);
+  g_map = c.model.view.colormap;
   const float line = ImGui::GetTextLineHeight();
   ImDrawList* d = ImGui::GetWindowDrawList();
   if (overlay) {  // small window: a strip over the bottom of the image, the two ends labelled
@@ -69,7 +75,9 @@ void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
     d->AddRectFilled(p0, p1, theme::kOverlayBg, 3.0f);
     const float x0 = p0.x + 4, x1 = p1.x - 4, y = p0.y + 3;
     Bar(d, x0, x1, y, bar_h);
-    const std::string lo = FormatValue(r.min), hi = FormatValue(r.max) + " units";
+    const std::string lo = FormatValue(r.min);
+    const std::string hi = HeatLocked(c.model) ? "locked " + FormatPercent(r.max / c.model.diag()) + " diag"
+                                               : FormatValue(r.max) + " units";
     d->AddText({x0, y + bar_h + 2}, theme::kTextDim, lo.c_str());
     d->AddText({x1 - ImGui::CalcTextSize(hi.c_str()).x, y + bar_h + 2}, theme::kTextDim, hi.c_str());
     return;
@@ -78,11 +86,16 @@ void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
   Bar(d, x0, x1, y, bar_h);
   Ticks(d, r, x0, x1, y + bar_h + 3);
   const std::string top = FormatValue(r.max), rel = FormatPercent(r.max / c.model.diag());
-  const std::string text = FitText({"scene units;  top " + top + " = " + rel + " of the bbox diagonal;  " +
-                                         ModeText(c.model.view.heat_mode),
-                                     "scene units;  top " + top + " = " + rel + " of bbox diagonal",
-                                     "units;  top = " + rel + " of bbox diag", "top = " + rel + " of diag"},
-                                    x1 - x0);
+  const bool locked = HeatLocked(c.model);
+  const std::string what = c.model.view.signed_error ? "signed, " : "";
+  const std::string text =
+      locked ? FitText({what + "scene units;  top locked at " + rel + " of the bbox diagonal (" + top + ")",
+                        "top locked at " + rel + " of bbox diagonal", "locked: " + rel + " of diag", "locked " + rel},
+                       x1 - x0)
+             : FitText({what + "scene units;  top " + top + " = " + rel + " of the bbox diagonal;  " + ModeText(c.model),
+                        "scene units;  top " + top + " = " + rel + " of bbox diagonal",
+                        "units;  top = " + rel + " of bbox diag", "top = " + rel + " of diag", rel},
+                       x1 - x0);
   d->PushClipRect({x0, area.y}, {x1, area.y + area.h}, true);
   d->AddText({x0, y + bar_h + 4 + line}, theme::kTextDim, text.c_str());
   d->PopClipRect();

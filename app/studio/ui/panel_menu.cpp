@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <numbers>
 
 #include "app/studio/options.h"
 #include "app/studio/ui/panels.h"
@@ -11,12 +12,33 @@
 
 namespace edmc::studio {
 
+void ApplyCameraPreset(Model& m, CameraPreset preset) {
+  constexpr float kPi = std::numbers::pi_v<float>;
+  float yaw = m.front_yaw, pitch = 0.08f;
+  switch (preset) {
+    case CameraPreset::kFront: break;
+    case CameraPreset::kSide: yaw += 0.5f * kPi; break;
+    case CameraPreset::kTop: pitch = 0.5f * kPi; break;  // clamped to 89 degrees
+    case CameraPreset::kThreeQuarter: yaw += 0.6f, pitch = 0.3f; break;
+  }
+  m.camera.set_orbit(yaw, pitch, m.camera.distance());
+  FitCamera(m);
+}
+
 namespace {
+
+void RecentMenu(PanelContext& c, bool busy) {
+  if (!ImGui::BeginMenu("Open recent", !c.model.recent.empty())) return;
+  for (const std::string& path : c.model.recent)
+    if (ImGui::MenuItem(path.c_str(), nullptr, false, !busy)) c.requests.open = path;
+  ImGui::EndMenu();
+}
 
 void FileMenu(PanelContext& c) {
   if (!ImGui::BeginMenu("File")) return;
   const bool busy = c.worker.busy();
   if (ImGui::MenuItem("Open...", "O", false, !busy)) c.model.show_browser = true;
+  RecentMenu(c, busy);
   if (ImGui::MenuItem("Open bundled CesiumMan", nullptr, false, !busy)) c.requests.open = DefaultSequence();
   ImGui::Separator();
   if (ImGui::MenuItem("Save screenshot", "P")) c.requests.screenshot = true;
@@ -25,7 +47,11 @@ void FileMenu(PanelContext& c) {
       if (ImGui::MenuItem(ViewName(ViewId(v)))) c.requests.view_screenshot = v;
     ImGui::EndMenu();
   }
-  if (ImGui::MenuItem("Record playback (PNG sequence)", nullptr, false, c.model.frame_count() > 0)) c.requests.record = true;
+  const bool frames = c.model.frame_count() > 0;
+  if (ImGui::MenuItem("Export video of playback (MP4)", nullptr, false, frames)) c.requests.video = true;
+  if (ImGui::MenuItem("Export turntable video (MP4)", nullptr, false, frames)) c.requests.turntable_video = true;
+  if (ImGui::MenuItem("Record playback (PNG sequence)", nullptr, false, frames)) c.requests.record = true;
+  if (ImGui::MenuItem("Export runs as CSV", nullptr, false, !c.model.runs.runs.empty())) c.requests.export_runs = true;
   ImGui::Separator();
   if (ImGui::MenuItem("Quit", "Ctrl+Q")) c.requests.quit = true;
   ImGui::EndMenu();
@@ -36,6 +62,8 @@ void EncodeMenu(PanelContext& c) {
   const bool busy = c.worker.busy(), open = c.model.sequence != nullptr;
   if (ImGui::MenuItem("Encode", "E", false, !busy && open)) c.requests.encode = true;
   if (ImGui::MenuItem("Rate-distortion sweep", nullptr, false, !busy && open)) c.requests.rd_sweep = true;
+  if (ImGui::MenuItem("Draco reference at A's qp", nullptr, false, !busy && open && c.model.result))
+    c.requests.draco_reference = true;
   if (ImGui::MenuItem("Cancel", "Esc", false, busy)) c.requests.cancel = true;
   ImGui::EndMenu();
 }
@@ -48,6 +76,19 @@ void ViewMenu(PanelContext& c) {
   ImGui::MenuItem("Wireframe", "W", &v.wireframe);
   ImGui::MenuItem("Flat shading", "S", &v.flat);
   ImGui::Separator();
+  bool compare = c.model.compare.on;
+  if (ImGui::MenuItem("Compare A/B", "V", &compare)) c.model.SetCompare(compare);
+  ImGui::MenuItem("Flip A/B (one at a time)", "B", &c.model.compare.flip, c.model.comparing());
+  ImGui::MenuItem("Presentation layout", "D", &c.model.present);
+  ImGui::MenuItem("Turntable", "T", &c.model.turntable);
+  if (ImGui::BeginMenu("Camera")) {
+    for (int p = 0; p < 4; ++p) {
+      const std::string key = std::to_string(p + 1);
+      if (ImGui::MenuItem(CameraPresetName(CameraPreset(p)), key.c_str())) ApplyCameraPreset(c.model, CameraPreset(p));
+    }
+    ImGui::EndMenu();
+  }
+  ImGui::Separator();
   bool sidebar = !c.layout.sidebar.empty();
   if (ImGui::MenuItem("Settings sidebar", "Tab", &sidebar)) c.model.sidebar = sidebar ? 1 : 0;
   if (ImGui::MenuItem("Fit camera", "F")) FitCamera(c.model);
@@ -59,13 +100,13 @@ void ViewMenu(PanelContext& c) {
 void StatusArea(PanelContext& c) {
   const float right = ImGui::GetWindowWidth() - 2 * ImGui::GetStyle().WindowPadding.x - 8;
   if (c.worker.busy()) {
-    const std::string text = c.worker.label() + ": " + ProgressText(c.worker.progress());
+    const std::string text = c.worker.label() + ": " + JobProgressText(c.worker);
     const float bar = 180, cancel = ImGui::CalcTextSize("Cancel").x + 16;
     const float x = right - bar - cancel - ImGui::CalcTextSize(text.c_str()).x - 24;
     ImGui::SameLine(std::max(x, ImGui::GetCursorPosX() + 20));
     ImGui::TextUnformatted(text.c_str());
     ImGui::SameLine();
-    ImGui::ProgressBar(ProgressFraction(c.worker.progress()), {bar, 0}, "");
+    ImGui::ProgressBar(JobFraction(c.worker), {bar, 0}, "");
     ImGui::SameLine();
     if (ImGui::SmallButton("Cancel")) c.requests.cancel = true;
     return;

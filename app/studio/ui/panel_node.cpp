@@ -13,13 +13,15 @@ void DrawNodePanel(PanelContext& c) {
   if (!ImGui::CollapsingHeader("Key node", ImGuiTreeNodeFlags_DefaultOpen)) return;
   Model& m = c.model;
   const bool selected = m.selected_node >= 0;
-  const NodeInfo n = DescribeNode(m, selected ? m.selected_node : m.hovered_node);
+  const int side = selected ? m.selected_side : m.hovered_side;
+  const NodeInfo n = DescribeNode(m, selected ? m.selected_node : m.hovered_node, side);
   if (n.index < 0) {
     ImGui::TextDisabled(m.overlay() ? "Hover or click a node in the decoded view" : "No key nodes in this frame");
     ImGui::Spacing();
     return;
   }
-  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(theme::kHighlight), "Node %d", n.index);
+  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(theme::kHighlight), "Node %d%s", n.index,
+                     m.comparing() ? (side == 1 ? " of B" : " of A") : "");
   ImGui::SameLine();
   ImGui::TextDisabled(selected ? "(selected)" : "(hovered)");
   if (selected) {

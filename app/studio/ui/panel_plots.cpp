@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "app/studio/model_queries.h"
 #include "app/studio/ui/format.h"
 #include "app/studio/ui/panels.h"
 #include "app/studio/ui/plot.h"
@@ -39,7 +40,9 @@ void FrameMarks(const PlotArea& a, const CodingResult& r, int current) {
 }
 
 // Polyline broken at every I-frame, so each GoF's drift reads as its own rising segment.
-void GofSeries(const PlotArea& a, const CodingResult& r, const std::vector<double>& y, ImU32 col) {
+void GofSeries(const PlotArea& a, const CodingResult& r, std::vector<double> y, ImU32 col) {
+  // Values above a locked axis are drawn at its top, so the line says "off the scale".
+  for (double& v : y) v = std::min(v, a.y1);
   std::vector<ImVec2> pts;
   auto flush = [&] {
     if (pts.size() > 1) a.draw->AddPolyline(pts.data(), int(pts.size()), col, 0, 2.0f);
@@ -63,32 +66,56 @@ ImVec2 PlotSize(const Rect& r) { return {r.w - 2 * ImGui::GetStyle().WindowPaddi
 
 }  // namespace
 
+// The drift series of one result: the symmetric METRO RMS per frame, and the mean vertex
+// distance (only without a comparison, to keep two runs readable).
+struct DriftSeries {
+  std::vector<double> rms, mean;
+  double top = 0;
+};
+DriftSeries DriftOf(const CodingResult* r, bool with_mean) {
+  DriftSeries d;
+  for (int t = 0; r && t < r->frame_count(); ++t) {
+    if (r->evaluated) d.rms.push_back(r->frame_errors[size_t(t)].rms_sym), d.top = std::max(d.top, d.rms.back());
+    if (with_mean && !r->frames[size_t(t)].vertex_error.empty())
+      d.mean.push_back(MeanVertexError(r->frames[size_t(t)])), d.top = std::max(d.top, d.mean.back());
+  }
+  return d;
+}
+
 void DrawDriftPlot(PanelContext& c) {
   if (BeginFixedWindow("##drift", c.layout.plots[0], ImGuiWindowFlags_NoScrollbar)) {
-    const CodingResult* r = c.model.result.get();
-    const int n = r ? r->frame_count() : 0;
-    std::vector<double> rms, mean;
-    double top = 0;
-    for (int t = 0; t < n; ++t) {
-      if (r->evaluated) rms.push_back(r->frame_errors[size_t(t)].rms_sym), top = std::max(top, rms.back());
-      if (!r->frames[size_t(t)].vertex_error.empty())
-        mean.push_back(MeanVertexError(r->frames[size_t(t)])), top = std::max(top, mean.back());
+    const Model& m = c.model;
+    const CodingResult* r = m.result.get();
+    const CodingResult* rb = m.comparing() ? m.result_b.get() : nullptr;
+    const int n = m.frame_count();
+    const DriftSeries da = DriftOf(r, !rb), db = DriftOf(rb, false);
+    const double top = std::max(da.top, db.top);
+    // Locked, the axis is the heatmap's locked top: the same scale for every run.
+    const bool locked = HeatLocked(m);
+    const double y1 = locked ? LockedTop(m) : top > 0 ? 1.12 * top : 1;
+    PlotSpec spec{"Error per frame (drift)", "frame", locked ? "units, locked" : "scene units", -0.5,
+                  std::max(0.5, n - 0.5), 0, y1, true, {}};
+    if (rb) {
+      spec.legend = {{"RMS A", theme::kPredicted}, {"RMS B", theme::kRunB}};
+    } else {
+      if (!da.rms.empty()) spec.legend.push_back({"RMS", theme::kPredicted});
+      if (!da.mean.empty()) spec.legend.push_back({"mean", kMeanColor});
     }
-    PlotSpec spec{"Error per frame (drift)", "frame", "scene units", -0.5, std::max(0.5, n - 0.5), 0,
-                  top > 0 ? 1.12 * top : 1, true, {}};
-    if (rms.size() == size_t(n) && n) spec.legend.push_back({"RMS", theme::kPredicted});
-    if (mean.size() == size_t(n) && n) spec.legend.push_back({"mean", kMeanColor});
     const PlotArea a = BeginPlot("##drift_plot", spec, PlotSize(c.layout.plots[0]));
     if (n == 0 || top <= 0) {
       PlotEmptyText(a, r ? "no source to compare with" : "encode to see the drift");
     } else {
-      FrameMarks(a, *r, c.model.frame());
-      if (mean.size() == size_t(n)) GofSeries(a, *r, mean, kMeanColor);
-      if (rms.size() == size_t(n)) GofSeries(a, *r, rms, theme::kPredicted);
+      FrameMarks(a, *r, m.frame());
+      if (da.mean.size() == size_t(r->frame_count())) GofSeries(a, *r, da.mean, kMeanColor);
+      if (da.rms.size() == size_t(r->frame_count())) GofSeries(a, *r, da.rms, theme::kPredicted);
+      if (rb && db.rms.size() == size_t(rb->frame_count())) GofSeries(a, *rb, db.rms, theme::kRunB);
       if (int t = HoveredFrame(a, n); t >= 0) {
-        ImGui::SetTooltip("frame %d (%s)\nRMS, METRO both ways: %s\nmean vertex distance: %s", t, IsIntra(*r, t) ? "I" : "P",
-                          rms.empty() ? "-" : FormatValue(rms[size_t(t)]).c_str(),
-                          mean.empty() ? "-" : FormatValue(mean[size_t(t)]).c_str());
+        auto at = [t](const std::vector<double>& v) { return size_t(t) < v.size() ? FormatValue(v[size_t(t)]) : std::string("-"); };
+        if (rb)
+          ImGui::SetTooltip("frame %d\nRMS A: %s\nRMS B: %s", t, at(da.rms).c_str(), at(db.rms).c_str());
+        else
+          ImGui::SetTooltip("frame %d (%s)\nRMS, METRO both ways: %s\nmean vertex distance: %s", t,
+                            t < r->frame_count() && IsIntra(*r, t) ? "I" : "P", at(da.rms).c_str(), at(da.mean).c_str());
         if (ImGui::IsMouseClicked(0)) SeekFrame(c.model.playback, t, n);
       }
     }
@@ -102,18 +129,27 @@ void DrawBitsPlot(PanelContext& c) {
     const CodingResult* r = c.model.result.get();
     const int n = r ? r->frame_count() : 0;
     double top = 0;
+    const CodingResult* rb = c.model.comparing() ? c.model.result_b.get() : nullptr;
     for (int t = 0; t < n; ++t) top = std::max(top, r->frames[size_t(t)].info.bits / 1000.0);
+    for (int t = 0; rb && t < rb->frame_count(); ++t) top = std::max(top, rb->frames[size_t(t)].info.bits / 1000.0);
     PlotSpec spec{"Bits per frame", "frame", "kbit", -0.5, std::max(0.5, n - 0.5), 0, top > 0 ? 1.12 * top : 1, true,
                   {{"I-frame", theme::kIntra}, {"P-frame", theme::kPredicted}}};
+    if (rb) spec.legend.push_back({"B", theme::kRunB});
     const PlotArea a = BeginPlot("##bits_plot", spec, PlotSize(c.layout.plots[1]));
     if (n == 0) {
       PlotEmptyText(a, "encode to see the rate");
     } else {
-      const float half = std::max(1.0f, 0.36f * (a.Map(1, 0).x - a.Map(0, 0).x));
+      const float cell = a.Map(1, 0).x - a.Map(0, 0).x, half = std::max(1.0f, 0.36f * cell);
+      // Comparing: A's bar on the left half of each frame, B's (magenta outline) on the right.
+      const float w = rb ? half : 2 * half, shift = rb ? -0.5f * half : 0;
       for (int t = 0; t < n; ++t) {
         const ImVec2 p = a.Map(t, r->frames[size_t(t)].info.bits / 1000.0);
         const ImU32 col = IsIntra(*r, t) ? theme::kIntra : theme::kPredicted;
-        a.draw->AddRectFilled({p.x - half, p.y}, {p.x + half, a.max.y}, col);
+        a.draw->AddRectFilled({p.x + shift - 0.5f * w, p.y}, {p.x + shift + 0.5f * w, a.max.y}, col);
+        if (rb && t < rb->frame_count()) {
+          const ImVec2 q = a.Map(t, rb->frames[size_t(t)].info.bits / 1000.0);
+          a.draw->AddRectFilled({q.x, q.y}, {q.x + w, a.max.y}, theme::kRunB);
+        }
         if (t == c.model.frame()) a.draw->AddRect({p.x - half - 2, p.y - 2}, {p.x + half + 2, a.max.y}, IM_COL32_WHITE, 0, 0, 1.5f);
       }
       if (int t = HoveredFrame(a, n); t >= 0) {

@@ -26,9 +26,11 @@ void Messages(PanelContext& c) {
 void DrawSidebar(PanelContext& c) {
   if (BeginFixedWindow("##sidebar", c.layout.sidebar)) {
     DrawEncoderPanel(c);
+    DrawRunsPanel(c);
     DrawStatsPanel(c);
     DrawDisplayPanel(c);
     DrawNodePanel(c);
+    DrawDriftPanel(c);
     Messages(c);
   }
   ImGui::End();

@@ -63,10 +63,44 @@ void ResultRows(const Model& m, const CodingResult& r) {
   Row(key.c_str(), frame);
 }
 
+// Comparing: the figures of A and B side by side.
+void CompareRows(const Model& m) {
+  if (!ImGui::BeginTable("##ab", 3, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) return;
+  ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("Hausdorff").x + 6);
+  ImGui::TableSetupColumn("A");
+  ImGui::TableSetupColumn("B");
+  ImGui::TableHeadersRow();
+  const CodingResult* r[2] = {m.result.get(), m.result_b.get()};
+  auto row = [&](const char* key, auto value) {
+    ImGui::TableNextColumn();
+    ImGui::TextDisabled("%s", key);
+    for (const CodingResult* x : r) {
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(value(*x).c_str());
+    }
+  };
+  row("bpvf", [](const CodingResult& x) { return FormatValue(x.bpvf()); });
+  row("RMSE", [](const CodingResult& x) { return x.evaluated ? FormatPercent(x.summary.rmse_seq_over_diag) : std::string("-"); });
+  row("Hausdorff", [](const CodingResult& x) { return x.evaluated ? FormatPercent(x.summary.hausdorff_over_diag) : std::string("-"); });
+  row("frames", [](const CodingResult& x) { return std::to_string(x.frame_count()) + " (" + std::to_string(x.pframe_count()) + " P)"; });
+  if (m.view.show_timings) row("encode", [](const CodingResult& x) { return FormatSeconds(x.encode_seconds); });
+  const int t = m.frame();
+  row("frame RMS", [t](const CodingResult& x) {
+    return x.evaluated && size_t(t) < x.frame_errors.size() ? FormatValue(x.frame_errors[size_t(t)].rms_sym) : std::string("-");
+  });
+  ImGui::EndTable();
+  ImGui::TextDisabled("RMSE and Hausdorff as %% of the bbox diagonal");
+}
+
 }  // namespace
 
 void DrawStatsPanel(PanelContext& c) {
   if (!ImGui::CollapsingHeader("Statistics", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (c.model.comparing()) {
+    CompareRows(c.model);
+    ImGui::Spacing();
+    return;
+  }
   if (ImGui::BeginTable("##stats", 2, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
     ImGui::TableSetupColumn("k", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("verts/frame").x + 6);
     ImGui::TableSetupColumn("v", ImGuiTableColumnFlags_WidthStretch);

@@ -1,5 +1,6 @@
-// The three synchronized views: source M_t, decoded M'_t (key nodes, control regions) and the
-// error heatmap, sharing one orbit camera. Left drag rotates, right/middle (or Shift+left) drag
+// The synchronized views: source M_t, decoded M'_t (key nodes, control regions) and the error
+// heatmap, sharing one orbit camera; while two runs are compared the decoded and error columns
+// show A | B side by side (or one of them, flipped with B). Left drag rotates, right/middle (or Shift+left) drag
 // pans, the wheel zooms, a double click fits. Hovering the decoded view picks key nodes; a click
 // selects one (or clears the selection).
 #include <imgui.h>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "app/studio/model_queries.h"
+#include "app/studio/scene.h"
 #include "app/studio/ui/format.h"
 #include "app/studio/ui/panels.h"
 #include "app/studio/ui/theme.h"
@@ -23,15 +25,39 @@ struct Titles {
   std::string short_left;  // when the view is too narrow for `left`
 };
 
+// "A  #3" and the run's name: which run a view of a comparison shows.
+std::string RunTag(const Model& m, int side) {
+  if (!m.comparing()) return "";
+  const Run* r = m.runs.Find(side == 1 ? m.runs.b : m.runs.a);
+  return std::string(side == 1 ? "B" : "A") + (r ? "  #" + std::to_string(r->id) + " " + r->name : "");
+}
+
+// The frame as the timeline labels it: by position, or by the number in its file's name.
+std::string FrameLabel(const Model& m) {
+  const LoadedSequence* s = m.sequence.get();
+  const int t = m.frame();
+  if (m.view.file_numbers && s && t < int(s->file_numbers.size()) && s->file_numbers[size_t(t)] >= 0)
+    return "file " + std::to_string(s->file_numbers[size_t(t)]);
+  return "frame " + std::to_string(t);
+}
+
 Titles TitlesOf(const Model& m, ViewId v) {
-  const EncodedFrame* f = m.coded_frame();
+  const int side = std::max(0, Scene::SideOf(m, v));
+  const EncodedFrame* f = m.coded_frame(side);
+  const std::string tag = RunTag(m, side);
+  if (!tag.empty() && v != ViewId::kSource) {
+    const bool error = v == ViewId::kError || v == ViewId::kErrorB;
+    std::string right = f ? std::string(f->info.type == format::FrameType::kIntra ? "I" : "P") : "";
+    if (f && f->model && !error) right += "  |  " + std::to_string(f->model->node_vertices.size()) + " nodes";
+    return {tag, right, tag.substr(0, tag.find(' ', 4))};
+  }
   switch (v) {
     case ViewId::kSource: {
       const Mesh* s = m.source_frame();
-      return {"Source  M_t", s ? "frame " + std::to_string(m.frame()) + "  |  " + FormatCount(s->vertex_count()) + " verts" : "",
-              "Source"};
+      return {"Source  M_t", s ? FrameLabel(m) + "  |  " + FormatCount(s->vertex_count()) + " verts" : "", "Source"};
     }
-    case ViewId::kDecoded: {
+    case ViewId::kDecoded:
+    case ViewId::kDecodedB: {
       if (!f) return {"Decoded  M'_t", "", "Decoded"};
       std::string r = std::string(f->info.type == format::FrameType::kIntra ? "I-frame" : "P-frame") + "  |  GoF " +
                       std::to_string(f->info.gof);
@@ -39,7 +65,8 @@ Titles TitlesOf(const Model& m, ViewId v) {
       const bool intra = f->info.type == format::FrameType::kIntra;
       return {intra ? "Decoded  M'_t" : "Predicted  M'_t", r, intra ? "Decoded" : "Predicted"};
     }
-    case ViewId::kError: {
+    case ViewId::kError:
+    case ViewId::kErrorB: {
       std::string r;
       if (f && !f->vertex_error.empty()) {
         double sum = 0;
@@ -62,11 +89,15 @@ std::vector<std::string> EmptyReason(const PanelContext& c, ViewId v) {
     if (m.source_frame()) return {};
     return {"No source sequence for this stream", "No source"};
   }
-  if (!m.coded_frame()) {
+  const int side = std::max(0, Scene::SideOf(m, v));
+  const EncodedFrame* f = m.coded_frame(side);
+  if (!f) {
+    if (side == 1 && m.result_b) return {"Run B has no frame " + std::to_string(m.frame()), "No frame"};
     if (c.worker.busy()) return {"Encoding..."};
     return {"Press Encode (E) to see the reconstruction", "Press Encode (E)", "Encode (E)"};
   }
-  if (v == ViewId::kError && m.coded_frame()->vertex_error.empty()) return {"No source to compare with", "No source"};
+  if ((v == ViewId::kError || v == ViewId::kErrorB) && f->vertex_error.empty())
+    return {"No source to compare with", "No source"};
   return {};
 }
 
@@ -83,7 +114,7 @@ void Title(ImDrawList* d, const Rect& r, const Titles& t, float line) {
 }
 
 // Under each image: what its colours mean and a few facts (never over the mesh).
-void Footer(PanelContext& c, ViewId v, const Rect& r) {
+void Footer(PanelContext& c, ViewId v, const Rect& r, bool any_error) {
   if (r.empty()) return;
   ImDrawList* d = ImGui::GetWindowDrawList();
   const Model& m = c.model;
@@ -120,7 +151,7 @@ void Footer(PanelContext& c, ViewId v, const Rect& r) {
       d->AddText({x, y}, theme::kText, (FormatCount(f->mesh.vertex_count()) + " vertices").c_str());
       d->AddText({x, y + line + 2}, theme::kTextDim, "Draco I-frame: no key nodes");
     }
-  } else if (m.coded_frame() && !m.coded_frame()->vertex_error.empty()) {
+  } else if (any_error) {
     DrawHeatLegend(c, r, /*overlay=*/false);
   }
   d->PopClipRect();
@@ -141,48 +172,69 @@ void CameraInput(Model& m, const Rect& img) {
 }
 
 // Hover picks a node in the decoded view; a click (no drag) selects it or clears the selection.
-void NodeInput(Model& m, const Rect& img) {
+void NodeInput(Model& m, const Rect& img, int side) {
   ImGuiIO& io = ImGui::GetIO();
   const bool dragging = ImGui::IsItemActive() && io.MouseDragMaxDistanceSqr[0] > 9;
-  if (ImGui::IsItemHovered() && !dragging)
-    m.hovered_node = PickNode(m, io.MousePos.x - img.x, io.MousePos.y - img.y, int(img.w), int(img.h));
-  if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[0] <= 9 && !io.KeyShift)
-    m.selected_node = m.hovered_node;
-  if (m.hovered_node >= 0 && !dragging) {
-    const NodeInfo n = DescribeNode(m, m.hovered_node);
+  if (ImGui::IsItemHovered() && !dragging) {
+    m.hovered_node = PickNode(m, io.MousePos.x - img.x, io.MousePos.y - img.y, int(img.w), int(img.h), side);
+    m.hovered_side = side;
+  }
+  if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[0] <= 9 && !io.KeyShift) {
+    m.selected_node = m.hovered_side == side ? m.hovered_node : -1;
+    m.selected_side = side;
+  }
+  if (m.hovered_node >= 0 && m.hovered_side == side && !dragging && ImGui::IsItemHovered()) {
+    const NodeInfo n = DescribeNode(m, m.hovered_node, side);
     ImGui::SetTooltip("node %d  |  %zu vertices%s", n.index, n.region_vertices,
-                      m.selected_node == n.index ? "  (selected)" : "\nclick to select");
+                      m.selected_node == n.index && m.selected_side == side ? "  (selected)" : "\nclick to select");
   }
 }
 
-void DrawView(PanelContext& c, ViewId v) {
-  const int i = int(v);
-  const Rect& r = c.layout.views[size_t(i)];
-  const Rect& img = c.layout.images[size_t(i)];
-  const std::string name = std::string("##view_") + ViewName(v);
+// One image of a column: its title, the picture, mouse input, and why it is empty if it is.
+void DrawImage(PanelContext& c, ViewId v, const Rect& img, float title_y, bool* shows_error) {
+  ImDrawList* d = ImGui::GetWindowDrawList();
+  const float line = ImGui::GetTextLineHeight();
+  const Rect title{img.x - 1, title_y, img.w + 2, img.y - title_y};
+  Title(d, title, TitlesOf(c.model, v), line);
+  ImGui::SetCursorScreenPos({img.x, img.y});
+  ImGui::PushID(int(v));
+  ImGui::InvisibleButton("##canvas", {img.w, img.h},
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                             ImGuiButtonFlags_MouseButtonMiddle);
+  ImGui::PopID();
+  const unsigned tex = c.scene.texture(v);
+  d->AddImage(reinterpret_cast<ImTextureID>(static_cast<uintptr_t>(tex)), {img.x, img.y}, {img.x + img.w, img.y + img.h},
+              {0, 1}, {1, 0});
+  CameraInput(c.model, img);
+  if (v == ViewId::kDecoded || v == ViewId::kDecodedB) NodeInput(c.model, img, std::max(0, Scene::SideOf(c.model, v)));
+  const std::vector<std::string> empty = EmptyReason(c, v);
+  if (!empty.empty()) {
+    const std::string text = FitText(empty, img.w - 16);
+    const ImVec2 s = ImGui::CalcTextSize(text.c_str());
+    d->PushClipRect({img.x, img.y}, {img.x + img.w, img.y + img.h}, true);
+    d->AddText({img.x + std::max(4.0f, 0.5f * (img.w - s.x)), img.y + 0.5f * (img.h - s.y)}, theme::kTextDim, text.c_str());
+    d->PopClipRect();
+  } else if (v == ViewId::kError || v == ViewId::kErrorB) {
+    *shows_error = true;
+  }
+}
+
+// A column: source, decoded (A | B when split) or error (A | B), with its footer.
+void DrawColumn(PanelContext& c, int column) {
+  const Rect& r = c.layout.views[size_t(column)];
+  const std::string name = "##view_" + std::to_string(column);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {0, 0});
   if (BeginFixedWindow(name.c_str(), r, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
-    ImDrawList* d = ImGui::GetWindowDrawList();
-    Title(d, r, TitlesOf(c.model, v), ImGui::GetTextLineHeight());
-    ImGui::SetCursorScreenPos({img.x, img.y});
-    ImGui::InvisibleButton("##canvas", {img.w, img.h},
-                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                               ImGuiButtonFlags_MouseButtonMiddle);
-    const unsigned tex = c.scene.texture(v);
-    d->AddImage(reinterpret_cast<ImTextureID>(static_cast<uintptr_t>(tex)), {img.x, img.y},
-                {img.x + img.w, img.y + img.h}, {0, 1}, {1, 0});
-    CameraInput(c.model, img);
-    if (v == ViewId::kDecoded) NodeInput(c.model, img);
-    const std::vector<std::string> empty = EmptyReason(c, v);
-    const Rect& footer = c.layout.footers[size_t(i)];
-    if (!empty.empty()) {
-      const std::string text = FitText(empty, img.w - 16);
-      const ImVec2 s = ImGui::CalcTextSize(text.c_str());
-      d->AddText({img.x + 0.5f * (img.w - s.x), img.y + 0.5f * (img.h - s.y)}, theme::kTextDim, text.c_str());
-    } else if (v == ViewId::kError && footer.empty()) {
-      DrawHeatLegend(c, img, /*overlay=*/true);
+    bool shows_error = false;
+    DrawImage(c, ViewId(column), c.layout.images[size_t(column)], r.y, &shows_error);
+    if (column > 0 && c.layout.split) DrawImage(c, ViewId(column + 2), c.layout.images[size_t(column + 2)], r.y, &shows_error);
+    const Rect& footer = c.layout.footers[size_t(column)];
+    if (column == 2 && shows_error && footer.empty()) {
+      const Rect& a = c.layout.images[2];
+      const Rect& b = c.layout.split ? c.layout.images[4] : a;
+      DrawHeatLegend(c, {a.x, a.y, b.x + b.w - a.x, a.h}, /*overlay=*/true);
     }
-    Footer(c, v, footer);
+    Footer(c, ViewId(column), footer, shows_error);
   }
   ImGui::End();
   ImGui::PopStyleVar();
@@ -192,7 +244,7 @@ void DrawView(PanelContext& c, ViewId v) {
 
 void DrawViewsPanel(PanelContext& c) {
   c.model.hovered_node = -1;
-  for (int v = 0; v < kViewCount; ++v) DrawView(c, ViewId(v));
+  for (int column = 0; column < 3; ++column) DrawColumn(c, column);
 }
 
 }  // namespace edmc::studio

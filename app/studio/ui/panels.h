@@ -21,6 +21,10 @@ struct UiRequests {
   bool screenshot = false;     // PNG of the window
   int view_screenshot = -1;    // PNG of one view (ViewId)
   bool record = false;         // PNG sequence of one playback
+  bool video = false;          // MP4 of one playback (PNG frames without ffmpeg)
+  bool turntable_video = false;  // MP4 of one whole turn of the camera
+  bool export_runs = false;    // the run list as CSV
+  bool draco_reference = false;  // encode Draco all-intra at A's qp (the caption's ratio)
   bool quit = false;
 };
 
@@ -37,6 +41,9 @@ void DrawSidebar(PanelContext& c);           // panel_sidebar.cpp: the sections 
 void DrawEncoderPanel(PanelContext& c);      // panel_encoder.cpp
 void DrawDisplayPanel(PanelContext& c);      // panel_display.cpp
 void DrawNodePanel(PanelContext& c);         // panel_node.cpp
+void DrawRunsPanel(PanelContext& c);         // panel_runs.cpp: the run list, A/B, CSV
+void DrawDriftPanel(PanelContext& c);        // panel_drift.cpp: per-region errors, worst frame
+void DrawCaption(PanelContext& c);           // panel_caption.cpp: the presentation caption
 void DrawStatsPanel(PanelContext& c);        // panel_stats.cpp
 void DrawViewsPanel(PanelContext& c);        // panel_views.cpp: three images, camera, picking
 // panel_legend.cpp: in the error view's footer, or (overlay) as a strip over its image.
@@ -50,6 +57,14 @@ void DrawFileBrowser(PanelContext& c);       // panel_browser.cpp
 
 // The keys of the help overlay, handled once per frame by the app (not while typing).
 void HandleShortcuts(PanelContext& c);       // panel_help.cpp
+
+// Drift actions shared by the panel and the keys (panel_drift.cpp): the worst frame of the
+// sequence (or of the current GoF), and the next region in order of decreasing error.
+void GoToWorstFrame(Model& m, bool gof_only);
+void SelectNextWorseRegion(Model& m);
+
+// Camera presets and the turntable (panel_menu.cpp), relative to the way the person faces.
+void ApplyCameraPreset(Model& m, CameraPreset preset);
 
 // The first of `longest_first` that fits in `width` pixels (else the last).
 std::string FitText(const std::vector<std::string>& longest_first, float width);

@@ -24,6 +24,21 @@ std::vector<double> NiceTicks(double lo, double hi, int target) {
   return ticks;
 }
 
+std::vector<double> LogTicks(double lo, double hi) {
+  std::vector<double> ticks;
+  if (!(lo > 0) || !(hi > lo) || !std::isfinite(hi)) return ticks;
+  const int k0 = int(std::floor(std::log10(lo))), k1 = int(std::ceil(std::log10(hi)));
+  const bool fine = k1 - k0 <= 3;
+  for (int k = k0; k <= k1; ++k)
+    for (double m : fine ? std::vector<double>{1, 2, 5} : std::vector<double>{1}) {
+      const double v = m * std::pow(10.0, k);
+      if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) ticks.push_back(v);
+    }
+  // Less than a decade: log is nearly linear there, and round linear ticks read better.
+  if (ticks.size() < 2) ticks = NiceTicks(lo, hi, 3);
+  return ticks;
+}
+
 std::string TickLabel(double value, double step) {
   char buf[32];
   if (value == 0) return "0";
@@ -37,19 +52,34 @@ std::string TickLabel(double value, double step) {
   return buf;
 }
 
+namespace {
+// Where v falls in [a, b], 0..1, on a linear or a logarithmic scale (non-positive values of a
+// log axis go to its bottom edge).
+double Fraction(double v, double a, double b, bool log) {
+  if (log) {
+    if (!(a > 0) || !(b > a)) return 0.5;
+    return (std::log10(std::max(v, a * 1e-3)) - std::log10(a)) / (std::log10(b) - std::log10(a));
+  }
+  return b > a ? (v - a) / (b - a) : 0.5;
+}
+}  // namespace
+
 ImVec2 PlotArea::Map(double x, double y) const {
-  const double tx = x1 > x0 ? (x - x0) / (x1 - x0) : 0.5;
-  const double ty = y1 > y0 ? (y - y0) / (y1 - y0) : 0.5;
+  const double tx = Fraction(x, x0, x1, log_x);
+  const double ty = Fraction(y, y0, y1, log_y);
   return {float(min.x + tx * (max.x - min.x)), float(max.y - ty * (max.y - min.y))};
 }
 
 double PlotArea::XAt(float px) const {
-  return max.x > min.x ? x0 + (x1 - x0) * double(px - min.x) / double(max.x - min.x) : x0;
+  const double f = max.x > min.x ? double(px - min.x) / double(max.x - min.x) : 0;
+  if (log_x && x0 > 0 && x1 > x0) return std::pow(10.0, std::log10(x0) + f * (std::log10(x1) - std::log10(x0)));
+  return x0 + (x1 - x0) * f;
 }
 
 namespace {
 
 std::vector<double> XTicks(const PlotSpec& spec, float width) {
+  if (spec.log_x) return LogTicks(spec.x0, spec.x1);
   const int target = std::max(2, int(width / 70));
   std::vector<double> t = NiceTicks(spec.x0, spec.x1, target);
   if (spec.integer_x) {
@@ -68,7 +98,7 @@ void YAxis(const PlotArea& a, const std::vector<double>& ticks) {
   for (double v : ticks) {
     const ImVec2 p = a.Map(a.x0, v);
     a.draw->AddLine({a.min.x, p.y}, {a.max.x, p.y}, theme::kGrid);
-    const std::string s = TickLabel(v, step);
+    const std::string s = TickLabel(v, a.log_y ? v : step);
     a.draw->AddText({a.min.x - 6 - Width(s.c_str()), p.y - 0.5f * line}, theme::kTextDim, s.c_str());
   }
   a.draw->AddLine({a.min.x, a.min.y}, {a.min.x, a.max.y}, theme::kAxis);
@@ -78,11 +108,15 @@ void YAxis(const PlotArea& a, const std::vector<double>& ticks) {
 void XAxis(const PlotArea& a, const PlotSpec& spec) {
   const std::vector<double> ticks = XTicks(spec, a.max.x - a.min.x);
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
+  float last_right = -1e9f;
   for (double v : ticks) {
     const ImVec2 p = a.Map(v, a.y0);
+    const std::string s = TickLabel(v, spec.log_x ? v : step);
+    const float lx = p.x - 0.5f * Width(s.c_str());
+    if (lx < last_right + 6) continue;  // log ticks crowd at the top of a decade
     a.draw->AddLine({p.x, a.max.y}, {p.x, a.max.y + 4}, theme::kAxis);
-    const std::string s = TickLabel(v, step);
-    a.draw->AddText({p.x - 0.5f * Width(s.c_str()), a.max.y + 5}, theme::kTextDim, s.c_str());
+    a.draw->AddText({lx, a.max.y + 5}, theme::kTextDim, s.c_str());
+    last_right = lx + Width(s.c_str());
   }
   a.draw->AddLine({a.min.x, a.max.y}, {a.max.x, a.max.y}, theme::kAxis);
   const float xl = Width(spec.x_label);
@@ -125,15 +159,24 @@ PlotArea BeginPlot(const char* id, const PlotSpec& spec, ImVec2 size) {
   size.y = std::max(size.y, 40.0f);
   ImGui::InvisibleButton(id, size);
   const float line = ImGui::GetTextLineHeight();
-  const std::vector<double> yt = NiceTicks(spec.y0, spec.y1, std::max(2, int(size.y / (2.2f * line))));
+  std::vector<double> yt = spec.log_y ? LogTicks(spec.y0, spec.y1)
+                                      : NiceTicks(spec.y0, spec.y1, std::max(2, int(size.y / (2.2f * line))));
   const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
+  if (spec.log_y) {  // thin crowded log ticks so labels keep a line apart
+    const float px_per_decade = (size.y - 3 * line) / float(std::max(1e-9, std::log10(spec.y1 / spec.y0)));
+    std::vector<double> kept;
+    for (double v : yt)
+      if (kept.empty() || px_per_decade * std::log10(v / kept.back()) > 1.3f * line) kept.push_back(v);
+    yt = kept;
+  }
   float label_w = 0;  // the widest y label sets the left margin
-  for (double v : yt) label_w = std::max(label_w, Width(TickLabel(v, ystep).c_str()));
+  for (double v : yt) label_w = std::max(label_w, Width(TickLabel(v, spec.log_y ? v : ystep).c_str()));
 
   a.min = {origin.x + label_w + 12, origin.y + line + 8};
   a.max = {origin.x + size.x - 8, origin.y + size.y - 2 * line - 6};
   a.max.y = std::max(a.max.y, a.min.y + 10);
   a.x0 = spec.x0, a.x1 = spec.x1, a.y0 = spec.y0, a.y1 = spec.y1;
+  a.log_x = spec.log_x, a.log_y = spec.log_y;
   const float mx = ImGui::GetIO().MousePos.x;
   a.hovered = ImGui::IsItemHovered() && mx >= a.min.x && mx <= a.max.x;
 

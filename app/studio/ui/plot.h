@@ -12,6 +12,9 @@ namespace edmc::studio {
 
 // About `target` round tick values (1, 2 or 5 x 10^k apart) inside [lo, hi]; lo < hi.
 std::vector<double> NiceTicks(double lo, double hi, int target);
+// Round ticks for a logarithmic axis over [lo, hi] (0 < lo < hi): the powers of ten inside, and
+// 2 and 5 times them when the range spans less than about three decades (at least two ticks).
+std::vector<double> LogTicks(double lo, double hi);
 // A label with as many digits as the tick spacing needs ("0.0025", "1.5e-05", "120").
 std::string TickLabel(double value, double step);
 
@@ -19,6 +22,7 @@ struct PlotArea {
   ImDrawList* draw = nullptr;
   ImVec2 min, max;                 // the data area in screen pixels
   double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  bool log_x = false, log_y = false;
   bool hovered = false;            // the mouse is over the data area
   // The legend when the title row has no room for it: EndPlot draws it in the top-right corner.
   std::vector<std::pair<std::string, ImU32>> inner_legend;
@@ -35,6 +39,7 @@ struct PlotSpec {
   // Drawn in the title row, right-aligned, so it never covers data.
   std::vector<std::pair<std::string, ImU32>> legend;
   float title_gap = 0;  // room kept after the title for a widget (a button)
+  bool log_x = false, log_y = false;  // logarithmic axes (their range must be > 0)
 };
 
 // Reserves `size` at the cursor and draws the frame; draw series on the returned area, then call

@@ -6,6 +6,8 @@ namespace edmc::studio {
 
 namespace {
 
+ImFont* g_large_font = nullptr;
+
 void Colors(ImGuiStyle& s) {
   ImVec4* c = s.Colors;
   const ImVec4 bg{0.105f, 0.110f, 0.122f, 1.0f};
@@ -66,14 +68,23 @@ const char* SetupStudioStyle(bool ttf, float size) {
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // the layout is computed, nothing to persist
   io.Fonts->Clear();
+  g_large_font = nullptr;
   const char* path = EDMC_UI_FONT;
   if (ttf && path[0] != '\0' && std::filesystem::exists(path)) {
     ImFontConfig config;
     config.OversampleH = 2;
-    if (io.Fonts->AddFontFromFileTTF(path, size, &config) != nullptr) return "DejaVu Sans";
+    if (io.Fonts->AddFontFromFileTTF(path, size, &config) != nullptr) {
+      g_large_font = io.Fonts->AddFontFromFileTTF(path, 2 * size, &config);
+      return "DejaVu Sans";
+    }
   }
   io.Fonts->AddFontDefault();
+  ImFontConfig big;
+  big.SizePixels = 26;  // ProggyClean scaled: blocky, but only tests and font-less machines see it
+  g_large_font = io.Fonts->AddFontDefault(&big);
   return "ProggyClean";
 }
+
+ImFont* LargeFont() { return g_large_font ? g_large_font : ImGui::GetFont(); }
 
 }  // namespace edmc::studio

@@ -10,12 +10,15 @@ namespace edmc::studio {
 // `ttf`: use the UI TrueType font when it exists (else ImGui's built-in bitmap font), at `size`
 // pixels. Returns the font actually used ("DejaVu Sans 15px" or "ProggyClean 13px").
 const char* SetupStudioStyle(bool ttf, float size);
+// The presentation layout's caption font (twice the UI font; the UI font if none was loaded).
+ImFont* LargeFont();
 
 namespace theme {
 inline constexpr ImU32 kIntra = IM_COL32(242, 160, 62, 255);      // I-frames (warm orange)
 inline constexpr ImU32 kPredicted = IM_COL32(56, 190, 235, 255);  // P-frames (palette::kAccent)
 inline constexpr ImU32 kHighlight = IM_COL32(255, 184, 46, 255);  // selection (palette::kHighlight)
 inline constexpr ImU32 kIntraRd = IM_COL32(200, 200, 205, 255);   // Draco all-intra points
+inline constexpr ImU32 kRunB = IM_COL32(236, 96, 200, 255);       // run B of a comparison (magenta)
 inline constexpr ImU32 kText = IM_COL32(222, 224, 228, 255);
 inline constexpr ImU32 kTextDim = IM_COL32(150, 154, 162, 255);
 inline constexpr ImU32 kGrid = IM_COL32(255, 255, 255, 22);

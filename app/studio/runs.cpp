@@ -1,0 +1,124 @@
+#include "app/studio/runs.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "app/studio/jobs.h"
+
+namespace edmc::studio {
+
+const char* RunOriginName(RunOrigin o) {
+  switch (o) {
+    case RunOrigin::kSweep: return "sweep";
+    case RunOrigin::kStream: return "stream";
+    case RunOrigin::kEncode: break;
+  }
+  return "encode";
+}
+
+Run* RunList::Find(int id) {
+  for (Run& r : runs)
+    if (r.id == id) return &r;
+  return nullptr;
+}
+
+const Run* RunList::Find(int id) const { return const_cast<RunList*>(this)->Find(id); }
+
+int AddRun(RunList& list, std::shared_ptr<const CodingResult> result, RunOrigin origin) {
+  Run run;
+  run.id = list.next_id++;
+  run.origin = origin;
+  run.settings = result->settings;
+  run.name = origin == RunOrigin::kStream ? result->label + " (" + DescribeSettings(result->settings) + ")"
+                                          : DescribeSettings(result->settings);
+  run.evaluated = result->evaluated;
+  run.bpvf = result->bpvf();
+  run.rmse = result->summary.rmse_seq;
+  run.rmse_over_diag = result->summary.rmse_seq_over_diag;
+  run.hausdorff = result->summary.hausdorff;
+  run.hausdorff_over_diag = result->summary.hausdorff_over_diag;
+  run.encode_seconds = result->encode_seconds;
+  run.decode_seconds = result->decode_seconds;
+  run.frames = result->frame_count();
+  run.result = std::move(result);
+  list.runs.push_back(std::move(run));
+  return list.runs.back().id;
+}
+
+bool DiscardRun(RunList& list, int id) {
+  auto it = std::find_if(list.runs.begin(), list.runs.end(), [id](const Run& r) { return r.id == id; });
+  if (it == list.runs.end()) return false;
+  list.runs.erase(it);
+  if (list.a == id) list.a = -1;
+  if (list.b == id) list.b = -1;
+  return true;
+}
+
+int ClearUnkept(RunList& list) {
+  const size_t before = list.runs.size();
+  std::erase_if(list.runs, [&](const Run& r) { return !r.kept && r.id != list.a && r.id != list.b; });
+  return int(before - list.runs.size());
+}
+
+void DropOldReconstructions(RunList& list, size_t recent) {
+  const size_t n = list.runs.size();
+  for (size_t i = 0; i + recent < n; ++i) {
+    Run& r = list.runs[i];
+    if (!r.kept && r.id != list.a && r.id != list.b) r.result.reset();
+  }
+}
+
+std::string RunPointLabel(const Run& run) {
+  return run.intra() ? "qp " + std::to_string(run.settings.iframe.qp) : std::to_string(run.settings.nodes);
+}
+
+std::string RunSeriesKey(const Run& run) {
+  const EncoderSettings& s = run.settings;
+  char buf[160];
+  if (run.intra()) {
+    std::snprintf(buf, sizeof buf, "draco l%d", s.iframe.level);
+  } else {
+    std::snprintf(buf, sizeof buf, "ed g%d q%d l%d rt%d b%d d%g", s.gof_size, s.iframe.qp, s.iframe.level,
+                  int(s.rt_coding), s.binding_q, double(s.max_drift_over_diag));
+  }
+  return buf;
+}
+
+namespace {
+
+std::string Cell(double v, bool known) {
+  if (!known) return "";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// Names hold commas ("GoF 10, 150 nodes"): quote them, doubling any quote inside.
+std::string Quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+}  // namespace
+
+std::string RunsCsv(const RunList& list) {
+  std::string csv =
+      "id,name,origin,intra,gof,nodes,qp,level,rt,binding_q,max_drift,frames,bpvf,rmse,rmse_over_diag,hausdorff,"
+      "hausdorff_over_diag,encode_s,decode_s,kept\n";
+  for (const Run& r : list.runs) {
+    const EncoderSettings& s = r.settings;
+    csv += std::to_string(r.id) + "," + Quoted(r.name) + "," + RunOriginName(r.origin) + "," + (r.intra() ? "1" : "0") +
+           "," + std::to_string(s.gof_size) + "," + (r.intra() ? "" : std::to_string(s.nodes)) + "," +
+           std::to_string(s.iframe.qp) + "," + std::to_string(s.iframe.level) + "," +
+           (s.rt_coding == format::RtCoding::kHuffmanFloat ? "huffman" : "adaptive") + "," +
+           std::to_string(s.binding_q) + "," + Cell(s.max_drift_over_diag, true) + "," + std::to_string(r.frames) +
+           "," + Cell(r.bpvf, true) + "," + Cell(r.rmse, r.evaluated) + "," + Cell(r.rmse_over_diag, r.evaluated) +
+           "," + Cell(r.hausdorff, r.evaluated) + "," + Cell(r.hausdorff_over_diag, r.evaluated) + "," +
+           Cell(r.encode_seconds, r.encode_seconds >= 0) + "," + Cell(r.decode_seconds, r.decode_seconds >= 0) + "," +
+           (r.kept ? "1" : "0") + "\n";
+  }
+  return csv;
+}
+
+}  // namespace edmc::studio

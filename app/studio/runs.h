@@ -1,0 +1,64 @@
+// The run list: every finished encode, sweep point and opened stream of the open sequence, with
+// its settings and figures, so runs can be compared instead of written down. Two of them form
+// the A/B pair the views compare. Plain data, no GL; the Model owns one.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/studio/coding_result.h"
+
+namespace edmc::studio {
+
+enum class RunOrigin : int { kEncode = 0, kSweep = 1, kStream = 2 };
+const char* RunOriginName(RunOrigin o);  // "encode", "sweep", "stream"
+
+struct Run {
+  int id = 0;                // 1, 2, ... in the order they finished; never reused
+  std::string name;          // from its settings: "GoF 10, 150 nodes, qp 11" or "Draco, qp 11"
+  RunOrigin origin = RunOrigin::kEncode;
+  EncoderSettings settings;  // for a stream: what its header says
+  bool evaluated = false;    // RMSE and Hausdorff known (a source to compare with)
+  double bpvf = 0, rmse = 0, rmse_over_diag = 0, hausdorff = 0, hausdorff_over_diag = 0;
+  double encode_seconds = -1, decode_seconds = -1;  // -1: not known
+  int frames = 0;
+  bool kept = false;  // kept runs survive "Clear unkept" and keep their reconstruction
+  // The reconstruction (for the views); null once dropped to bound memory (the figures stay).
+  std::shared_ptr<const CodingResult> result;
+
+  bool intra() const { return settings.intra_only; }
+};
+
+struct RunList {
+  std::vector<Run> runs;  // oldest first
+  int next_id = 1;
+  int a = -1, b = -1;     // ids of the A/B pair (-1: none)
+
+  Run* Find(int id);
+  const Run* Find(int id) const;
+};
+
+// Adds a finished result as a run and returns its id.
+int AddRun(RunList& list, std::shared_ptr<const CodingResult> result, RunOrigin origin);
+// Removes a run (false if there is no such id); an A or B that goes is unset.
+bool DiscardRun(RunList& list, int id);
+// Removes every run that is not kept and not A or B; returns how many went.
+int ClearUnkept(RunList& list);
+// Drops the reconstruction of old runs (not kept, not A or B, not among the `recent` newest),
+// so a long tuning session does not hold every encode in memory. Their figures stay listed.
+void DropOldReconstructions(RunList& list, size_t recent);
+
+// "150" for a key-node run, "qp 11" for a Draco one: the point labels of the RD plot.
+std::string RunPointLabel(const Run& run);
+// Runs of one curve on the RD plot share everything but the key-node count (Draco runs: all
+// but qp); returns that key.
+std::string RunSeriesKey(const Run& run);
+
+// The list as CSV, one row per run (header first): id, name, origin, intra, gof, nodes, qp,
+// level, rt, binding_q, max_drift, frames, bpvf, rmse, rmse_over_diag, hausdorff,
+// hausdorff_over_diag, encode_s, decode_s, kept. Unknown figures are empty cells.
+std::string RunsCsv(const RunList& list);
+
+}  // namespace edmc::studio

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/studio/jobs.h"
+#include "app/studio/recent.h"
 #include "app/studio/ui/format.h"
 #include "codec/decoder.h"
 
@@ -74,9 +75,10 @@ bool StartOpenStream(Model& model, Worker& worker, const std::string& path, cons
         DecodeJob(path, source.get(), /*check_box=*/source_path.empty(), StudioMetricOptions(), progress, &note);
     if (r.ok() && !r->evaluated) source.reset();  // not its source: show the stream alone
     auto shared = r.ok() ? std::make_shared<const CodingResult>(std::move(*r)) : nullptr;
-    queue.Post([&model, shared, source, status = r.status(), note] {
+    queue.Post([&model, path, shared, source, status = r.status(), note] {
       if (!shared) return ReportFailure(model, "Decoding", status);
       if (source != model.sequence) model.SetSequence(source);
+      NoteRecent(model.recent, path);
       if (!note.empty()) model.Info(note);
       const SolverOptions solver = model.settings.solver;  // not in the stream: keep the studio's
       model.settings = shared->settings;
@@ -97,9 +99,10 @@ bool StartOpen(Model& model, Worker& worker, const std::string& path, const Fram
   auto job = [&model, path, range](Progress& progress, RunQueue& queue) {
     Expected<LoadedSequence> loaded = LoadSequenceJob(path, range, progress);
     auto shared = loaded.ok() ? std::make_shared<const LoadedSequence>(std::move(*loaded)) : nullptr;
-    queue.Post([&model, shared, status = loaded.status()] {
+    queue.Post([&model, path, shared, status = loaded.status()] {
       if (!shared) return ReportFailure(model, "Loading", status);
       model.SetSequence(shared);
+      NoteRecent(model.recent, path);
       model.Info("Opened " + shared->name + ": " + std::to_string(shared->frames.size()) + " frames, " +
                  FormatCount(shared->vertices) + " vertices");
     });

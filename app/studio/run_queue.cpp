@@ -5,8 +5,11 @@
 namespace edmc::studio {
 
 void RunQueue::Post(Task task) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  tasks_.push_back(std::move(task));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    tasks_.push_back(std::move(task));
+  }
+  if (wake_) wake_();
 }
 
 size_t RunQueue::RunAll() {

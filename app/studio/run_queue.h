@@ -13,8 +13,10 @@ class RunQueue {
  public:
   using Task = std::function<void()>;
 
-  // Any thread.
+  // Any thread. Calls the wake function afterwards (a sleeping UI loop wakes up for the result).
   void Post(Task task);
+  // Set before any job starts: called from the posting thread after each Post.
+  void SetWake(std::function<void()> wake) { wake_ = std::move(wake); }
   // UI thread: runs the tasks posted so far, oldest first (tasks posted while running wait for
   // the next call). Returns how many ran.
   size_t RunAll();
@@ -23,6 +25,7 @@ class RunQueue {
  private:
   mutable std::mutex mutex_;
   std::vector<Task> tasks_;
+  std::function<void()> wake_;
 };
 
 }  // namespace edmc::studio

@@ -97,8 +97,8 @@ void StudioApp::BeforeFrame(Platform& platform) {
 void StudioApp::Pump() {
   queue_.RunAll();
   ApplyStartupView();
-  if (model_.recent.size() != recent_seen_ || (!model_.recent.empty() && recent_seen_ == 0)) {
-    recent_seen_ = model_.recent.size();
+  if (model_.recent != recent_saved_) {
+    recent_saved_ = model_.recent;
     if (on_recent_changed) on_recent_changed(model_.recent);
   }
   // Key nodes are numbered per GoF: a selection does not carry over to the next GoF's nodes.

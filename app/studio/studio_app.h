@@ -53,6 +53,8 @@ class StudioApp {
   // Called when the recent list changed (the window platform saves it).
   std::function<void(const std::vector<std::string>&)> on_recent_changed;
 
+  // Lets a posted result wake the platform's event wait (call before jobs start).
+  void SetWake(std::function<void()> wake) { queue_.SetWake(std::move(wake)); }
   Model& model() { return model_; }
   Worker& worker() { return worker_; }
   Scene& scene() { return *scene_; }
@@ -95,7 +97,7 @@ class StudioApp {
   int record_index_ = 0;
   Status record_status_;
   bool startup_view_applied_ = false;
-  size_t recent_seen_ = 0;
+  std::vector<std::string> recent_saved_;  // what on_recent_changed last saw
 };
 
 }  // namespace edmc::studio

@@ -5,7 +5,12 @@
 #include <new>
 #include <thread>
 
+#include <imgui.h>
+
+#include <algorithm>
+
 #include "app/common/exit_codes.h"
+#include "app/studio/recent.h"
 
 namespace edmc::studio {
 
@@ -55,24 +60,47 @@ bool Finished(StudioApp& app, const StudioOptions& o, StartupActions& s, bool he
   return false;
 }
 
+// How long a window may sleep before the next frame (< 0: until an event; 0: draw at once).
+// Software GL makes every frame cost ~20-60 ms of CPU, which the worker needs: draw only when
+// something changes. Input wakes the wait at once, and so does a posted result (Wake).
+double SleepBeforeNextFrame(StudioApp& app, Platform& platform, int* settle_frames,
+                            std::chrono::steady_clock::time_point frame_start) {
+  const Model& m = app.model();
+  if (platform.HasPendingInput() || app.recording() || m.turntable) return 0;
+  if (platform.HadInput()) *settle_frames = 3;  // hover, popups and the MSAA redraw follow input
+  if (*settle_frames > 0) return --*settle_frames, 0.0;
+  if (m.playback.playing) {  // the next frame is due one playback period after this one began
+    const double period = 1.0 / std::max(1e-3, double(m.playback.fps) * m.playback.speed);
+    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - frame_start).count();
+    return std::max(0.0, period - spent);
+  }
+  if (!app.idle()) return 0.1;  // a job: its progress and ETA at 10 Hz
+  if (ImGui::GetIO().WantTextInput) return 0.5;  // the text cursor blinks
+  return -1;
+}
+
 }  // namespace
 
 int RunStudio(StudioApp& app, Platform& platform, const StudioOptions& options, bool headless) {
   StartupActions startup;
   int exit_code = cli::kExitOk;
+  int settle_frames = 3;
+  if (!headless) app.SetWake([&platform] { platform.Wake(); });
   while (!platform.ShouldClose() && !app.quit_requested()) {
     if (headless && !app.idle()) {
       app.Pump();  // nobody watches: let the worker have the CPU
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       continue;
     }
+    const auto frame_start = std::chrono::steady_clock::now();
     app.Frame(platform);
     if (Finished(app, options, startup, headless, &exit_code)) break;
-    // Software GL: a window with nothing to animate waits for input (which wakes it at once)
-    // instead of redrawing at full speed, leaving the CPU to the worker.
-    const bool animating = app.model().playback.playing || app.recording();
-    if (!headless && !animating) platform.WaitEvents(app.idle() ? 0.1 : 0.05);
+    // A scripted window (--screenshot, --quit-after: tests) counts frames: never sleep in it.
+    if (headless || options.quit_after >= 0 || !options.screenshot.empty()) continue;
+    if (const double wait = SleepBeforeNextFrame(app, platform, &settle_frames, frame_start); wait != 0)
+      platform.WaitEvents(wait);
   }
+  if (!headless) app.SetWake({});
   return exit_code;
 }
 
@@ -105,6 +133,11 @@ int StudioMain(int argc, char** argv) {
     }
     Expected<std::unique_ptr<StudioApp>> app = StudioApp::Create(options);
     if (!app.ok()) return Fail(app.status());
+    if (!headless) {  // a window remembers what the user opened; headless runs leave it alone
+      const std::string dir = RecentConfigDir();
+      (*app)->model().recent = LoadRecent(dir);
+      (*app)->on_recent_changed = [dir](const std::vector<std::string>& r) { (void)SaveRecent(dir, r); };
+    }
     const int code = RunStudio(**app, *platform, options, headless);
     if (code != cli::kExitOk && !(*app)->first_error().ok()) std::fprintf(stderr, "edmc-studio: giving up\n");
     app->reset();  // GL objects go while the platform's context is still alive

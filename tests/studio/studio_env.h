@@ -12,6 +12,10 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <map>
+#include <vector>
+
+#include <imgui.h>
 
 #include "app/studio/coding_result.h"
 #include "app/studio/jobs.h"
@@ -174,6 +178,64 @@ inline void ExpectGolden(const render::Image& actual, const std::string& name) {
   EXPECT_TRUE(ok) << "differs from " << golden << ": same_size=" << d.same_size << " pixels_over=" << d.pixels_over
                   << " (allowed " << allowed << ") mean=" << d.mean_abs_diff << "\n  actual: " << actual_path
                   << "\n  diff:   " << diff_path;
+}
+
+}  // namespace edmc::studio
+
+namespace edmc::studio {
+
+// Text drawn over other text in the last rendered frame: every glyph quad of the font atlas
+// (from ImGui's draw data, clipped as the GPU clips it) that overlaps another glyph of a
+// different string by more than a pixel each way. Returns a description of the first few
+// overlaps ("'a' at 120,40 over 'b' ..."), empty when no text overlaps.
+inline std::vector<std::string> OverlappingText() {
+  struct Glyph {
+    float x0, y0, x1, y1;
+    int list, quad;
+    unsigned ch;
+  };
+  std::vector<Glyph> glyphs;
+  ImDrawData* data = ImGui::GetDrawData();
+  ImFontAtlas* atlas = ImGui::GetIO().Fonts;
+  if (!data) return {"no draw data"};
+  // The top-left UV of every glyph of every font: a quad starting there is that glyph.
+  std::map<std::pair<float, float>, unsigned> glyph_uv;
+  for (ImFont* f : atlas->Fonts)
+    for (const ImFontGlyph& g : f->Glyphs)
+      if (g.Visible) glyph_uv[{g.U0, g.V0}] = g.Codepoint;
+  for (int l = 0; l < data->CmdListsCount; ++l) {
+    const ImDrawList* dl = data->CmdLists[l];
+    int quad = 0;
+    for (const ImDrawCmd& cmd : dl->CmdBuffer) {
+      if (cmd.UserCallback || cmd.TextureId != atlas->TexID) {
+        quad += int(cmd.ElemCount / 6);
+        continue;
+      }
+      for (unsigned i = 0; i + 6 <= cmd.ElemCount; i += 6, ++quad) {
+        const ImDrawIdx* idx = &dl->IdxBuffer[int(cmd.IdxOffset + i)];
+        const ImDrawVert& a = dl->VtxBuffer[int(cmd.VtxOffset + idx[0])];
+        const ImDrawVert& c = dl->VtxBuffer[int(cmd.VtxOffset + idx[2])];
+        auto it = glyph_uv.find({a.uv.x, a.uv.y});
+        if (it == glyph_uv.end()) continue;
+        Glyph g{std::max(a.pos.x, cmd.ClipRect.x), std::max(a.pos.y, cmd.ClipRect.y), std::min(c.pos.x, cmd.ClipRect.z),
+                std::min(c.pos.y, cmd.ClipRect.w), l, quad, it->second};
+        if (g.x1 - g.x0 > 1 && g.y1 - g.y0 > 1) glyphs.push_back(g);
+      }
+    }
+  }
+  std::vector<std::string> out;
+  for (size_t i = 0; i < glyphs.size() && out.size() < 8; ++i)
+    for (size_t j = i + 1; j < glyphs.size() && out.size() < 8; ++j) {
+      const Glyph &p = glyphs[i], &q = glyphs[j];
+      if (p.list == q.list && std::abs(p.quad - q.quad) <= 1) continue;  // neighbours in one string
+      const float w = std::min(p.x1, q.x1) - std::max(p.x0, q.x0), h = std::min(p.y1, q.y1) - std::max(p.y0, q.y0);
+      if (w > 1.5f && h > 1.5f) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "'%c' at %.0f,%.0f over '%c' at %.0f,%.0f", char(p.ch), p.x0, p.y0, char(q.ch), q.x0, q.y0);
+        out.push_back(buf);
+      }
+    }
+  return out;
 }
 
 }  // namespace edmc::studio

@@ -15,6 +15,12 @@
 #include "app/studio/ui/format.h"
 #include "app/studio/ui/layout.h"
 #include "app/studio/ui/plot.h"
+#include "app/studio/platform/input_queue.h"
+#include "app/studio/runs.h"
+#include "app/studio/ui/keys.h"
+#include "app/studio/ui/progress_text.h"
+#include "app/studio/video.h"
+#include "tests/studio/studio_env.h"
 #include "tests/support/mesh_generators.h"
 
 namespace edmc::studio {
@@ -287,6 +293,274 @@ TEST(Rd, PlanSweepsNodeCountsAndTheIntraBaseline) {
   EXPECT_EQ(plan.back().qp, 12);
   // A small mesh gets no node count beyond a quarter of its vertices.
   for (const RdPoint& p : PlanRdSweep(s, 300)) EXPECT_LE(p.nodes, 75);
+}
+
+// A result of `frames` frames whose figures are set by hand: bpvf from `bytes`, RMSE `rmse`,
+// and a vertex error scale of `scale` (what the heatmap's sequence range would use).
+std::shared_ptr<const CodingResult> Figures(int nodes, bool intra, uint64_t bytes, double rmse, float scale) {
+  auto r = std::make_shared<CodingResult>();
+  r->frames.resize(3);
+  r->settings.nodes = nodes;
+  r->settings.intra_only = intra;
+  r->settings.iframe.qp = 11;
+  r->stream_bytes = bytes;
+  r->source_vertices = 1000;
+  r->evaluated = true;
+  r->summary.rmse_seq = rmse;
+  r->summary.diag = 2.0;
+  r->summary.rmse_seq_over_diag = rmse / 2.0;
+  r->sequence_error_scale = scale;
+  r->label = "made up";
+  return r;
+}
+
+TEST(Runs, EveryEncodeIsKeptAndTheLastTwoFormThePair) {
+  Model m;
+  const int first = m.AddResult(Figures(50, false, 1000, 0.02, 0.04f));
+  const int second = m.AddResult(Figures(300, false, 2000, 0.01, 0.02f));
+  ASSERT_EQ(m.runs.runs.size(), 2u);
+  EXPECT_EQ(m.runs.a, second);  // the newest is shown
+  EXPECT_EQ(m.runs.b, first);   // the one before waits as B
+  EXPECT_EQ(m.runs.Find(first)->name, "GoF 10, 50 nodes, qp 11");
+  EXPECT_DOUBLE_EQ(m.runs.Find(second)->bpvf, 16.0);
+  EXPECT_FALSE(m.comparing());
+  EXPECT_EQ(m.result_b, nullptr);
+  m.SetCompare(true);
+  ASSERT_TRUE(m.comparing());
+  EXPECT_EQ(m.result, m.runs.Find(second)->result);
+  EXPECT_EQ(m.result_b, m.runs.Find(first)->result);
+  // While comparing a new encode becomes B against the A kept as the reference.
+  const int third = m.AddResult(Figures(100, false, 1500, 0.015, 0.03f));
+  EXPECT_EQ(m.runs.a, second);
+  EXPECT_EQ(m.runs.b, third);
+  // Sweep points are listed, never shown by themselves.
+  const int sweep = m.AddResult(Figures(0, true, 9000, 0.001, 0.002f), RunOrigin::kSweep);
+  EXPECT_EQ(m.runs.a, second);
+  EXPECT_EQ(m.runs.b, third);
+  EXPECT_EQ(m.runs.Find(sweep)->name, "Draco, qp 11");
+  EXPECT_EQ(RunPointLabel(*m.runs.Find(sweep)), "qp 11");
+  EXPECT_EQ(RunPointLabel(*m.runs.Find(third)), "100");
+  // Key-node runs of one GoF and qp form one curve; Draco its own.
+  EXPECT_EQ(RunSeriesKey(*m.runs.Find(first)), RunSeriesKey(*m.runs.Find(third)));
+  EXPECT_NE(RunSeriesKey(*m.runs.Find(first)), RunSeriesKey(*m.runs.Find(sweep)));
+}
+
+TEST(Runs, KeepDiscardClearAndDropOldReconstructions) {
+  RunList list;
+  std::vector<int> ids;
+  for (int i = 0; i < 6; ++i) ids.push_back(AddRun(list, Figures(10 + i, false, 100, 0.1, 0.1f), RunOrigin::kEncode));
+  list.a = ids[5], list.b = ids[4];
+  list.Find(ids[0])->kept = true;
+  DropOldReconstructions(list, 2);
+  EXPECT_NE(list.Find(ids[0])->result, nullptr);  // kept
+  EXPECT_EQ(list.Find(ids[1])->result, nullptr);  // old: figures only
+  EXPECT_NE(list.Find(ids[5])->result, nullptr);  // A
+  EXPECT_DOUBLE_EQ(list.Find(ids[1])->bpvf, 0.8);
+  EXPECT_TRUE(DiscardRun(list, ids[4]));
+  EXPECT_EQ(list.b, -1);
+  EXPECT_FALSE(DiscardRun(list, 999));
+  EXPECT_EQ(ClearUnkept(list), 3);  // ids 1..3 go; 0 is kept, 5 is A
+  ASSERT_EQ(list.runs.size(), 2u);
+  EXPECT_EQ(list.runs[0].id, ids[0]);
+  EXPECT_EQ(list.runs[1].id, ids[5]);
+}
+
+TEST(Runs, CsvHasAHeaderAndOneQuotedRowPerRun) {
+  RunList list;
+  AddRun(list, Figures(50, false, 1000, 0.02, 0.04f), RunOrigin::kEncode);
+  AddRun(list, Figures(0, true, 9000, 0.001, 0.002f), RunOrigin::kSweep);
+  const std::string csv = RunsCsv(list);
+  std::vector<std::string> lines;
+  for (size_t at = 0, nl; (nl = csv.find('\n', at)) != std::string::npos; at = nl + 1) lines.push_back(csv.substr(at, nl - at));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].rfind("id,name,origin,intra,gof,nodes,qp", 0), 0u);
+  EXPECT_EQ(lines[1].rfind("1,\"GoF 10, 50 nodes, qp 11\",encode,0,10,50,11,", 0), 0u) << lines[1];
+  EXPECT_NE(lines[1].find(",8,0.02,0.01,"), std::string::npos) << lines[1];  // bpvf 8, RMSE, RMSE/diag
+  EXPECT_EQ(lines[2].rfind("2,\"Draco, qp 11\",sweep,1,10,,11,", 0), 0u) << lines[2];  // no node count
+}
+
+TEST(HeatLock, ChosenOnceFromTheFirstRunAndTheSameForEveryRun) {
+  Model m;
+  m.AddResult(Figures(50, false, 1000, 0.02, 0.0072f));  // 0.36 % of the diagonal 2
+  EXPECT_DOUBLE_EQ(m.view.lock_fraction, 0.005);           // the next round value: 0.5 %
+  EXPECT_FALSE(HeatLocked(m));                             // auto: only while comparing
+  const float unlocked = CurrentHeatRange(m).max;
+  m.AddResult(Figures(300, false, 2000, 0.01, 0.0010f));
+  EXPECT_NE(CurrentHeatRange(m).max, unlocked) << "unlocked, the range follows the run";
+  EXPECT_DOUBLE_EQ(m.view.lock_fraction, 0.005) << "chosen once";
+  m.SetCompare(true);
+  ASSERT_TRUE(HeatLocked(m));
+  EXPECT_FLOAT_EQ(CurrentHeatRange(m).max, 0.01f);  // 0.5 % of the diagonal 2, whatever the runs
+  m.SetPair(m.runs.b, m.runs.a);                    // swap: same scale
+  EXPECT_FLOAT_EQ(CurrentHeatRange(m).max, 0.01f);
+  EXPECT_DOUBLE_EQ(LockedTop(m), 0.01);
+  m.view.heat_lock = HeatLock::kOff;
+  EXPECT_FALSE(HeatLocked(m));
+  EXPECT_FLOAT_EQ(CurrentHeatRange(m).max, 0.0072f);  // comparing unlocked: the larger of the two
+  m.view.signed_error = true;
+  EXPECT_FLOAT_EQ(CurrentHeatRange(m).min, -0.0072f);  // signed: symmetric
+}
+
+TEST(Drift, RegionErrorsWorstFrameAndNextWorseRegion) {
+  // One topology for all frames, as a GoF's reconstructions have.
+  auto seq = std::make_shared<const LoadedSequence>(
+      MakeLoadedSequence(test::MakeFigureSequence(8, /*changing_topology=*/false), "generated", "figure"));
+  Model m;
+  m.SetSequence(seq);
+  m.SetResult(SyntheticResult(*seq, 4));
+  SeekFrame(m.playback, 2, m.frame_count());
+  const std::vector<RegionError> e = RegionErrors(m);
+  ASSERT_EQ(e.size(), 24u);
+  // The synthetic drift grows along the GoF: every region is worst in the GoF's last frame.
+  for (const RegionError& r : e) {
+    EXPECT_EQ(r.worst_frame, 3) << r.node;
+    EXPECT_GE(r.worst_rms, r.rms);
+    EXPECT_GT(r.vertices, 0u);
+  }
+  // The RMS over region 0 by hand.
+  const EncodedFrame& f = m.result->frames[2];
+  double sq = 0;
+  for (uint32_t v : m.overlay()->regions[0]) sq += double(f.vertex_error[v]) * f.vertex_error[v];
+  EXPECT_NEAR(e[0].rms, std::sqrt(sq / double(m.overlay()->regions[0].size())), 1e-6);
+  // Next worse region: the worst first, then strictly in order of decreasing error.
+  int node = NextWorseRegion(m, -1);
+  float last = 1e9f;
+  for (int i = 0; i < 24; ++i) {
+    ASSERT_GE(node, 0);
+    EXPECT_LE(e[size_t(node)].rms, last);
+    last = e[size_t(node)].rms;
+    node = NextWorseRegion(m, node);
+  }
+  EXPECT_EQ(node, NextWorseRegion(m, -1));  // wraps to the worst
+  EXPECT_EQ(WorstFrame(*m.result, 0, 8), 3);  // GoF 0's last frame (GoF 1 repeats its pattern)
+  int first = 0, end = 0;
+  GofRange(*m.result, 5, &first, &end);
+  EXPECT_EQ(first, 4);
+  EXPECT_EQ(end, 8);
+  EXPECT_EQ(WorstFrame(*m.result, first, end), 7);
+}
+
+// A key tap and a double click shorter than a frame: the queue hands ImGui the press and the
+// release in consecutive frames, and recognises the double click by the events' times.
+TEST(InputQueue, TapsAndDoubleClicksShorterThanAFrameAreNotLost) {
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  InputQueue q;
+  q.Push({InputEvent::kKey, 0.01, 'W', true});
+  q.Push({InputEvent::kKey, 0.06, 'W', false});
+  EXPECT_EQ(q.Feed(io), 1);
+  EXPECT_TRUE(io.KeysDown['W']);  // frame 1: down
+  EXPECT_EQ(q.Feed(io), 1);
+  EXPECT_FALSE(io.KeysDown['W']);  // frame 2: up
+  // Two clicks 0.15 s apart, all four events between two frames.
+  q.Push({InputEvent::kMousePos, 0.20, 0, false, 100, 80});
+  q.Push({InputEvent::kMouseButton, 0.21, 0, true});
+  q.Push({InputEvent::kMouseButton, 0.25, 0, false});
+  q.Push({InputEvent::kMouseButton, 0.36, 0, true});
+  q.Push({InputEvent::kMouseButton, 0.40, 0, false});
+  std::vector<bool> down, doubled;
+  while (!q.empty()) {
+    q.Feed(io);
+    down.push_back(io.MouseDown[0]);
+    doubled.push_back(io.MouseDoubleClickTime > 1.0f);
+  }
+  EXPECT_EQ(down, (std::vector<bool>{true, false, true, false}));
+  EXPECT_EQ(doubled, (std::vector<bool>{false, false, true, false}));
+  EXPECT_EQ(io.MousePos.x, 100);
+  // Two clicks 0.5 s apart are two single clicks.
+  q.Push({InputEvent::kMouseButton, 1.0, 0, true});
+  q.Push({InputEvent::kMouseButton, 1.05, 0, false});
+  q.Push({InputEvent::kMouseButton, 1.5, 0, true});
+  bool any_double = false;
+  while (!q.empty()) q.Feed(io), any_double |= io.MouseDoubleClickTime > 1.0f;
+  EXPECT_FALSE(any_double);
+  // Modifiers follow the keys held.
+  q.Push({InputEvent::kKey, 2.0, keys::kLeftShift, true});
+  q.Feed(io);
+  EXPECT_TRUE(io.KeyShift);
+  ImGui::DestroyContext();
+}
+
+TEST(Progress, JobFractionAndEta) {
+  EXPECT_FLOAT_EQ(JobFraction(Stage::kPFrame, 15, 30, 0, 0, true), 0.425f);  // half the frames
+  EXPECT_FLOAT_EQ(JobFraction(Stage::kEvaluating, 0, 30, 0, 0, true), 0.90f);
+  EXPECT_FLOAT_EQ(JobFraction(Stage::kEvaluating, 0, 30, 0, 0, false), 0.4f);  // a stream: decode, measure
+  EXPECT_FLOAT_EQ(JobFraction(Stage::kDone, 0, 0, 1, 4, true), 0.5f);          // sweep point 2 of 4 done
+  EXPECT_LT(EtaSeconds(0.2, 0.5f), 0);   // too early to tell
+  EXPECT_LT(EtaSeconds(10, 0.01f), 0);
+  EXPECT_DOUBLE_EQ(EtaSeconds(10, 0.25f), 30);
+}
+
+TEST(Video, PlanCoversPlaybackOrOneWholeTurn) {
+  const VideoPlan play = VideoPlan::Make(10, false, 30, 12, 0.5f);
+  EXPECT_EQ(play.total, 10);
+  EXPECT_EQ(play.FrameAt(9), 9);
+  EXPECT_FLOAT_EQ(play.YawAt(7), 0.5f);
+  const VideoPlan turn = VideoPlan::Make(10, true, 30, 12, 0.0f);
+  EXPECT_EQ(turn.total, 360);           // 12 s at 30 fps
+  EXPECT_EQ(turn.FrameAt(23), 3);       // the sequence loops meanwhile
+  EXPECT_NEAR(turn.YawAt(180), 3.14159f, 1e-4);
+  EXPECT_EQ(VideoPlan::Make(500, true, 5, 12, 0).total, 500);  // at least one pass of the sequence
+}
+
+TEST(Options, CompareVideoAndDemoFlags) {
+  Expected<StudioOptions> o = Parse({"seq", "--compare", "a.edm", "b.edm", "--headless", "--video", "v.mp4",
+                                     "--turntable", "--fps", "12", "--present", "--camera", "side", "--colormap",
+                                     "viridis", "--lock", "0.2%"});
+  ASSERT_TRUE(o.ok()) << o.status().message();
+  EXPECT_EQ(o->compare_a, "a.edm");
+  EXPECT_EQ(o->compare_b, "b.edm");
+  EXPECT_EQ(o->source, "seq");  // SEQ is the streams' source
+  EXPECT_TRUE(o->input.empty());
+  EXPECT_EQ(o->video, "v.mp4");
+  EXPECT_TRUE(o->turntable && o->present);
+  EXPECT_EQ(o->fps, 12);
+  EXPECT_EQ(o->camera, int(CameraPreset::kSide));
+  EXPECT_EQ(o->colormap, int(render::Colormap::kViridis));
+  EXPECT_DOUBLE_EQ(o->lock, 0.002);
+  for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
+           {"--compare", "a.edm"}, {"--camera", "back"}, {"--colormap", "jet"}, {"--lock", "-1"}, {"--fps", "0"},
+           {"s", "--source", "t", "--compare", "a.edm", "b.edm"}}) {
+    Expected<StudioOptions> e = Parse(bad);
+    EXPECT_FALSE(e.ok()) << bad[0] << " " << bad[1];
+    if (!e.ok()) EXPECT_EQ(e.status().code(), ErrorCode::kUsage);
+  }
+}
+
+TEST(Plot, LogTicksArePowersOfTenAndTheirHalvesAndFifths) {
+  const std::vector<double> t = LogTicks(0.8, 30);
+  EXPECT_EQ(t, (std::vector<double>{1, 2, 5, 10, 20}));
+  EXPECT_EQ(LogTicks(1e-5, 1e2).size(), 8u);  // seven decades: powers only
+  EXPECT_GE(LogTicks(7, 11).size(), 2u);      // under a decade: linear round ticks
+  EXPECT_TRUE(LogTicks(0, 1).empty());
+}
+
+TEST(Jobs, FrameFilesNumbers) {
+  EXPECT_EQ(FileNumber("dir/cesiumman_0010.obj"), 10);
+  EXPECT_EQ(FileNumber("frame2.ply"), 2);
+  EXPECT_EQ(FileNumber("mesh.obj"), -1);
+}
+
+TEST(Layout, SplitGivesBTheRightHalvesAndPresentationACaption) {
+  const Layout l = ComputeLayout(1600, 900, 22, 15, LayoutOptions{-1, /*split=*/true});
+  EXPECT_TRUE(l.split);
+  for (int i : {1, 2}) {
+    const Rect &a = l.images[size_t(i)], &b = l.images[size_t(i + 2)];
+    EXPECT_NEAR(a.w, b.w, 2);
+    EXPECT_EQ(a.y, b.y);
+    EXPECT_GE(b.x, a.x + a.w);  // side by side, no overlap
+    EXPECT_LE(b.x + b.w, l.views[size_t(i)].x + l.views[size_t(i)].w);
+  }
+  LayoutOptions present;
+  present.present = true;
+  present.caption_line = 30;
+  const Layout p = ComputeLayout(1600, 900, 0, 15, present);
+  EXPECT_TRUE(p.sidebar.empty());
+  EXPECT_TRUE(p.timeline.empty());
+  EXPECT_TRUE(p.plots[0].empty());
+  EXPECT_FALSE(p.caption.empty());
+  EXPECT_FLOAT_EQ(p.caption.y + p.caption.h, 900);
+  EXPECT_FLOAT_EQ(p.views[0].y + p.views[0].h, p.caption.y);
 }
 
 }  // namespace

@@ -25,9 +25,16 @@ class Platform {
   virtual void Present(render::Image* capture) = 0;
   // Paths dropped onto the window since the last call.
   virtual std::vector<std::string> TakeDrops() { return {}; }
-  // Sleeps until an input event or `seconds` (a window that has nothing to animate need not
-  // redraw 60 times a second with software GL); headless returns at once.
+  // Sleeps until an input event or `seconds` (< 0: until an event), so a window with nothing to
+  // animate does not redraw with software GL; headless returns at once.
   virtual void WaitEvents(double seconds) { (void)seconds; }
+  // Wakes a WaitEvents from any thread (the worker posting a result).
+  virtual void Wake() {}
+  // Input events not yet given to ImGui (a tap waits a frame for its release): draw on.
+  virtual bool HasPendingInput() const { return false; }
+  // The last NewFrame gave ImGui input: draw a couple more frames for it to settle (hover,
+  // popups opening) before sleeping.
+  virtual bool HadInput() const { return false; }
 };
 
 struct PlatformOptions {

@@ -1,5 +1,8 @@
-// The window platform: GLFW 3.3, an OpenGL 3.3 core context, imgui_impl_glfw + imgui_impl_opengl3
-// (both inside Debian's libimgui.a), and drag-and-drop of files and folders.
+// The window platform: GLFW 3.3, an OpenGL 3.3 core context, imgui_impl_opengl3 and part of
+// imgui_impl_glfw (both inside Debian's libimgui.a), and drag-and-drop of files and folders.
+// Input does not go through imgui_impl_glfw, which writes GLFW's state into ImGui at each frame
+// and so loses a tap or a double click shorter than a frame (a fifth of a second with software
+// GL): our callbacks queue every event with its time (input_queue.h), and NewFrame replays them.
 #include "render/gl.h"  // before GLFW, which would otherwise pull in the legacy <GL/gl.h>
 
 #define GLFW_INCLUDE_NONE
@@ -14,6 +17,7 @@
 #include <vector>
 
 #include "app/studio/platform/imgui_keymap.h"
+#include "app/studio/platform/input_queue.h"
 #include "app/studio/platform/platform.h"
 #include "app/studio/ui/theme.h"
 
@@ -34,11 +38,13 @@ class GlfwPlatform final : public Platform {
   explicit GlfwPlatform(GLFWwindow* window) : window_(window) {
     glfwSetWindowUserPointer(window_, this);
     glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
-      auto* self = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w));
+      auto* self = Self(w);
       for (int i = 0; i < count; ++i) self->drops_.emplace_back(paths[i]);
     });
   }
   ~GlfwPlatform() override {
+    for (GLFWcursor* c : cursors_)
+      if (c) glfwDestroyCursor(c);
     if (opengl_) ImGui_ImplOpenGL3_Shutdown();
     if (glfw_) ImGui_ImplGlfw_Shutdown();
     if (ImGui::GetCurrentContext()) ImGui::DestroyContext();
@@ -49,8 +55,16 @@ class GlfwPlatform final : public Platform {
   render::Status InitImGui(const PlatformOptions& o) {
     ImGui::CreateContext();
     SetupStudioStyle(o.ttf_font, o.font_size);
-    glfw_ = ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    // The backend for the clipboard and the key map only: no callbacks (ours queue the events).
+    glfw_ = ImGui_ImplGlfw_InitForOpenGL(window_, /*install_callbacks=*/false);
     if (!glfw_) return render::Error{"ImGui GLFW backend failed to initialise"};
+    InstallInputCallbacks();
+    cursors_[ImGuiMouseCursor_Arrow] = glfwCreateStandardCursor(GLFW_ARROW_CURSOR);
+    cursors_[ImGuiMouseCursor_TextInput] = glfwCreateStandardCursor(GLFW_IBEAM_CURSOR);
+    cursors_[ImGuiMouseCursor_Hand] = glfwCreateStandardCursor(GLFW_HAND_CURSOR);
+    cursors_[ImGuiMouseCursor_ResizeEW] = glfwCreateStandardCursor(GLFW_HRESIZE_CURSOR);
+    cursors_[ImGuiMouseCursor_ResizeNS] = glfwCreateStandardCursor(GLFW_VRESIZE_CURSOR);
+    last_time_ = glfwGetTime();
     opengl_ = ImGui_ImplOpenGL3_Init("#version 330 core");
     if (!opengl_) return render::Error{"ImGui OpenGL3 backend failed to initialise"};
     return render::Status::Ok();
@@ -61,7 +75,17 @@ class GlfwPlatform final : public Platform {
   void NewFrame() override {
     glfwPollEvents();
     ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
+    ImGuiIO& io = ImGui::GetIO();
+    int w = 0, h = 0, fw = 0, fh = 0;
+    glfwGetWindowSize(window_, &w, &h);
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    io.DisplaySize = {float(w), float(h)};
+    if (w > 0 && h > 0) io.DisplayFramebufferScale = {float(fw) / float(w), float(fh) / float(h)};
+    const double now = glfwGetTime();
+    io.DeltaTime = now > last_time_ ? float(now - last_time_) : 1.0f / 60.0f;
+    last_time_ = now;
+    had_input_ = queue_.Feed(io) > 0;
+    UpdateCursor();
     ImGui::NewFrame();
   }
   void Present(render::Image* capture) override {
@@ -76,9 +100,48 @@ class GlfwPlatform final : public Platform {
     glfwSwapBuffers(window_);
   }
   std::vector<std::string> TakeDrops() override { return std::exchange(drops_, {}); }
-  void WaitEvents(double seconds) override { glfwWaitEventsTimeout(seconds); }
+  void WaitEvents(double seconds) override {
+    if (seconds < 0) glfwWaitEvents();
+    else glfwWaitEventsTimeout(seconds);
+  }
+  void Wake() override { glfwPostEmptyEvent(); }  // thread-safe in GLFW 3.3
+  bool HasPendingInput() const override { return !queue_.empty(); }
+  bool HadInput() const override { return had_input_; }
 
  private:
+  static GlfwPlatform* Self(GLFWwindow* w) { return static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w)); }
+
+  void InstallInputCallbacks() {
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
+      if (action == GLFW_REPEAT) return;  // ImGui repeats held keys itself
+      Self(w)->queue_.Push({InputEvent::kKey, glfwGetTime(), key, action == GLFW_PRESS});
+    });
+    glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned c) {
+      Self(w)->queue_.Push({InputEvent::kChar, glfwGetTime(), int(c)});
+    });
+    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
+      Self(w)->queue_.Push({InputEvent::kMouseButton, glfwGetTime(), button, action == GLFW_PRESS});
+    });
+    glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
+      Self(w)->queue_.Push({InputEvent::kMousePos, glfwGetTime(), 0, false, float(x), float(y)});
+    });
+    glfwSetScrollCallback(window_, [](GLFWwindow* w, double dx, double dy) {
+      Self(w)->queue_.Push({InputEvent::kWheel, glfwGetTime(), 0, false, float(dx), float(dy)});
+    });
+    glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int entered) {
+      if (!entered) Self(w)->queue_.Push({InputEvent::kMouseLeave, glfwGetTime()});
+    });
+  }
+
+  // The cursor ImGui asks for (text fields get an I-beam), set only when it changes.
+  void UpdateCursor() {
+    const ImGuiMouseCursor want = ImGui::GetMouseCursor();
+    if (want == cursor_shown_) return;
+    cursor_shown_ = want;
+    GLFWcursor* c = want >= 0 && want < ImGuiMouseCursor_COUNT ? cursors_[want] : nullptr;
+    glfwSetCursor(window_, c ? c : cursors_[ImGuiMouseCursor_Arrow]);
+  }
+
   static render::Image ReadBack(int w, int h) {
     render::Image img{w, h, std::vector<uint8_t>(size_t(w) * size_t(h) * 4)};
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -101,6 +164,11 @@ class GlfwPlatform final : public Platform {
   GLFWwindow* window_;
   bool glfw_ = false, opengl_ = false;
   std::vector<std::string> drops_;
+  InputQueue queue_;
+  bool had_input_ = false;
+  double last_time_ = 0;
+  GLFWcursor* cursors_[ImGuiMouseCursor_COUNT] = {};
+  ImGuiMouseCursor cursor_shown_ = ImGuiMouseCursor_Arrow;
 };
 
 }  // namespace

@@ -36,16 +36,9 @@ void HeadlessPlatform::NewFrame() {
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = {float(width_), float(height_)};
   io.DisplayFramebufferScale = {1, 1};
-  io.DeltaTime = kFrameSeconds;
-  io.MousePos = {mouse_x_, mouse_y_};
-  for (int b = 0; b < 3; ++b) io.MouseDown[b] = buttons_[b];
-  io.MouseWheel = wheel_;
-  wheel_ = 0;
-  for (int k : released_) io.KeysDown[k] = false;
-  released_.clear();
-  for (int k : pressed_)
-    if (k >= 0 && k < 512) io.KeysDown[k] = true, released_.push_back(k);
-  pressed_.clear();
+  io.DeltaTime = frame_seconds_;
+  time_ += frame_seconds_;
+  had_input_ = queue_.Feed(io) > 0;
   ImGui::NewFrame();
 }
 

@@ -1,11 +1,13 @@
 // The headless platform with scripted input, for tests: mouse position and buttons, the wheel,
-// and key presses reach ImGui at the next NewFrame. Each frame advances time by exactly 1/30 s,
-// so runs are reproducible.
+// and key presses go through the same InputQueue as the window's events. Each frame advances
+// time by exactly frame_seconds (1/30 s unless a test asks for slow frames), so runs are
+// reproducible.
 #pragma once
 
 #include <memory>
 #include <vector>
 
+#include "app/studio/platform/input_queue.h"
 #include "app/studio/platform/platform.h"
 #include "render/headless.h"
 
@@ -21,11 +23,21 @@ class HeadlessPlatform final : public Platform {
   void NewFrame() override;
   void Present(render::Image* capture) override;
 
-  void SetMousePos(float x, float y) { mouse_x_ = x, mouse_y_ = y; }
-  void SetMouseButton(int button, bool down) { buttons_[button & 3] = down; }
-  void AddWheel(float steps) { wheel_ += steps; }
-  // Down for one frame, up the next.
-  void PressKey(int key) { pressed_.push_back(key); }
+  // Events at the current time (after those already queued).
+  void SetMousePos(float x, float y) { Push({InputEvent::kMousePos, time_, 0, false, x, y}); }
+  void SetMouseButton(int button, bool down) { Push({InputEvent::kMouseButton, time_, button, down}); }
+  void AddWheel(float steps) { Push({InputEvent::kWheel, time_, 0, false, 0, steps}); }
+  // Down, then up: ImGui sees it down for one frame, up the next.
+  void PressKey(int key) {
+    Push({InputEvent::kKey, time_, key, true});
+    Push({InputEvent::kKey, time_, key, false});
+  }
+  // Any event, with its own time (seconds on this platform's clock, time()).
+  void Push(const InputEvent& e) { queue_.Push(e); }
+  double time() const { return time_; }
+  void set_frame_seconds(float s) { frame_seconds_ = s; }
+  bool HasPendingInput() const override { return !queue_.empty(); }
+  bool HadInput() const override { return had_input_; }
   static constexpr float kFrameSeconds = 1.0f / 30.0f;
 
  private:
@@ -34,9 +46,10 @@ class HeadlessPlatform final : public Platform {
   std::unique_ptr<render::HeadlessContext> context_;
   int width_ = 0, height_ = 0;
   bool imgui_gl_ = false;
-  float mouse_x_ = -1e6f, mouse_y_ = -1e6f, wheel_ = 0;
-  bool buttons_[4] = {};
-  std::vector<int> pressed_, released_;
+  InputQueue queue_;
+  double time_ = 0;
+  float frame_seconds_ = kFrameSeconds;
+  bool had_input_ = false;
 };
 
 }  // namespace edmc::studio

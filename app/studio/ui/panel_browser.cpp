@@ -59,6 +59,7 @@ void Navigate(BrowserState& b, const fs::path& to) {
   b.dir = (ec ? to : canon).string();
   b.typed = b.dir;
   b.selected.clear();
+  b.error.clear();
 }
 
 void Open(PanelContext& c, const std::string& path) {
@@ -75,6 +76,7 @@ void Entries(PanelContext& c, BrowserState& b, float height) {
     const bool sel = b.selected == e.name;
     if (ImGui::Selectable(label.c_str(), sel, ImGuiSelectableFlags_AllowDoubleClick)) {
       b.selected = e.name;
+      b.typed = (fs::path(b.dir) / e.name).string();  // the path field names what is selected
       if (ImGui::IsMouseDoubleClicked(0)) {
         const fs::path p = fs::path(b.dir) / e.name;
         if (e.directory) Navigate(b, p);
@@ -87,6 +89,41 @@ void Entries(PanelContext& c, BrowserState& b, float height) {
     }
   }
   ImGui::EndChild();
+}
+
+// The path field's Enter / Go: a folder is listed; a file or a printf pattern is opened, and
+// the list moves to its folder with it selected. A path that names nothing is an error, and the
+// field goes back to the folder listed, so field and list always agree.
+void Go(PanelContext& c, BrowserState& b) {
+  std::error_code ec;
+  const fs::path p(b.typed);
+  if (fs::is_directory(p, ec)) return Navigate(b, p);
+  const bool pattern = b.typed.find('%') != std::string::npos;
+  if (!pattern && !fs::exists(p, ec)) {
+    b.error = "no such file or folder: " + b.typed;
+    b.typed = b.dir;
+    return;
+  }
+  const std::string target = b.typed;
+  if (fs::is_directory(p.parent_path(), ec)) {
+    Navigate(b, p.parent_path());
+    if (!pattern) b.selected = p.filename().string(), b.typed = target;
+  }
+  b.error.clear();
+  Open(c, target);
+}
+
+void RecentCombo(PanelContext& c, BrowserState& b) {
+  const std::vector<std::string>& recent = c.model.recent;
+  if (recent.empty()) return;
+  ImGui::SetNextItemWidth(-1);
+  if (!ImGui::BeginCombo("##recent", "Recent sequences and streams")) return;
+  for (const std::string& r : recent)
+    if (ImGui::Selectable(r.c_str())) {
+      b.typed = r;
+      Go(c, b);
+    }
+  ImGui::EndCombo();
 }
 
 }  // namespace
@@ -113,11 +150,8 @@ void DrawFileBrowser(PanelContext& c) {
   bool go = ImGui::InputText("##path", &b.typed, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
   go |= ImGui::Button("Go");
-  if (go) {
-    std::error_code ec;
-    if (fs::is_directory(b.typed, ec)) Navigate(b, b.typed);
-    else Open(c, b.typed);  // a file or a printf pattern
-  }
+  if (go) Go(c, b);
+  RecentCombo(c, b);
   if (!b.error.empty()) ImGui::TextColored(theme::kErrorText, "%s", b.error.c_str());
   const float footer = 2 * ImGui::GetFrameHeightWithSpacing() + 4;
   Entries(c, b, std::max(60.0f, ImGui::GetContentRegionAvail().y - footer));

@@ -14,6 +14,13 @@ namespace edmc::studio {
 
 namespace {
 
+// The number in frame t's file name when the timeline labels by file (-1 otherwise).
+int FileNumberOf(const Model& m, int t) {
+  const LoadedSequence* s = m.sequence.get();
+  if (!m.view.file_numbers || !s || t < 0 || t >= int(s->file_numbers.size())) return -1;
+  return s->file_numbers[size_t(t)];
+}
+
 enum class Icon { kFirst, kBack, kPlay, kPause, kForward, kLast };
 
 // A square button with a drawn icon (the fonts have no reliable media glyphs).
@@ -55,7 +62,9 @@ void Transport(Model& m, int count) {
   if (IconButton("##last", Icon::kLast, "Last frame (End)")) StepFrame(p, count, count);
   ImGui::SameLine(0, 12);
   ImGui::AlignTextToFramePadding();
-  ImGui::Text("Frame %d / %d", count ? m.frame() : 0, std::max(0, count - 1));
+  const int file = FileNumberOf(m, m.frame());
+  if (file >= 0) ImGui::Text("File %d  (%d / %d)", file, m.frame(), std::max(0, count - 1));
+  else ImGui::Text("Frame %d / %d", count ? m.frame() : 0, std::max(0, count - 1));
   ImGui::SameLine(0, 16);
   if (!Room(130)) return ImGui::NewLine();
   ImGui::SetNextItemWidth(120);
@@ -64,6 +73,12 @@ void Transport(Model& m, int count) {
   ImGui::SameLine(0, 12);
   if (!Room(ImGui::CalcTextSize("Loop (L)").x + 40)) return ImGui::NewLine();
   ImGui::Checkbox("Loop (L)", &p.loop);
+  const bool numbered = m.sequence && !m.sequence->file_numbers.empty();
+  if (!numbered) return;
+  ImGui::SameLine(0, 12);
+  if (!Room(ImGui::CalcTextSize("File #").x + 40)) return ImGui::NewLine();
+  ImGui::Checkbox("File #", &m.view.file_numbers);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Number frames by their files (cesiumman_0010.obj: 10), not by position");
 }
 
 void Legend() {
@@ -92,17 +107,18 @@ void Track(Model& m, int count) {
   const float cell = w / float(count);
   auto x_of = [&](int t) { return a.x + (float(t) + 0.5f) * cell; };
   const CodingResult* r = m.result.get();
+  const int rn = r ? r->frame_count() : 0;  // run A's frames (B may have more)
   if (r) {  // GoF bands
-    for (int t = 0; t < count;) {
+    for (int t = 0; t < rn;) {
       int e = t + 1;
-      while (e < count && r->frames[size_t(e)].info.gof == r->frames[size_t(t)].info.gof) ++e;
+      while (e < rn && r->frames[size_t(e)].info.gof == r->frames[size_t(t)].info.gof) ++e;
       if (r->frames[size_t(t)].info.gof % 2 == 1)
         d->AddRectFilled({a.x + t * cell, a.y}, {a.x + e * cell, b.y}, IM_COL32(255, 255, 255, 12));
       t = e;
     }
   }
   for (int t = 0; t < count; ++t) {
-    const bool intra = r ? r->frames[size_t(t)].info.type == format::FrameType::kIntra : false;
+    const bool intra = r && t < rn ? r->frames[size_t(t)].info.type == format::FrameType::kIntra : false;
     const float x = x_of(t), half = std::clamp(0.2f * cell, 1.0f, 2.5f);
     if (!r) d->AddLine({x, b.y - 0.3f * h}, {x, b.y - 3}, theme::kAxis);
     else if (intra) d->AddRectFilled({x - half, a.y + 3}, {x + half, b.y - 3}, theme::kIntra);
@@ -117,8 +133,10 @@ void Track(Model& m, int count) {
   }
   if (ImGui::IsItemHovered()) {
     const int t = std::clamp(int(std::floor((ImGui::GetIO().MousePos.x - a.x) / cell)), 0, count - 1);
-    const char* type = !r ? "" : r->frames[size_t(t)].info.type == format::FrameType::kIntra ? "  I-frame" : "  P-frame";
-    ImGui::SetTooltip("frame %d%s", t, type);
+    const char* type = !r || t >= r->frame_count() ? ""
+                       : r->frames[size_t(t)].info.type == format::FrameType::kIntra ? "  I-frame" : "  P-frame";
+    if (const int file = FileNumberOf(m, t); file >= 0) ImGui::SetTooltip("frame %d (file %d)%s", t, file, type);
+    else ImGui::SetTooltip("frame %d%s", t, type);
   }
 }
 

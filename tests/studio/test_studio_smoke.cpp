@@ -5,6 +5,7 @@
 
 #include "app/studio/controller.h"
 #include "app/studio/model_queries.h"
+#include "app/studio/platform/input_queue.h"
 #include "app/studio/ui/keys.h"
 #include "tests/studio/studio_env.h"
 
@@ -131,6 +132,84 @@ TEST_F(StudioSmoke, CapturesTheWindowAndOneView) {
   env_.app->RequestCapture("/nonexistent/dir/shot.png");
   env_.Frames(1);
   EXPECT_EQ(env_.app->capture_status().code(), ErrorCode::kIoError);
+}
+
+// At 5 frames a second (software GL on a big capture) a key tap and a double click shorter than
+// a frame reach the app through the platform's event queue, the double click by the events'
+// times: both are handled.
+TEST_F(StudioSmoke, TapAndDoubleClickAtFiveFramesASecondAreHandled) {
+  StudioApp& app = *env_.app;
+  Model& m = app.model();
+  HeadlessPlatform& p = *env_.platform;
+  p.set_frame_seconds(0.2f);
+  env_.Frames(2);
+  const bool wire = m.view.wireframe;
+  const double t = p.time();
+  p.Push({InputEvent::kKey, t + 0.02, 'W', true});  // a 50 ms tap inside one frame
+  p.Push({InputEvent::kKey, t + 0.07, 'W', false});
+  env_.Frames(3);
+  EXPECT_NE(m.view.wireframe, wire) << "the tap was lost";
+  EXPECT_FALSE(p.HasPendingInput());
+
+  // Zoom out, then double-click the source view: a double click fits the camera.
+  const float fitted = m.camera.distance();
+  m.camera.Zoom(0.25f);
+  ASSERT_GT(m.camera.distance(), 2 * fitted);
+  const Rect img = app.layout().images[size_t(ViewId::kSource)];
+  const float x = img.x + 0.5f * img.w, y = img.y + 0.5f * img.h;
+  const double u = p.time();
+  p.Push({InputEvent::kMousePos, u + 0.01, 0, false, x, y});
+  p.Push({InputEvent::kMouseButton, u + 0.03, 0, true});
+  p.Push({InputEvent::kMouseButton, u + 0.08, 0, false});
+  p.Push({InputEvent::kMouseButton, u + 0.16, 0, true});  // 130 ms after the first press
+  p.Push({InputEvent::kMouseButton, u + 0.19, 0, false});
+  env_.Frames(6);
+  EXPECT_NEAR(m.camera.distance(), fitted, 1e-3f * fitted) << "the double click was lost";
+
+  // Two clicks 0.6 s apart are no double click, however the frames fall.
+  m.camera.Zoom(0.25f);
+  const float zoomed = m.camera.distance();
+  const double v = p.time();
+  p.Push({InputEvent::kMouseButton, v + 0.01, 0, true});
+  p.Push({InputEvent::kMouseButton, v + 0.05, 0, false});
+  p.Push({InputEvent::kMouseButton, v + 0.61, 0, true});
+  p.Push({InputEvent::kMouseButton, v + 0.65, 0, false});
+  env_.Frames(6);
+  EXPECT_FLOAT_EQ(m.camera.distance(), zoomed);
+}
+
+// Two runs compared: the decoded and error columns split into A | B, both drawn, with key
+// nodes on each side; B flips to full size with one key.
+TEST_F(StudioSmoke, ComparesTwoRunsSideBySideAndFlips) {
+  StudioApp& app = *env_.app;
+  Model& m = app.model();
+  auto still = std::make_shared<const LoadedSequence>(
+      MakeLoadedSequence(test::MakeFigureSequence(4, /*changing_topology=*/false), "generated", "figure"));
+  m.SetSequence(still);
+  m.AddResult(SyntheticResult(*still, 2));
+  m.AddResult(SyntheticResult(*still, 4));
+  env_.platform->PressKey('V');
+  env_.Frames(3);
+  ASSERT_TRUE(m.comparing());
+  EXPECT_TRUE(app.layout().split);
+  EXPECT_FALSE(app.layout().images[size_t(ViewId::kErrorB)].empty());
+  SeekFrame(m.playback, 1, m.frame_count());
+  env_.Frames(2);
+  EXPECT_EQ(app.scene().nodes_drawn(0), 24u);
+  EXPECT_EQ(app.scene().nodes_drawn(1), 24u);
+  EXPECT_TRUE(HeatLocked(m));  // auto: locked while comparing
+  // Frame 1 is a P-frame of run A (GoF 2)... and of run B (GoF 4): both drift, by the same
+  // pattern, so the two error views look alike; frame 2 is an I-frame of A only.
+  SeekFrame(m.playback, 2, m.frame_count());
+  env_.Frames(2);
+  const render::Image a = app.scene().ReadView(ViewId::kError), b = app.scene().ReadView(ViewId::kErrorB);
+  ASSERT_EQ(a.width, b.width);
+  EXPECT_GT(render::CompareImages(a, b, 10).pixels_over, 100) << "A (exact I-frame) and B (drifted) differ";
+  env_.platform->PressKey('B');
+  env_.Frames(3);
+  EXPECT_TRUE(m.compare.flip && m.compare.show_b);
+  EXPECT_FALSE(app.layout().split);
+  EXPECT_EQ(Scene::SideOf(m, ViewId::kDecoded), 1);
 }
 
 }  // namespace

@@ -76,7 +76,9 @@ void Ring(const PlotArea& a, const Run* r, const char* tag, ImU32 col) {
   if (!r || !r->evaluated || !(r->bpvf > 0)) return;
   const ImVec2 p = a.Map(r->bpvf, r->rmse);
   a.draw->AddCircle(p, 7.5f, col, 0, 2.0f);
-  if (tag[0]) a.draw->AddText({p.x - 4, p.y + 8}, col, tag);
+  // Left of the ring: the point's own label sits to its upper right, and the bottom edge is near.
+  const ImVec2 s = ImGui::CalcTextSize(tag);
+  if (tag[0]) a.draw->AddText({p.x - 11 - s.x, p.y - 0.5f * s.y}, col, tag);
 }
 
 }  // namespace

@@ -89,7 +89,9 @@ void CompareRows(const Model& m) {
     return x.evaluated && size_t(t) < x.frame_errors.size() ? FormatValue(x.frame_errors[size_t(t)].rms_sym) : std::string("-");
   });
   ImGui::EndTable();
-  ImGui::TextDisabled("RMSE and Hausdorff as %% of the bbox diagonal");
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextDisabled("RMSE, Hausdorff: %% of the bbox diagonal");
+  ImGui::PopTextWrapPos();
 }
 
 }  // namespace

@@ -45,11 +45,11 @@ void ApplyResult(Model& model, std::shared_ptr<const CodingResult> r, const char
 }
 
 // Loads `source_path` if given (else takes `current`), decodes `path` against it.
-Expected<CodingResult> DecodeAgainst(const std::string& path, const std::string& source_path,
+Expected<CodingResult> DecodeAgainst(const std::string& path, const std::string& source_path, const FrameRange& range,
                                      std::shared_ptr<const LoadedSequence>* source, Progress& progress,
                                      std::string* note) {
   if (!source_path.empty() && !*source) {
-    Expected<LoadedSequence> loaded = LoadSequenceJob(source_path, FrameRange{}, progress);
+    Expected<LoadedSequence> loaded = LoadSequenceJob(source_path, range, progress);
     if (!loaded.ok()) return loaded.status().WithContext("loading the source");
     *source = std::make_shared<const LoadedSequence>(std::move(*loaded));
   }
@@ -150,14 +150,14 @@ bool StartDracoReference(Model& model, Worker& worker) {
 }
 
 bool StartCompare(Model& model, Worker& worker, const std::string& a, const std::string& b,
-                  const std::string& source_path) {
+                  const std::string& source_path, const FrameRange& range) {
   std::shared_ptr<const LoadedSequence> current = source_path.empty() ? model.sequence : nullptr;
-  auto job = [&model, a, b, source_path, current](Progress& progress, RunQueue& queue) {
+  auto job = [&model, a, b, source_path, range, current](Progress& progress, RunQueue& queue) {
     std::shared_ptr<const LoadedSequence> source = current;
     std::string note_a, note_b;
-    Expected<CodingResult> ra = DecodeAgainst(a, source_path, &source, progress, &note_a);
+    Expected<CodingResult> ra = DecodeAgainst(a, source_path, range, &source, progress, &note_a);
     if (!ra.ok()) return queue.Post([&model, s = ra.status()] { ReportFailure(model, "Decoding A", s); });
-    Expected<CodingResult> rb = DecodeAgainst(b, source_path, &source, progress, &note_b);
+    Expected<CodingResult> rb = DecodeAgainst(b, source_path, range, &source, progress, &note_b);
     if (!rb.ok()) return queue.Post([&model, s = rb.status()] { ReportFailure(model, "Decoding B", s); });
     if (!ra->evaluated && !rb->evaluated) source.reset();  // not their source: the streams alone
     auto sa = std::make_shared<const CodingResult>(std::move(*ra));

@@ -24,7 +24,7 @@ bool StartRdSweep(Model& model, Worker& worker);
 // Opens two streams of one sequence as an A/B pair (compare on). `source` names their source
 // sequence; empty: the open sequence when it matches, else the streams alone.
 bool StartCompare(Model& model, Worker& worker, const std::string& a, const std::string& b,
-                  const std::string& source = "");
+                  const std::string& source = "", const FrameRange& source_range = {});
 // Encodes Draco all-intra at run A's qp (the reference of its bpvf ratio), as a run that is
 // listed but not shown; false if busy, nothing is open, or such a run exists already.
 bool StartDracoReference(Model& model, Worker& worker);

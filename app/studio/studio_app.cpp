@@ -19,7 +19,7 @@ Expected<std::unique_ptr<StudioApp>> StudioApp::Create(const StudioOptions& opti
   if (!scene) return InternalError("cannot set up the renderer: " + scene.error());
   app->scene_ = std::move(*scene);
   if (!options.compare_a.empty())
-    (void)StartCompare(app->model_, app->worker_, options.compare_a, options.compare_b, options.source);
+    (void)StartCompare(app->model_, app->worker_, options.compare_a, options.compare_b, options.source, options.range);
   else if (!options.input.empty())
     (void)StartOpen(app->model_, app->worker_, options.input, options.range, options.source);
   return app;

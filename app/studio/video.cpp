@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -77,8 +78,10 @@ class FfmpegSink final : public FrameSink {
       // Raw RGBA frames on stdin; H.264 in yuv420p (what players expect) needs even sizes.
       const std::string cmd = ShellQuoted(ffmpeg_) + " -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgba -s " +
                               std::to_string(width_) + "x" + std::to_string(height_) + " -r " + std::to_string(fps_) +
-                              " -i - -vf pad=ceil(iw/2)*2:ceil(ih/2)*2 -c:v libx264 -preset veryfast -crf 20"
+                              " -i - -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -preset veryfast -crf 20"
                               " -pix_fmt yuv420p -movflags +faststart -f mp4 " + ShellQuoted(tmp_);
+      // An ffmpeg that stops early must surface as an error of fwrite, not kill the studio.
+      std::signal(SIGPIPE, SIG_IGN);
       pipe_ = popen(cmd.c_str(), "w");
       if (!pipe_) return IoError("cannot start " + ffmpeg_);
     }

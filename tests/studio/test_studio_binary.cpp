@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <string>
 
+#include "codec/core/file_util.h"
+#include "codec/encoder.h"
+#include "codec/io/sequence.h"
 #include "render/headless.h"
 #include "render/image_io.h"
 #include "tests/support/test_data.h"
@@ -79,6 +82,64 @@ TEST(StudioBinary, ExitCodes) {
   EXPECT_EQ(RunCommand(Studio() + " /nonexistent/sequence --headless --screenshot " + dir + "/x.png"), 2);
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
   EXPECT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:2 --headless --screenshot /nonexistent/dir/x.png"), 4);
+}
+
+// Reads one line of a command's standard output ("" if it fails).
+std::string Output(const std::string& cmd) {
+  std::string out;
+  if (FILE* f = popen((cmd + " 2>/dev/null").c_str(), "r")) {
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, f)) out += buf;
+    pclose(f);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+bool HasFfmpeg() { return std::system("command -v ffmpeg > /dev/null 2>&1 && command -v ffprobe > /dev/null 2>&1") == 0; }
+
+// "width,height,frames" of a video's first stream, as ffprobe decodes it.
+std::string Probe(const std::string& video) {
+  return Output("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=width,height,nb_read_frames "
+                "-of csv=p=0 '" + video + "'");
+}
+
+TEST(StudioBinary, HeadlessVideoOfTenFramesIsAPlayableMp4) {
+  if (!render::HeadlessContext::DisplayAvailable()) GTEST_SKIP() << "no EGL display on this machine";
+  if (!HasFfmpeg()) GTEST_SKIP() << "ffmpeg / ffprobe not installed (Debian: apt-get install ffmpeg): PNG frames only";
+  const std::string dir = test::TempDir("studio_video");
+  ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:10 --headless --size 320x180 --video " + dir + "/play.mp4"), 0);
+  EXPECT_EQ(Probe(dir + "/play.mp4"), "320,180,10");
+  EXPECT_FALSE(std::filesystem::exists(dir + "/play.mp4.part"));
+  // A turntable: one whole turn of 12 s at 2 frames/s, the 3 frames of the sequence looping.
+  ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:3 --headless --size 256x145 --video " + dir +
+                       "/turn.mp4 --turntable --fps 2"),
+            0);
+  EXPECT_EQ(Probe(dir + "/turn.mp4"), "256,146,24");  // odd heights are padded to even for H.264
+}
+
+// --compare: two streams of one sequence side by side, with the source for their heatmaps.
+TEST(StudioBinary, HeadlessCompareOfTwoStreams) {
+  if (!render::HeadlessContext::DisplayAvailable()) GTEST_SKIP() << "no EGL display on this machine";
+  const std::string dir = test::TempDir("studio_compare");
+  Expected<Sequence> seq = LoadSequence(Cesium(), FrameRange{0, 4, 1});
+  ASSERT_TRUE(seq.ok()) << seq.status().message();
+  for (int nodes : {16, 64}) {
+    EncoderSettings s;
+    s.gof_size = 4;
+    s.nodes = nodes;
+    s.vertex_errors = false;
+    Expected<EncodeResult> r = EncodeSequence(seq->frames, s);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    ASSERT_TRUE(WriteFileAtomic(dir + "/n" + std::to_string(nodes) + ".edm", r->stream, true).ok());
+  }
+  ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:4 --headless --size 960x540 --compare " + dir + "/n16.edm " +
+                       dir + "/n64.edm --frame 3 --screenshot " + dir + "/ab.png"),
+            0);
+  auto ab = render::ReadPng(dir + "/ab.png");
+  ASSERT_TRUE(ab.ok()) << ab.error();
+  EXPECT_TRUE(HasContent(*ab));
+  EXPECT_EQ(RunCommand(Studio() + " --headless --compare " + dir + "/n16.edm /nonexistent.edm --screenshot " + dir + "/x.png"), 2);
 }
 
 }  // namespace

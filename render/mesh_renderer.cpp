@@ -107,7 +107,8 @@ void MeshRenderer::Draw(const GpuMesh& mesh, const ViewParams& view, const MeshS
   p.Set("u_no_data_color", palette::kNoData);
   p.Set("u_flat", style.shading == Shading::kFlat ? 1 : 0);
   p.Set("u_highlight_color", style.highlight_color);
-  p.Set("u_highlight_outline", style.highlight_outline ? 1 : 0);
+  // Outline (and dim the rest) only when there is a mask to outline.
+  p.Set("u_highlight_outline", style.highlight_outline && style.use_highlight_mask && mesh.has_[GpuMesh::kMask] ? 1 : 0);
   p.Set("u_outline_color", style.outline_color);
   p.Set("u_specular", style.specular);
   if (style.wireframe) {

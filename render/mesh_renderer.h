@@ -117,7 +117,8 @@ struct MeshStyle {
   glm::vec3 highlight_color = palette::kHighlight;
   // Outline instead of fill: the highlighted part keeps its colours (a heatmap stays readable)
   // and a line of outline_color is drawn where the highlight ends (the 0.5 level of the
-  // highlight interpolated over the triangles, about 2 px wide).
+  // highlight interpolated over the triangles, about 2 px wide); the rest is drawn at half
+  // brightness, so a highlighted part with no border of its own still stands out.
   bool highlight_outline = false;
   glm::vec3 outline_color{1.0f, 1.0f, 1.0f};
 };

@@ -72,6 +72,9 @@ void main() {
     float px = w > 1e-6 ? abs(fin.highlight - 0.5) / w : 1e6;
     float core = 1.0 - smoothstep(0.8, 1.6, px);
     float halo = 1.0 - smoothstep(1.6, 2.6, px);
+    // The rest is dimmed: a region that is a part of its own (no triangle crosses its border,
+    // so no line) still stands out, and its colours are the ones left at full strength.
+    srgb *= 1.0 - 0.5 * (1.0 - fin.highlight);
     srgb = mix(srgb, vec3(0.05), 0.7 * halo);
     srgb = mix(srgb, u_outline_color, core);
   }

@@ -61,5 +61,43 @@ TEST(ColormapTurbo, IsContinuousAndInRange) {
   }
 }
 
+TEST(ColormapViridis, EndsAndMiddleMatchThePublishedTable) {
+  const Rgb lo = ColormapViridis(0), mid = ColormapViridis(0.5f), hi = ColormapViridis(1);
+  EXPECT_NEAR(lo.r, 0.267004f, 1e-3f);  // entries 0, 128 and 255
+  EXPECT_NEAR(lo.b, 0.329415f, 1e-3f);
+  EXPECT_NEAR(mid.g, 0.566949f, 3e-3f);
+  EXPECT_NEAR(hi.r, 0.993248f, 1e-3f);
+  EXPECT_NEAR(hi.g, 0.906157f, 1e-3f);
+  // Its lightness rises all the way (it reads in grey), unlike Turbo's.
+  float last = -1;
+  for (int i = 0; i <= 64; ++i) {
+    const Rgb c = ColormapViridis(float(i) / 64);
+    const float y = 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
+    EXPECT_GT(y, last) << i;
+    last = y;
+  }
+}
+
+TEST(ColormapCoolWarm, IsGreyInTheMiddleAndSymmetricInLightness) {
+  const Rgb mid = ColormapCoolWarm(0.5f);
+  EXPECT_NEAR(mid.r, mid.g, 2e-3f);
+  EXPECT_NEAR(mid.g, mid.b, 2e-3f);
+  const Rgb lo = ColormapCoolWarm(0), hi = ColormapCoolWarm(1);
+  EXPECT_GT(lo.b, lo.r);  // blue below
+  EXPECT_GT(hi.r, hi.b);  // red above
+  for (float d : {0.1f, 0.25f, 0.4f}) {
+    const Rgb a = ColormapCoolWarm(0.5f - d), b = ColormapCoolWarm(0.5f + d);
+    const float ya = 0.2126f * a.r + 0.7152f * a.g + 0.0722f * a.b, yb = 0.2126f * b.r + 0.7152f * b.g + 0.0722f * b.b;
+    EXPECT_NEAR(ya, yb, 0.08f) << d;  // as strong either way
+  }
+}
+
+TEST(Colormap, NamesAndDispatch) {
+  EXPECT_STREQ(ColormapName(Colormap::kViridis), "viridis");
+  const Rgb a = ColormapRgb(Colormap::kCoolWarm, 0.3f), b = ColormapCoolWarm(0.3f);
+  EXPECT_EQ(a.r, b.r);
+  EXPECT_EQ(ColormapRgb(Colormap::kTurbo, 0.7f).g, ColormapTurbo(0.7f).g);
+}
+
 }  // namespace
 }  // namespace edmc::render

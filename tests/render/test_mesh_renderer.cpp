@@ -127,6 +127,61 @@ TEST_F(MeshRendererTest, HighlightsMaskedVerticesWhenAsked) {
   EXPECT_GT(Centre(Render(style)).b, Centre(off).b + 20);
 }
 
+// Outline mode (the error view's selected region): the region keeps its colours, a light line
+// runs where the highlight ends, the rest is dimmed; all highlighted, nothing changes.
+TEST_F(MeshRendererTest, OutlinesTheMaskedPartInsteadOfTintingIt) {
+  std::vector<uint8_t> mask(n(), 0);
+  for (size_t v = 0; v < n(); ++v) mask[v] = sphere_.positions[3 * v] > 0.3f;  // a cap on +x
+  ASSERT_TRUE(mesh_.SetHighlightMask(mask.data(), n()).ok());
+  render::MeshStyle style;
+  style.base_color = {0.2f, 0.2f, 0.6f};
+  style.highlight_color = {1.0f, 0.0f, 0.0f};
+  style.use_highlight_mask = true;
+  style.highlight_outline = true;
+  style.outline_color = {1.0f, 1.0f, 1.0f};
+  const render::Image outlined = Render(style);
+  style.use_highlight_mask = false;
+  const render::Image plain = Render(style);
+  int bright = 0, reddened = 0;
+  for (size_t i = 0; i < outlined.rgba.size(); i += 4) {
+    const int r = outlined.rgba[i], g = outlined.rgba[i + 1], b = outlined.rgba[i + 2];
+    bright += r > 200 && g > 200 && b > 200 && plain.rgba[i + 1] < 150;  // white where the plain sphere is not
+    reddened += r > plain.rgba[i] + 40 && g < plain.rgba[i + 1] + 10;    // a red tint would show here
+  }
+  EXPECT_GT(bright, 10) << "a white line at the border of the cap";
+  EXPECT_EQ(reddened, 0) << "the highlight colour is not painted on";
+  int same = 0, dimmed = 0;
+  for (size_t i = 0; i < outlined.rgba.size(); i += 4) {
+    same += std::abs(outlined.rgba[i + 2] - plain.rgba[i + 2]) <= 2 && plain.rgba[i + 2] > 60;
+    dimmed += outlined.rgba[i + 2] < plain.rgba[i + 2] * 0.7;
+  }
+  EXPECT_GT(same, 20) << "the region keeps its colours";
+  EXPECT_GT(dimmed, 20) << "the rest is dimmed";
+  std::vector<uint8_t> all(n(), 1);  // everything highlighted: no border, no line
+  ASSERT_TRUE(mesh_.SetHighlightMask(all.data(), n()).ok());
+  style.use_highlight_mask = true;
+  EXPECT_EQ(Render(style).rgba, plain.rgba);
+}
+
+TEST_F(MeshRendererTest, DrawsScalarsThroughTheChosenColormap) {
+  std::vector<float> s(n(), 1.0f);  // the top of the range
+  ASSERT_TRUE(mesh_.SetScalars(s.data(), n()).ok());
+  render::MeshStyle style;
+  style.color_mode = render::ColorMode::kScalar;
+  style.specular = 0;
+  style.colormap = render::Colormap::kTurbo;
+  const Px turbo = Centre(Render(style));  // dark red
+  style.colormap = render::Colormap::kViridis;
+  const Px viridis = Centre(Render(style));  // yellow
+  style.colormap = render::Colormap::kCoolWarm;
+  const Px warm = Centre(Render(style));  // red
+  EXPECT_GT(turbo.r, 2 * turbo.g);
+  EXPECT_GT(viridis.g, 2 * viridis.b);
+  EXPECT_GT(viridis.r, 2 * viridis.b);
+  EXPECT_GT(warm.r, 2 * warm.b);
+  EXPECT_GT(viridis.g, turbo.g + 40);
+}
+
 TEST_F(MeshRendererTest, UpdatePositionsMovesTheMeshAndItsBounds) {
   const render::Image before = Render(render::MeshStyle{});
   std::vector<float> moved = sphere_.positions;

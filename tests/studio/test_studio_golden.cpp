@@ -118,6 +118,9 @@ TEST(StudioGolden, Window1024x600) {
   MakeEnv(&env, 1024, 600);
   if (IsSkipped() || HasFatalFailure()) return;
   CompareTwoRuns(env, 3);
+  env.Frames(1);  // a selection belongs to the GoF shown: show it first
+  SelectNextWorseRegion(env.app->model());  // the worst region: tinted in decoded A, outlined in error A
+  ASSERT_GE(env.app->model().selected_node, 0);
   env.Frames(2);
   EXPECT_FALSE(env.app->layout().sidebar.empty());
   EXPECT_FALSE(env.app->layout().plots[0].empty());

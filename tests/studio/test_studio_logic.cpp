@@ -523,7 +523,9 @@ TEST(Options, CompareVideoAndDemoFlags) {
            {"s", "--source", "t", "--compare", "a.edm", "b.edm"}}) {
     Expected<StudioOptions> e = Parse(bad);
     EXPECT_FALSE(e.ok()) << bad[0] << " " << bad[1];
-    if (!e.ok()) EXPECT_EQ(e.status().code(), ErrorCode::kUsage);
+    if (!e.ok()) {
+      EXPECT_EQ(e.status().code(), ErrorCode::kUsage);
+    }
   }
 }
 

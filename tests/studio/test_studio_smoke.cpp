@@ -178,6 +178,32 @@ TEST_F(StudioSmoke, TapAndDoubleClickAtFiveFramesASecondAreHandled) {
   EXPECT_FLOAT_EQ(m.camera.distance(), zoomed);
 }
 
+// The browser's path field and its list stay in step: a folder is listed, a file is opened with
+// the list moved to its folder, and a path that names nothing leaves the field at the folder.
+TEST_F(StudioSmoke, BrowserKeepsPathAndListInStep) {
+  StudioApp& app = *env_.app;
+  UiRequests requests;
+  PanelContext c{app.model(), app.worker(), app.scene(), app.layout(), requests};
+  BrowserState& b = app.model().browser;
+  const std::string cesium = test::Asset("cesiumman");
+  b.typed = cesium;
+  BrowserGo(c);
+  EXPECT_EQ(std::filesystem::path(b.dir), std::filesystem::weakly_canonical(cesium));
+  EXPECT_EQ(b.typed, b.dir);
+  EXPECT_TRUE(requests.open.empty()) << "a folder is listed, not opened";
+  b.typed = cesium + "/no_such_frame.obj";
+  BrowserGo(c);
+  EXPECT_FALSE(b.error.empty());
+  EXPECT_EQ(b.typed, b.dir) << "the field is back in step with the list";
+  EXPECT_TRUE(requests.open.empty());
+  const std::string file = (std::filesystem::path(b.dir) / "cesiumman_0004.obj").string();
+  b.typed = file;
+  BrowserGo(c);
+  EXPECT_EQ(requests.open, file);
+  EXPECT_EQ(b.selected, "cesiumman_0004.obj");
+  EXPECT_TRUE(b.error.empty());
+}
+
 // Two runs compared: the decoded and error columns split into A | B, both drawn, with key
 // nodes on each side; B flips to full size with one key.
 TEST_F(StudioSmoke, ComparesTwoRunsSideBySideAndFlips) {

@@ -128,6 +128,8 @@ void RecentCombo(PanelContext& c, BrowserState& b) {
 
 }  // namespace
 
+void BrowserGo(PanelContext& c) { Go(c, c.model.browser); }
+
 void DrawFileBrowser(PanelContext& c) {
   if (!c.model.show_browser) return;
   BrowserState& b = c.model.browser;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/studio/controller.h"
+#include "app/studio/jobs.h"
 #include "app/studio/ui/format.h"
 #include "app/studio/ui/panels.h"
 #include "app/studio/ui/theme.h"
@@ -17,7 +18,8 @@ namespace {
 
 std::string CaptionOf(const Model& m, const Run& r) {
   char buf[96];
-  std::string text = r.name + "   " + FormatValue(r.bpvf) + " bpvf";
+  // The settings, not a stream's file name: the audience wants to know what was coded how.
+  std::string text = DescribeSettings(r.settings) + "   " + FormatValue(r.bpvf) + " bpvf";
   if (const Run* draco = m.runs.Find(DracoRunAt(m, r.settings.iframe.qp)); draco && !r.intra() && r.bpvf > 0) {
     std::snprintf(buf, sizeof buf, "   %.1fx smaller than Draco (%s bpvf)", draco->bpvf / r.bpvf, FormatValue(draco->bpvf).c_str());
     text += buf;

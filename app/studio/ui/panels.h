@@ -54,6 +54,9 @@ void DrawBitsPlot(PanelContext& c);          // panel_plots.cpp
 void DrawRdPanel(PanelContext& c);           // panel_rd.cpp
 void DrawHelpOverlay(PanelContext& c);       // panel_help.cpp
 void DrawFileBrowser(PanelContext& c);       // panel_browser.cpp
+// The browser's Go on the path typed (model.browser.typed): list a folder, open a file or a
+// pattern (the list moving to its folder), or show an error and put the field back in step.
+void BrowserGo(PanelContext& c);
 
 // The keys of the help overlay, handled once per frame by the app (not while typing).
 void HandleShortcuts(PanelContext& c);       // panel_help.cpp

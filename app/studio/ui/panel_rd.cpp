@@ -56,12 +56,14 @@ const Run* Curve(const PlotArea& a, const std::vector<const Run*>& runs, std::ve
     const ImVec2 p = line[i];
     if (draco) a.draw->AddRectFilled({p.x - 3.5f, p.y - 3.5f}, {p.x + 3.5f, p.y + 3.5f}, col);
     else a.draw->AddCircleFilled(p, 3.5f, col);
+    taken->push_back({p.x - 4, p.y - 4, p.x + 4, p.y + 4});  // no label (nor the legend) over a point
     if (a.hovered && std::abs(mouse.x - p.x) < 6 && std::abs(mouse.y - p.y) < 6) hovered = runs[i];
     // A label only where it covers no other label (sweeps put points close together).
     const std::string label = RunPointLabel(*runs[i]);
     const float w = ImGui::CalcTextSize(label.c_str()).x;
     const float x = p.x + 5 + w < a.max.x ? p.x + 5 : p.x - 5 - w;  // stay inside
-    const ImVec4 box{x, p.y - lh - 1, x + w, p.y - 1};
+    const float y = p.y - lh - 1 < a.min.y ? p.y + 3 : p.y - lh - 1;  // below the point at the top
+    const ImVec4 box{x, y, x + w, y + lh};
     const bool free = std::none_of(taken->begin(), taken->end(), [&](const ImVec4& t) {
       return box.x < t.z && t.x < box.z && box.y < t.w && t.y < box.w;
     });
@@ -70,6 +72,20 @@ const Run* Curve(const PlotArea& a, const std::vector<const Run*>& runs, std::ve
     a.draw->AddText({box.x, box.y}, theme::kTextDim, label.c_str());
   }
   return hovered;
+}
+
+// The inner legend goes to the corner that covers the fewest point labels.
+void PlaceLegend(PlotArea& a, const std::vector<ImVec4>& labels) {
+  if (a.inner_legend.empty()) return;
+  const ImVec2 size = LegendSize(a.inner_legend);
+  int best = 0, fewest = 1 << 30;
+  for (int corner : {0, 2, 1, 3}) {
+    const auto [lo, hi] = LegendBox(a, size, corner);
+    int n = 0;
+    for (const ImVec4& t : labels) n += t.x < hi.x + 8 && lo.x - 8 < t.z && t.y < hi.y + 8 && lo.y - 8 < t.w;
+    if (n < fewest) fewest = n, best = corner;
+  }
+  a.legend_corner = best;
 }
 
 void Ring(const PlotArea& a, const Run* r, const char* tag, ImU32 col) {
@@ -113,7 +129,7 @@ void DrawRdPanel(PanelContext& c) {
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const Rect& rect = c.layout.plots[2];
     const ImVec2 size{rect.w - 2 * st.WindowPadding.x, rect.h - 2 * st.WindowPadding.y};
-    const PlotArea a = BeginPlot("##rd_plot", spec, size);
+    PlotArea a = BeginPlot("##rd_plot", spec, size);
     const Run* hovered = nullptr;
     if (!any) {
       PlotEmptyText(a, "Encode or Sweep to compare rates");
@@ -121,6 +137,7 @@ void DrawRdPanel(PanelContext& c) {
       std::vector<ImVec4> taken;
       for (const auto& [key, runs] : curves)
         if (const Run* h = Curve(a, runs, &taken)) hovered = h;
+      PlaceLegend(a, taken);
       Ring(a, m.runs.Find(m.runs.a), m.comparing() ? "A" : "", theme::kHighlight);
       if (m.comparing()) Ring(a, m.runs.Find(m.runs.b), "B", theme::kRunB);
     }

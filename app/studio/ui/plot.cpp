@@ -191,16 +191,26 @@ PlotArea BeginPlot(const char* id, const PlotSpec& spec, ImVec2 size) {
 void EndPlot(const PlotArea& area) {
   // Inside the data area only when it is big enough to spare the corner.
   const bool room = area.max.x - area.min.x > 240 && area.max.y - area.min.y > 90;
-  if (!area.inner_legend.empty() && room) PlotLegend(area, area.inner_legend);
+  if (!area.inner_legend.empty() && room) PlotLegend(area, area.inner_legend, area.legend_corner);
   area.draw->PopClipRect();
 }
 
-void PlotLegend(const PlotArea& a, const std::vector<std::pair<std::string, ImU32>>& entries) {
-  const float line = ImGui::GetTextLineHeight();
+ImVec2 LegendSize(const std::vector<std::pair<std::string, ImU32>>& entries) {
   float w = 0;
   for (const auto& e : entries) w = std::max(w, ImGui::CalcTextSize(e.first.c_str()).x);
-  const ImVec2 box_max{a.max.x - 6, a.min.y + 6 + entries.size() * (line + 2) + 6};
-  const ImVec2 box_min{box_max.x - w - 34, a.min.y + 6};
+  return {w + 34, float(entries.size()) * (ImGui::GetTextLineHeight() + 2) + 6};
+}
+
+std::pair<ImVec2, ImVec2> LegendBox(const PlotArea& a, ImVec2 size, int corner) {
+  const bool left = corner == 1 || corner == 2, bottom = corner == 2 || corner == 3;
+  const float x0 = left ? a.min.x + 6 : a.max.x - 6 - size.x;
+  const float y0 = bottom ? a.max.y - 6 - size.y : a.min.y + 6;
+  return {{x0, y0}, {x0 + size.x, y0 + size.y}};
+}
+
+void PlotLegend(const PlotArea& a, const std::vector<std::pair<std::string, ImU32>>& entries, int corner) {
+  const float line = ImGui::GetTextLineHeight();
+  const auto [box_min, box_max] = LegendBox(a, LegendSize(entries), corner);
   a.draw->AddRectFilled(box_min, box_max, theme::kOverlayBg, 3.0f);
   float y = box_min.y + 5;
   for (const auto& e : entries) {

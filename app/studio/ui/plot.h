@@ -24,8 +24,11 @@ struct PlotArea {
   double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
   bool log_x = false, log_y = false;
   bool hovered = false;            // the mouse is over the data area
-  // The legend when the title row has no room for it: EndPlot draws it in the top-right corner.
+  // The legend when the title row has no room for it: EndPlot draws it in a corner of the data
+  // area, `legend_corner` (0 top-right, 1 top-left, 2 bottom-left, 3 bottom-right), which a
+  // panel may move to where its data is not (LegendSize tells how big it is).
   std::vector<std::pair<std::string, ImU32>> inner_legend;
+  int legend_corner = 0;
   ImVec2 Map(double x, double y) const;
   double XAt(float px) const;
 };
@@ -47,8 +50,11 @@ struct PlotSpec {
 PlotArea BeginPlot(const char* id, const PlotSpec& spec, ImVec2 size);
 void EndPlot(const PlotArea& area);
 
-// A legend box in the data area's top-right corner.
-void PlotLegend(const PlotArea& area, const std::vector<std::pair<std::string, ImU32>>& entries);
+// A legend box in a corner of the data area (see PlotArea::legend_corner), and its size.
+void PlotLegend(const PlotArea& area, const std::vector<std::pair<std::string, ImU32>>& entries, int corner = 0);
+ImVec2 LegendSize(const std::vector<std::pair<std::string, ImU32>>& entries);
+// Where that box lies for a corner (min, max in pixels).
+std::pair<ImVec2, ImVec2> LegendBox(const PlotArea& area, ImVec2 size, int corner);
 // Centred grey text for an empty plot ("encode to see ...").
 void PlotEmptyText(const PlotArea& area, const char* text);
 

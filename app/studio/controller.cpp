@@ -152,10 +152,13 @@ bool StartDracoReference(Model& model, Worker& worker) {
 bool StartCompare(Model& model, Worker& worker, const std::string& a, const std::string& b,
                   const std::string& source_path, const FrameRange& range) {
   std::shared_ptr<const LoadedSequence> current = source_path.empty() ? model.sequence : nullptr;
-  auto job = [&model, a, b, source_path, range, current](Progress& progress, RunQueue& queue) {
+  Worker* w = &worker;
+  auto job = [&model, w, a, b, source_path, range, current](Progress& progress, RunQueue& queue) {
     std::shared_ptr<const LoadedSequence> source = current;
     std::string note_a, note_b;
+    w->SetStep(0, 2);  // the ETA counts both streams
     Expected<CodingResult> ra = DecodeAgainst(a, source_path, range, &source, progress, &note_a);
+    w->SetStep(1, 2);
     if (!ra.ok()) return queue.Post([&model, s = ra.status()] { ReportFailure(model, "Decoding A", s); });
     Expected<CodingResult> rb = DecodeAgainst(b, source_path, range, &source, progress, &note_b);
     if (!rb.ok()) return queue.Post([&model, s = rb.status()] { ReportFailure(model, "Decoding B", s); });

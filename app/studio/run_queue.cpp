@@ -5,11 +5,18 @@
 namespace edmc::studio {
 
 void RunQueue::Post(Task task) {
+  std::function<void()> wake;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     tasks_.push_back(std::move(task));
+    wake = wake_;
   }
-  if (wake_) wake_();
+  if (wake) wake();
+}
+
+void RunQueue::SetWake(std::function<void()> wake) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  wake_ = std::move(wake);
 }
 
 size_t RunQueue::RunAll() {

@@ -15,8 +15,8 @@ class RunQueue {
 
   // Any thread. Calls the wake function afterwards (a sleeping UI loop wakes up for the result).
   void Post(Task task);
-  // Set before any job starts: called from the posting thread after each Post.
-  void SetWake(std::function<void()> wake) { wake_ = std::move(wake); }
+  // Called from the posting thread after each Post (any thread may set or clear it).
+  void SetWake(std::function<void()> wake);
   // UI thread: runs the tasks posted so far, oldest first (tasks posted while running wait for
   // the next call). Returns how many ran.
   size_t RunAll();

@@ -17,10 +17,8 @@ namespace edmc::studio {
 
 namespace {
 
-render::Colormap g_map = render::Colormap::kTurbo;  // the map of the legend being drawn
-
-ImU32 MapColor(float t) {
-  const render::Rgb c = render::ColormapRgb(g_map, t);
+ImU32 MapColor(render::Colormap map, float t) {
+  const render::Rgb c = render::ColormapRgb(map, t);
   return ImGui::ColorConvertFloat4ToU32({c.r, c.g, c.b, 1.0f});
 }
 
@@ -34,12 +32,12 @@ const char* ModeText(const Model& model) {
   return "";
 }
 
-void Bar(ImDrawList* d, float x0, float x1, float y, float h) {
+void Bar(ImDrawList* d, render::Colormap map, float x0, float x1, float y, float h) {
   const int segments = 32;
   for (int i = 0; i < segments; ++i) {
     const float a = float(i) / segments, b = float(i + 1) / segments;
-    d->AddRectFilledMultiColor({x0 + a * (x1 - x0), y}, {x0 + b * (x1 - x0) + 0.5f, y + h}, MapColor(a), MapColor(b), MapColor(b),
-                               MapColor(a));
+    d->AddRectFilledMultiColor({x0 + a * (x1 - x0), y}, {x0 + b * (x1 - x0) + 0.5f, y + h}, MapColor(map, a), MapColor(map, b),
+                               MapColor(map, b), MapColor(map, a));
   }
 }
 
@@ -66,7 +64,7 @@ void Ticks(ImDrawList* d, const HeatRange& r, float x0, float x1, float y) {
 
 void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
   const HeatRange r = CurrentHeatRange(c.model);
-  g_map = c.model.view.colormap;
+  const render::Colormap map = c.model.view.colormap;
   const float line = ImGui::GetTextLineHeight();
   ImDrawList* d = ImGui::GetWindowDrawList();
   if (overlay) {  // small window: a strip over the bottom of the image, the two ends labelled
@@ -74,7 +72,7 @@ void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
     const ImVec2 p0{area.x + pad, area.y + area.h - pad - bar_h - line - 6}, p1{area.x + area.w - pad, area.y + area.h - pad};
     d->AddRectFilled(p0, p1, theme::kOverlayBg, 3.0f);
     const float x0 = p0.x + 4, x1 = p1.x - 4, y = p0.y + 3;
-    Bar(d, x0, x1, y, bar_h);
+    Bar(d, map, x0, x1, y, bar_h);
     const std::string lo = FormatValue(r.min);
     const std::string hi = HeatLocked(c.model) ? "locked " + FormatPercent(r.max / c.model.diag()) + " diag"
                                                : FormatValue(r.max) + " units";
@@ -83,7 +81,7 @@ void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
     return;
   }
   const float x0 = area.x + 12, x1 = area.x + area.w - 12, y = area.y + 6, bar_h = 8;
-  Bar(d, x0, x1, y, bar_h);
+  Bar(d, map, x0, x1, y, bar_h);
   Ticks(d, r, x0, x1, y + bar_h + 3);
   const std::string top = FormatValue(r.max), rel = FormatPercent(r.max / c.model.diag());
   const bool locked = HeatLocked(c.model);

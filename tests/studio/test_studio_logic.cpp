@@ -503,6 +503,27 @@ TEST(Video, PlanCoversPlaybackOrOneWholeTurn) {
   EXPECT_EQ(VideoPlan::Make(500, true, 5, 12, 0).total, 500);  // at least one pass of the sequence
 }
 
+// Without ffmpeg on PATH a video becomes numbered PNG frames beside it, and says so.
+TEST(Video, WithoutFfmpegWritesPngFrames) {
+  const std::string dir = test::TempDir("video_fallback");
+  const std::string old_path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  setenv("PATH", dir.c_str(), 1);  // a folder with no ffmpeg in it
+  std::string note;
+  Expected<std::unique_ptr<FrameSink>> sink = OpenVideoSink(dir + "/clip.mp4", 30, &note);
+  setenv("PATH", old_path.c_str(), 1);
+  ASSERT_TRUE(sink.ok()) << sink.status().message();
+  EXPECT_NE(note.find("ffmpeg is not installed"), std::string::npos) << note;
+  const render::Image frame{4, 2, std::vector<uint8_t>(4 * 2 * 4, 200)};
+  ASSERT_TRUE((*sink)->Write(frame).ok());
+  ASSERT_TRUE((*sink)->Write(frame).ok());
+  ASSERT_TRUE((*sink)->Finish().ok());
+  EXPECT_EQ((*sink)->frames(), 2);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/clip_frames/frame_0001.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/clip.mp4"));
+  EXPECT_EQ(FindProgram("no-such-program-edmc"), "");
+  EXPECT_NE(FindProgram("sh"), "");
+}
+
 TEST(Options, CompareVideoAndDemoFlags) {
   Expected<StudioOptions> o = Parse({"seq", "--compare", "a.edm", "b.edm", "--headless", "--video", "v.mp4",
                                      "--turntable", "--fps", "12", "--present", "--camera", "side", "--colormap",

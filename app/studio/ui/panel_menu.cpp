@@ -100,8 +100,12 @@ void ViewMenu(PanelContext& c) {
 void StatusArea(PanelContext& c) {
   const float right = ImGui::GetWindowWidth() - 2 * ImGui::GetStyle().WindowPadding.x - 8;
   if (c.worker.busy()) {
-    const std::string text = c.worker.label() + ": " + JobProgressText(c.worker);
+    // Longest first: the whole progress text, then without elapsed time and ETA, then the stage.
+    const std::string full = c.worker.label() + ": " + JobProgressText(c.worker);
+    const std::string stage = c.worker.label() + ": " + ProgressText(c.worker.progress());
     const float bar = 180, cancel = ImGui::CalcTextSize("Cancel").x + 16;
+    const float room = right - ImGui::GetCursorPosX() - 20 - bar - cancel - 24;
+    const std::string text = FitText({full, stage, c.worker.label()}, room);
     const float x = right - bar - cancel - ImGui::CalcTextSize(text.c_str()).x - 24;
     ImGui::SameLine(std::max(x, ImGui::GetCursorPosX() + 20));
     ImGui::TextUnformatted(text.c_str());
@@ -113,6 +117,7 @@ void StatusArea(PanelContext& c) {
   }
   if (c.model.messages.empty()) return;
   const Message& m = c.model.messages.back();
+  // A long message is cut at the window's edge; the whole of it is under Messages.
   const float w = ImGui::CalcTextSize(m.text.c_str()).x;
   ImGui::SameLine(std::max(right - w, ImGui::GetCursorPosX() + 20));
   ImGui::TextColored(m.error ? theme::kErrorText : theme::kDimText, "%s", m.text.c_str());

@@ -52,8 +52,6 @@ int Row(Model& m, Run& r, bool timings) {
     ImGui::EndPopup();
   }
   ImGui::TableNextColumn();
-  ImGui::TextUnformatted(r.name.c_str());
-  ImGui::TableNextColumn();
   ImGui::TextUnformatted(FormatValue(r.bpvf).c_str());
   ImGui::TableNextColumn();
   ImGui::TextUnformatted(r.evaluated ? FormatValue(100 * r.rmse_over_diag).c_str() : "-");
@@ -63,6 +61,8 @@ int Row(Model& m, Run& r, bool timings) {
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(FormatSeconds(r.encode_seconds).c_str());
   }
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(r.name.c_str());
   ImGui::PopID();
   return discard;
 }
@@ -98,11 +98,12 @@ void DrawRunsPanel(PanelContext& c) {
     ImGui::TableSetupColumn("A");
     ImGui::TableSetupColumn("B");
     ImGui::TableSetupColumn("#");
-    ImGui::TableSetupColumn("settings");
+    // The figures first, so a narrow sidebar shows what runs are compared by; the settings last.
     ImGui::TableSetupColumn("bpvf");
     ImGui::TableSetupColumn("RMSE %");  // of the bbox diagonal, as the stats panel says
     ImGui::TableSetupColumn("Haus. %");
     if (timings) ImGui::TableSetupColumn("time");
+    ImGui::TableSetupColumn("settings");
     ImGui::TableHeadersRow();
     for (size_t i = m.runs.runs.size(); i-- > 0;)  // newest first
       if (int d = Row(m, m.runs.runs[i], timings); d >= 0) discard = d;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include "codec/iframe/draco_iframe.h"
+#include "codec/residual/residual_coding.h"
 
 namespace edmc {
 
@@ -36,9 +38,14 @@ Expected<std::shared_ptr<const GofModel>> ModelFor(const ParsedStream& s, const 
       std::make_shared<GofModel>(BuildGofModel(iframe.mesh, set->vertices, s.content.header.binding_q, false)));
 }
 
+// What the frames of one GoF share while it is decoded.
+struct GofState {
+  std::optional<ResidualTopology> topology;  // built at the GoF's first residual chunk
+};
+
 Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameChunk& chunk,
                                              const ReconstructedFrame& previous, const ReconstructedFrame& iframe,
-                                             const std::vector<NodeTransform>* previous_rt) {
+                                             const std::vector<NodeTransform>* previous_rt, GofState& gof) {
   ReconstructedFrame f;
   f.model = previous.model;
   if (!f.model || FindNodeSet(s.content, chunk.node_set)->vertices != f.model->node_vertices) {
@@ -48,6 +55,16 @@ Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameC
   EDMC_ASSIGN_OR_RETURN(f.transforms, DecodeRt(chunk.payload, f.model->node_vertices.size(), previous_rt, tables,
                                                s.content.header.rt()));
   f.mesh = PredictFrame(previous.mesh, *f.model, f.transforms);
+  if (chunk.residual.empty()) return f;
+  // Residuals (method.md 7): the decoder moves every vertex along the prediction's normal.
+  if (!gof.topology) gof.topology = BuildResidualTopology(iframe.mesh);
+  const std::vector<int32_t>* previous_q = previous.residual.empty() ? nullptr : &previous.residual;
+  EDMC_ASSIGN_OR_RETURN(ResidualFrame r, DecodeResidualPayload(chunk.residual, previous_q, *gof.topology));
+  const std::vector<Vec3> normals = WeldedNormals(f.mesh, *gof.topology);
+  f.predicted = f.mesh.positions;
+  ApplyResiduals(&f.mesh, normals, r.q, r.step, *gof.topology);
+  f.residual = std::move(r.q);
+  f.residual_step = r.step;
   return f;
 }
 
@@ -67,7 +84,7 @@ Expected<ParsedStream> ParseStream(const uint8_t* data, size_t size) {
 
 // One frame's facts; `gof` is the index of the GoF that holds it.
 static FrameInfo DescribeFrame(const FrameChunk& c, uint32_t gof) {
-  return {c.type, c.index, gof, c.source_vertices, c.chunk_bytes * 8};
+  return {c.type, c.index, gof, c.source_vertices, c.chunk_bytes * 8, c.residual_bytes * 8};
 }
 
 std::vector<FrameInfo> DescribeFrames(const StreamContent& content) {
@@ -82,6 +99,7 @@ Expected<std::vector<ReconstructedFrame>> DecodeGof(const ParsedStream& s, size_
   if (gof >= s.content.gofs.size()) return UsageError("no GoF " + std::to_string(gof));
   const GofEntry& g = s.content.gofs[gof];
   std::vector<ReconstructedFrame> frames;
+  GofState state;
   for (uint32_t t = g.first_frame; t < g.first_frame + g.frame_count; ++t) {
     auto t0 = Clock::now();
     const FrameChunk& chunk = s.content.frames[t];
@@ -89,7 +107,7 @@ Expected<std::vector<ReconstructedFrame>> DecodeGof(const ParsedStream& s, size_
         frames.size() > 1 ? &frames.back().transforms : nullptr;  // none before the first P-frame
     Expected<ReconstructedFrame> f = chunk.type == format::FrameType::kIntra
                                          ? DecodeIntra(chunk)
-                                         : DecodePredicted(s, chunk, frames.back(), frames.front(), previous_rt);
+                                         : DecodePredicted(s, chunk, frames.back(), frames.front(), previous_rt, state);
     if (!f.ok()) return f.status().WithContext("frame " + std::to_string(t));
     f->info = DescribeFrame(chunk, uint32_t(gof));
     f->seconds = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -13,7 +13,11 @@
 #include "codec/entropy/rt_coding.h"
 #include "codec/geometry/bvh.h"
 #include "codec/iframe/draco_iframe.h"
+#include "codec/metrics/frame_estimate.h"
 #include "codec/metrics/metro.h"
+#include "codec/residual/residual.h"
+#include "codec/residual/residual_coding.h"
+#include "codec/stream/container.h"
 #include "codec/stream/stream_writer.h"
 
 namespace edmc {
@@ -41,25 +45,35 @@ SequenceHeader MakeHeader(const EncoderSettings& s, const Aabb& bbox, size_t fra
   return h;
 }
 
-double RmsOverDiag(const std::vector<float>& d, double diag) {
-  double sum = 0;
-  for (float x : d) sum += double(x) * double(x);
-  return d.empty() || diag <= 0 ? 0 : std::sqrt(sum / double(d.size())) / diag;
-}
-
 // What the P-frames of one GoF share on the encoder side: the model both sides build, and the
 // solver with its per-GoF pattern (the symbolic factorisation is done once per GoF).
 struct GofCoder {
+  GofCoder(std::shared_ptr<const GofModel> m, uint32_t id, DeformationSolver s)
+      : model(std::move(m)), node_set(id), solver(std::move(s)) {}
   std::shared_ptr<const GofModel> model;
   uint32_t node_set = 0;            // its id in the stream
   DeformationSolver solver;
   std::vector<NodeTransform> last;  // the previous P-frame's R, T: warm start and R/T prediction
+  std::optional<ResidualTopology> topology;  // with residuals
+  std::vector<int32_t> last_residual;        // the previous P-frame's residuals (coding context)
+  float target_step = 0;                     // the quality target's last residual step
+  FrameEstimate iframe_error;                // of the GoF's I-frame (mode decision)
+  uint64_t iframe_bytes = 0, iframe_vertices = 1;
 };
+
+// Bytes a P-frame's R/T payload will take: exact in the adaptive mode (coded now), estimated for
+// the paper's Huffman mode (its tables come at the end of the segment; 27 bits a value measured).
+uint64_t MotionBytes(const std::vector<NodeTransform>& t, const std::vector<NodeTransform>* previous,
+                     const RtParams& rt) {
+  if (rt.rt_coding == format::RtCoding::kQuantizedAdaptive) return EncodeRt(t, previous, nullptr, rt).size();
+  return t.size() * 6 * 27 / 8;
+}
 
 // A frame coded but not yet written: the paper's Huffman tables need every P-frame of the
 // segment first (method.md 6); the adaptive coder writes each GoF as soon as it ends.
 struct PendingFrame {
   FrameChunk chunk;
+  uint64_t motion_bytes = 0;                    // P-frames: the R/T payload's (estimated) size
   std::vector<NodeTransform> transforms;        // P-frames: the values the payload codes
   const std::vector<NodeTransform>* previous;   // the GoF's previous P-frame's, or null
   std::optional<NodeSet> node_set;              // written before this frame (first use)
@@ -110,6 +124,46 @@ class SequenceEncoder {
     return t == 0 || s_.intra_only || since_iframe_ >= size_t(s_.gof_size) || SegmentStarts(t);
   }
   bool DriftControl() const { return s_.max_drift_over_diag > 0; }
+  bool Residuals() const { return s_.residual != EncoderSettings::Residual::kOff; }
+  bool QualityTarget() const { return s_.max_error_over_diag > 0; }
+  double TargetError() const { return double(s_.max_error_over_diag) * header_.bbox.diagonal(); }
+  // The figure the quality target is checked against: METRO as `edmc eval` computes it, with a
+  // fifth of its samples and 3% of margin for their noise (docs/results.md, "Quality target").
+  double CheckedError(const Mesh& decoded, const TriangleBvh& source) const {
+    MetricOptions o;
+    o.samples_per_face = 2;
+    return 1.03 * CompareFrames(source, TriangleBvh(decoded), o).rms_sym;
+  }
+  float ResidualStep() const {
+    if (s_.residual == EncoderSettings::Residual::kStep) return s_.residual_step_over_diag * header_.bbox.diagonal();
+    const Vec3 e = header_.bbox.extent();  // the I-frames' quantisation step (Draco: largest side / (2^qp - 1))
+    return std::max({e.x(), e.y(), e.z()}) / float((1 << s_.iframe.qp) - 1);
+  }
+
+  // Why the P-frame just coded should be an I-frame instead ("" = keep it).
+  std::string WhyIntra(const EncodedFrame& f, const PendingFrame& p) const {
+    char why[200] = "";
+    const double diag = header_.bbox.diagonal();
+    if (DriftControl() && f.estimate.rms_bwd > s_.max_drift_over_diag * diag)
+      std::snprintf(why, sizeof why, "prediction error %.3g%% of the diagonal passes the bound (%.3g%%)",
+                    100 * f.estimate.rms_bwd / diag, 100 * s_.max_drift_over_diag);
+    else if (QualityTarget() && !f.target_met)
+      std::snprintf(why, sizeof why, "no residual step meets --max-error");
+    else if (QualityTarget() && p.motion_bytes + p.chunk.residual.size() > gof_->iframe_bytes)
+      std::snprintf(why, sizeof why, "P-frame (%llu bytes) at --max-error costs more than an I-frame (%llu)",
+                    (unsigned long long)(p.motion_bytes + p.chunk.residual.size()), (unsigned long long)gof_->iframe_bytes);
+    else if (!QualityTarget() && Residuals() && s_.mode_decision) {
+      // Rate-distortion decision against the GoF's I-frame (settings.h, mode_decision).
+      const double d_i = gof_->iframe_error.rms_sym(), d_p = f.estimate.rms_sym();
+      const double r_i = 8.0 * double(gof_->iframe_bytes) / double(gof_->iframe_vertices);
+      const double r_p = 8.0 * double(p.motion_bytes + p.chunk.residual.size()) / double(p.chunk.source_vertices);
+      const double lambda = s_.rd_slope * d_i;
+      if (d_p + lambda * r_p > d_i + lambda * r_i)
+        std::snprintf(why, sizeof why, "P-frame: error %.3g x the I-frame's at %.2f bpvf, worse than an I-frame at %.2f bpvf",
+                      d_p / std::max(d_i, 1e-30), r_p, r_i);
+    }
+    return why;
+  }
   bool Huffman() const { return s_.rt_coding == format::RtCoding::kHuffmanFloat; }
 
   Status CodeFrame(size_t t) {
@@ -120,22 +174,25 @@ class SequenceEncoder {
     const auto tf = Clock::now();
     if (intra && t > 0 && (!Huffman() || SegmentStarts(t))) EDMC_RETURN_IF_ERROR(Flush());
     PendingFrame pending{};
+    pending.chunk.source_vertices = uint32_t(src->vertex_count());
     Expected<EncodedFrame> coded = intra ? CodeIntra(*src, t, &pending) : CodePredicted(*src, &pending);
     if (!coded.ok()) return coded.status().WithContext("frame " + std::to_string(t));
-    // Drift control (method.md 7): a P-frame that drifted past the bound is sent as an I-frame.
-    if (!intra && DriftControl() &&
-        RmsOverDiag(coded->vertex_error, header_.bbox.diagonal()) > s_.max_drift_over_diag) {
+    // Drift control, safety net and mode decision (method.md 7): a P-frame that drifted, failed,
+    // or would cost more than an I-frame is sent as an I-frame, which starts a new GoF.
+    const std::string why = intra ? "" : WhyIntra(*coded, pending);
+    if (!why.empty()) {
       intra = true;
       if (!Huffman()) EDMC_RETURN_IF_ERROR(Flush());
       pending = PendingFrame{};
+      pending.chunk.source_vertices = uint32_t(src->vertex_count());
       coded = CodeIntra(*src, t, &pending);
       if (!coded.ok()) return coded.status().WithContext("frame " + std::to_string(t));
+      coded->decision = coded->decision.empty() ? why : why + "; " + coded->decision;
     }
     EncodedFrame& f = *coded;
     since_iframe_ = intra ? 1 : since_iframe_ + 1;
     if (intra && t > 0) ++gof_index_;
     pending.chunk.index = uint32_t(t);
-    pending.chunk.source_vertices = uint32_t(src->vertex_count());
     pending.chunk.type = intra ? format::FrameType::kIntra : format::FrameType::kPredicted;
     pending.frame = result_.frames.size();
     result_.source_vertices += src->vertex_count();
@@ -152,16 +209,29 @@ class SequenceEncoder {
   // The I-frame: Draco, then Draco's own decoding of it is the reconstruction (it reorders
   // vertices). A GoF with P-frames to come lays its key nodes on that decoded mesh.
   Expected<EncodedFrame> CodeIntra(const Mesh& src, size_t t, PendingFrame* pending) {
-    EDMC_ASSIGN_OR_RETURN(pending->chunk.payload, EncodeIFrame(src, s_.iframe));
     EncodedFrame f;
-    EDMC_ASSIGN_OR_RETURN(f.mesh, DecodeIFrame(pending->chunk.payload.data(), pending->chunk.payload.size(),
-                                               MaxIFrameVertices(src.vertex_count())));
+    std::optional<TriangleBvh> source_bvh;
+    for (IFrameSettings i = s_.iframe;; ++i.qp) {  // the quality target may raise the qp
+      EDMC_ASSIGN_OR_RETURN(pending->chunk.payload, EncodeIFrame(src, i));
+      EDMC_ASSIGN_OR_RETURN(f.mesh, DecodeIFrame(pending->chunk.payload.data(), pending->chunk.payload.size(),
+                                                 MaxIFrameVertices(src.vertex_count())));
+      if (!QualityTarget() || i.qp >= EncoderSettings::kMaxTargetQp) break;
+      if (!source_bvh) source_bvh.emplace(src);
+      if (CheckedError(f.mesh, *source_bvh) <= TargetError()) break;
+      f.decision = "I-frame at qp " + std::to_string(i.qp + 1) + " to meet --max-error";
+    }
     gof_.reset();
     const bool pframes_follow = !s_.intra_only && s_.gof_size > 1 && t + 1 < source_.size() && !SegmentStarts(t + 1);
     if (pframes_follow) {
       EDMC_ASSIGN_OR_RETURN(GofCoder gof, StartGof(f.mesh));
       gof_ = std::move(gof);
       f.model = gof_->model;
+      gof_->iframe_bytes = pending->chunk.payload.size() + kChunkOverheadBytes;
+      gof_->iframe_vertices = std::max<size_t>(src.vertex_count(), 1);
+      if (Residuals()) {
+        gof_->topology = BuildResidualTopology(f.mesh);
+        f.estimate = gof_->iframe_error = EstimateFrameError(f.mesh, SurfaceIndex(src));
+      }
     }
     if (s_.vertex_errors) f.vertex_error = VertexDistances(f.mesh, TriangleBvh(src));
     return f;
@@ -173,14 +243,14 @@ class SequenceEncoder {
         BuildGofModel(iframe, SampleUniformNodes(iframe, s_.nodes), s_.binding_q, /*with_graph=*/true));
     EDMC_ASSIGN_OR_RETURN(DeformationSolver solver, DeformationSolver::Create(iframe, model->node_vertices,
                                                                               model->binding, model->graph, s_.solver));
-    return GofCoder{std::move(model), ++node_set_id_, std::move(solver), {}};
+    return GofCoder(std::move(model), ++node_set_id_, std::move(solver));
   }
 
   // Closed loop: D fits GT(M'_{t-1}) to the source M_t; the reconstruction uses the values the
   // decoder will read (quantised in the quantised mode).
   Expected<EncodedFrame> CodePredicted(const Mesh& src, PendingFrame* pending) {
     GofCoder& gof = *gof_;
-    const SurfaceIndex target(src);
+    const SurfaceIndex target(src);  // the solver's target, the residuals' surface, the estimate's
     const std::vector<NodeTransform> none;
     EDMC_ASSIGN_OR_RETURN(SolveResult solved,
                           gof.solver.Solve(previous_.mesh, target, s_.warm_start ? gof.last : none,
@@ -190,12 +260,72 @@ class SequenceEncoder {
     f.solve = solved.stats;
     f.transforms = QuantizeTransforms(solved.transforms, header_.rt());
     f.mesh = PredictFrame(previous_.mesh, *gof.model, f.transforms);
-    if (s_.vertex_errors || DriftControl()) f.vertex_error = VertexDistances(f.mesh, TriangleBvh(src));
+    pending->motion_bytes = MotionBytes(f.transforms, gof.last.empty() ? nullptr : &gof.last, header_.rt());
+    if (Residuals() && QualityTarget()) EDMC_RETURN_IF_ERROR(CodeResidualsForTarget(src, target, gof, &f, pending));
+    else if (Residuals()) CodeResiduals(target, gof, ResidualStep(), &f, pending);
+    if (Residuals()) f.estimate = EstimateFrameError(f.mesh, target);
+    else if (DriftControl()) f.estimate.rms_bwd = EstimateRmsBackward(f.mesh, target);
+    if (s_.vertex_errors) f.vertex_error = VertexDistances(f.mesh, TriangleBvh(src));
+    gof.last_residual = f.residual;
     pending->chunk.node_set = gof.node_set;
     pending->transforms = f.transforms;
     if (gof.last.empty()) pending->node_set = NodeSet{gof.node_set, gof.model->node_vertices};
     gof.last = f.transforms;
     return f;
+  }
+
+  // Residuals (method.md 7): measured on the prediction, coded, and applied to it, so the
+  // corrected frame is the reconstruction (and the next frame's reference).
+  void CodeResiduals(const SurfaceIndex& source, GofCoder& gof, float step, EncodedFrame* f, PendingFrame* pending) {
+    const ResidualTopology& topo = *gof.topology;
+    const std::vector<Vec3> normals = WeldedNormals(f->mesh, topo);
+    ResidualOptions o;
+    o.step = step;
+    o.rounding = s_.residual_rounding;
+    o.max_distance = 0.05f * header_.bbox.diagonal();
+    ResidualFrame r{o.step, ComputeResiduals(f->mesh, normals, source, topo, o)};
+    pending->chunk.residual =
+        EncodeResidualPayload(r, gof.last_residual.empty() ? nullptr : &gof.last_residual, topo);
+    f->predicted = f->mesh.positions;
+    ApplyResiduals(&f->mesh, normals, r.q, r.step, topo);
+    f->residual = std::move(r.q);
+    f->residual_step = r.step;
+  }
+
+  // The quality target: the largest residual step whose frame meets it, starting from the
+  // GoF's last step (steps change slowly) and moving by factors of 1.6; the frame keeps the
+  // finest step tried when none does (the mode decision then makes it an I-frame).
+  Status CodeResidualsForTarget(const Mesh& src, const SurfaceIndex& source, GofCoder& gof, EncodedFrame* f,
+                                PendingFrame* pending) {
+    const TriangleBvh source_bvh(src);
+    const EncodedFrame predicted = *f;
+    float step = gof.target_step > 0 ? gof.target_step : float(1.5 * TargetError());
+    auto attempt = [&](float s, EncodedFrame* out, PendingFrame* p) {
+      *out = predicted;
+      *p = *pending;
+      CodeResiduals(source, gof, s, out, p);
+      return CheckedError(out->mesh, source_bvh);
+    };
+    EncodedFrame best;
+    PendingFrame best_pending;
+    double err = attempt(step, &best, &best_pending);
+    if (err <= TargetError()) {  // try coarser while it still meets the target
+      EncodedFrame f2;
+      PendingFrame p2;
+      while (step * 1.6f < float(TargetError()) * 4 && attempt(step * 1.6f, &f2, &p2) <= TargetError())
+        step *= 1.6f, best = std::move(f2), best_pending = std::move(p2);
+    } else {  // finer until it does, at most four times
+      for (int k = 0; k < 4 && err > TargetError(); ++k) {
+        step /= 1.6f;
+        err = attempt(step, &best, &best_pending);
+      }
+      f->estimate.rms_bwd = err;  // reported as the measured error when it still fails
+    }
+    gof.target_step = step;
+    best.target_met = CheckedError(best.mesh, source_bvh) <= TargetError();
+    *f = std::move(best);
+    *pending = std::move(best_pending);
+    return Status::Ok();
   }
 
   // Writes the pending frames: the segment's tables first in the paper's mode, then every
@@ -218,6 +348,7 @@ class SequenceEncoder {
       }
       EDMC_ASSIGN_OR_RETURN(const uint64_t bytes, writer_->AddFrame(p.chunk));
       result_.frames[p.frame].info.bits = bytes * 8;
+      result_.frames[p.frame].info.residual_bits = p.chunk.residual.empty() ? 0 : (p.chunk.residual.size() + kChunkOverheadBytes) * 8;
     }
     pending_.clear();
     return Status::Ok();

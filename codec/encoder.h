@@ -13,6 +13,7 @@
 #include "codec/core/status.h"
 #include "codec/deform/solver.h"
 #include "codec/io/frame_source.h"
+#include "codec/metrics/frame_estimate.h"
 #include "codec/reconstruction.h"
 #include "codec/settings.h"
 #include "codec/stream/stream.h"
@@ -22,6 +23,9 @@ namespace edmc {
 struct EncodedFrame : ReconstructedFrame {
   std::vector<float> vertex_error;  // distance of each vertex of M'_t to the source surface M_t
   SolveStats solve;                 // P-frames: the extractor's statistics
+  FrameEstimate estimate;           // the encoder's estimate of its error (when it needed one)
+  std::string decision;             // why a frame the GoF size made a P-frame is an I-frame ("" if not)
+  bool target_met = true;           // P-frames under --max-error: a residual step met the target
 };
 
 struct EncodeResult {

@@ -16,6 +16,15 @@ Status ValidateSettings(const EncoderSettings& s) {
     return UsageError("quantisation steps must be in (0, 1)");
   if (!(s.max_drift_over_diag >= 0 && s.max_drift_over_diag < 1))
     return UsageError("--max-drift must be in [0, 1) of the bbox diagonal");
+  if (s.residual == EncoderSettings::Residual::kStep &&
+      !(s.residual_step_over_diag > 1e-7f && s.residual_step_over_diag < 0.1f))
+    return UsageError("--residual STEP must be in (1e-7, 0.1) of the bbox diagonal");
+  if (!(s.residual_rounding > 0 && s.residual_rounding <= 0.5f)) return UsageError("residual rounding must be in (0, 0.5]");
+  if (!(s.max_error_over_diag >= 0 && s.max_error_over_diag < 0.1f))
+    return UsageError("--max-error must be in [0, 0.1) of the bbox diagonal (0 = off)");
+  if (s.max_error_over_diag > 0 && s.residual == EncoderSettings::Residual::kOff)
+    return UsageError("--max-error needs residuals (drop --residual off)");
+  if (!(s.rd_slope > 0 && s.rd_slope < 100)) return UsageError("the rate-distortion slope must be in (0, 100)");
   if (s.segment_frames < 0 || s.segment_frames > int(format::kMaxFrames))
     return UsageError("--segment must be in 0.." + std::to_string(format::kMaxFrames) + " (0 = one segment)");
   if (s.bbox.valid() && !(s.bbox.min.allFinite() && s.bbox.max.allFinite() && s.bbox.diagonal() > 0))

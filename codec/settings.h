@@ -35,12 +35,43 @@ struct EncoderSettings {
   Aabb bbox;
   bool keep_frames = true;   // keep every reconstructed frame in the result (studio, tests)
   bool vertex_errors = true; // per-vertex distance of each reconstruction to its source (studio)
-  // Drift control (method.md 7, beyond the paper): a P-frame whose RMS vertex-to-source
-  // distance passes this fraction of the bbox diagonal is re-coded as an I-frame that starts a
-  // new GoF. 0 turns it off (fixed GoFs, as in the paper).
-  float max_drift_over_diag = 0;
+  // Drift control and safety net (method.md 7, beyond the paper): a P-frame whose RMS
+  // vertex-to-source distance passes this fraction of the bbox diagonal is re-coded as an I-frame
+  // that starts a new GoF. The default, 1%, only catches a prediction that failed outright; 0
+  // turns it off (fixed GoFs, as in the paper).
+  float max_drift_over_diag = 0.01f;
+
+  // Residuals (method.md 7): per-vertex corrections along the normal after each prediction.
+  enum class Residual : uint8_t { kOff, kAuto, kStep };
+  Residual residual = Residual::kAuto;  // kAuto: the step of the I-frames' position quantisation
+  float residual_step_over_diag = 0;    // kStep: the step as a fraction of the bbox diagonal
+  float residual_rounding = 1.0f / 3;   // dead zone (residual/residual.h)
+  // Mode decision (with residuals), as a video encoder's: a P-frame is kept when its error plus
+  // lambda times its rate is no more than the I-frame's, D_P + lambda R_P <= D_I + lambda R_I
+  // (errors from the encoder's estimate, rates in bits per vertex), else the frame becomes an
+  // I-frame that starts a new GoF. lambda = rd_slope * D_I is the slope of Draco's own
+  // rate-distortion curve at the I-frames' qp: its error halves for every ~2.6 bits per vertex
+  // more (dancer, qp 8-12), so rd_slope = ln 2 / 2.6.
+  bool mode_decision = true;
+  float rd_slope = 0.27f;
+  // Quality target (--max-error, a fraction of the bbox diagonal; 0 = off), like a video
+  // encoder's constant quality: every frame's symmetric METRO RMS stays at most this. The
+  // encoder picks each P-frame's residual step (the largest that meets it), codes a frame as an
+  // I-frame when no step does or when that is cheaper, and raises an I-frame's qp (up to
+  // kMaxTargetQp) until it meets it. Needs residuals.
+  float max_error_over_diag = 0;
+  static constexpr int kMaxTargetQp = 16;
 };
 
 Status ValidateSettings(const EncoderSettings& s);
+
+// The paper's codec: no residuals, fixed GoFs (no drift control, safety net or mode decision).
+inline EncoderSettings PaperSettings() {
+  EncoderSettings s;
+  s.residual = EncoderSettings::Residual::kOff;
+  s.max_drift_over_diag = 0;
+  s.mode_decision = false;
+  return s;
+}
 
 }  // namespace edmc

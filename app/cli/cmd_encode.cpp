@@ -40,6 +40,22 @@ Expected<Aabb> BoundingBoxOf(const std::string& input, Progress* progress) {
   return extent.bbox;
 }
 
+// Frames the GoF size made P-frames but the encoder sent as I-frames: the safety net is a
+// warning (the prediction failed), the others a count on stderr (mode decision, quality target).
+void ReportDecisions(const EncodeResult& r, bool quiet) {
+  size_t decided = 0;
+  for (const EncodedFrame& f : r.frames) {
+    if (f.decision.empty()) continue;
+    if (f.decision.find("passes the bound") != std::string::npos)
+      std::fprintf(stderr, "edmc: warning: frame %u coded as an I-frame: %s\n", f.info.index, f.decision.c_str());
+    else
+      ++decided;
+  }
+  if (decided && !quiet)
+    std::fprintf(stderr, "edmc: %zu frames coded as I-frames by the mode decision or the quality target (edmc info)\n",
+                 decided);
+}
+
 }  // namespace
 
 int RunEncode(int argc, char** argv) {
@@ -79,6 +95,7 @@ int RunEncode(int argc, char** argv) {
     return r;
   }();
   if (!encoded.ok()) return Fail(encoded.status());
+  ReportDecisions(*encoded, quiet);
   if (!quiet)
     std::fprintf(stderr, "edmc: %zu frames, %llu bytes, %.3f bpvf, %.2f s -> %s\n", encoded->frames.size(),
                  (unsigned long long)encoded->stream_bytes, encoded->bpvf(), encoded->seconds, out.c_str());

@@ -53,12 +53,22 @@ void PrintGofs(const StreamContent& s) {
   }
 }
 
+// Per frame: the bits of its chunks, split into motion (I-frame geometry, or R/T and node sets)
+// and residual, each also per source vertex.
 void PrintFrames(const StreamContent& s) {
-  std::printf("\nframe type  gof      bytes  src_verts    bpvf\n");
-  for (const FrameInfo& f : DescribeFrames(s))
-    std::printf("%5u    %c %4u %10llu %10u %7.3f\n", f.index, FrameTypeLetter(f.type), f.gof,
-                (unsigned long long)(f.bits / 8), f.source_vertices,
-                f.source_vertices ? double(f.bits) / f.source_vertices : 0.0);
+  std::printf("\nframe type  gof      bytes  src_verts    bpvf  motion_bpvf  residual_bpvf\n");
+  uint64_t motion = 0, residual = 0, vertices = 0;
+  for (const FrameInfo& f : DescribeFrames(s)) {
+    const double v = f.source_vertices ? double(f.source_vertices) : 1.0;
+    std::printf("%5u    %c %4u %10llu %10u %7.3f %12.3f %14.3f\n", f.index, FrameTypeLetter(f.type), f.gof,
+                (unsigned long long)(f.bits / 8), f.source_vertices, double(f.bits) / v,
+                double(f.bits - f.residual_bits) / v, double(f.residual_bits) / v);
+    if (f.type == format::FrameType::kPredicted)
+      motion += f.bits - f.residual_bits, residual += f.residual_bits, vertices += f.source_vertices;
+  }
+  if (vertices)
+    std::printf("\nP-frames    %.3f bpvf motion + %.3f bpvf residual\n", double(motion) / double(vertices),
+                double(residual) / double(vertices));
 }
 
 }  // namespace

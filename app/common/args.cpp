@@ -82,7 +82,10 @@ std::string HelpText(const CommandSpec& spec) {
   auto line = [&](const FlagSpec& f) {
     std::string left = "  " + (f.alias.empty() ? "" : f.alias + ", ") + f.name + (f.value.empty() ? "" : " " + f.value);
     if (left.size() < 28) left.resize(28, ' ');
-    out += left + " " + f.help + "\n";
+    std::string help = f.help;  // continuation lines line up under the first
+    for (size_t at = help.find('\n'); at != std::string::npos; at = help.find('\n', at + 1))
+      help.insert(at + 1, std::string(29, ' '));
+    out += left + " " + help + "\n";
   };
   for (const FlagSpec& f : spec.flags) line(f);
   for (const FlagSpec& f : kCommon) line(f);

@@ -1,5 +1,6 @@
 #include "app/common/encoder_flags.h"
 
+#include <cmath>
 #include <cstdlib>
 
 namespace edmc::cli {
@@ -11,12 +12,34 @@ std::vector<FlagSpec> EncoderFlagSpecs() {
       {"--nodes", "", "N", "key nodes per GoF (default 150)"},
       {"--qp", "", "BITS", "I-frame position quantisation bits (default 11)"},
       {"--level", "", "L", "Draco compression level 0..10 (default 7)"},
-      {"--max-drift", "", "X", "drift control: a P-frame whose RMS error passes X * bbox diagonal becomes an I-frame (default 0 = off)"},
+      {"--residual", "", "off|auto|STEP", "per-vertex residuals along the normal after each prediction: auto (default) takes the\n"
+                                           "I-frames' quantisation step; STEP is a step relative to the bbox diagonal (e.g. 0.0005);\n"
+                                           "off is the paper's codec"},
+      {"--max-error", "", "X", "quality target: every frame's symmetric RMS error at most X * bbox diagonal; the encoder\n"
+                               "picks residual steps, I-frames and I-frame qp (default 0 = off)"},
+      {"--max-drift", "", "X", "safety net / drift control: a P-frame whose RMS error passes X * bbox diagonal becomes an\n"
+                               "I-frame (default 0.01; 0 = off)"},
+      {"--no-mode-decision", "", "", "keep every P-frame the GoF size gives (no rate-distortion I/P decision)"},
       {"--rt", "", "MODE", "R/T coding: huffman (paper, float32) or adaptive (quantised) (default huffman)"},
       {"--segment", "", "N", "a segment (no state carried into it) starts every N frames; shards cut there join byte for byte (default 300, 0 = one)"},
       {"--threads", "", "N", "worker threads, 0 = every core (default 0); the output is the same for any N"},
   };
 }
+
+namespace {
+
+// A number flag, if given; kUsage naming the flag when it is not a number.
+Status GetFloat(const Args& args, const std::string& flag, float* out) {
+  if (!args.has(flag)) return Status::Ok();
+  const std::string v = args.get(flag);
+  char* end = nullptr;
+  const float x = std::strtof(v.c_str(), &end);
+  if (v.empty() || *end || !std::isfinite(x)) return UsageError(flag + " expects a number, got '" + v + "'");
+  *out = x;
+  return Status::Ok();
+}
+
+}  // namespace
 
 Status ApplyEncoderFlags(const Args& args, EncoderSettings* s) {
   EDMC_ASSIGN_OR_RETURN(s->gof_size, args.GetInt("--gof", s->gof_size));
@@ -26,11 +49,15 @@ Status ApplyEncoderFlags(const Args& args, EncoderSettings* s) {
   EDMC_ASSIGN_OR_RETURN(s->threads, args.GetInt("--threads", s->threads));
   EDMC_ASSIGN_OR_RETURN(s->segment_frames, args.GetInt("--segment", s->segment_frames));
   if (args.has("--intra")) s->intra_only = true;
-  if (args.has("--max-drift")) {
-    std::string v = args.get("--max-drift");
-    char* end = nullptr;
-    s->max_drift_over_diag = std::strtof(v.c_str(), &end);
-    if (v.empty() || *end) return UsageError("--max-drift expects a number, got '" + v + "'");
+  EDMC_RETURN_IF_ERROR(GetFloat(args, "--max-drift", &s->max_drift_over_diag));
+  EDMC_RETURN_IF_ERROR(GetFloat(args, "--max-error", &s->max_error_over_diag));
+  if (args.has("--no-mode-decision")) s->mode_decision = false;
+  const std::string residual = args.get("--residual", "");
+  if (residual == "off") s->residual = EncoderSettings::Residual::kOff;
+  else if (residual == "auto") s->residual = EncoderSettings::Residual::kAuto;
+  else if (!residual.empty()) {
+    s->residual = EncoderSettings::Residual::kStep;
+    EDMC_RETURN_IF_ERROR(GetFloat(args, "--residual", &s->residual_step_over_diag).WithContext("--residual off|auto|STEP"));
   }
   std::string rt = args.get("--rt", "");
   if (rt == "huffman") s->rt_coding = format::RtCoding::kHuffmanFloat;

@@ -10,7 +10,7 @@ namespace edmc::format {
 inline constexpr uint8_t kMagic[8] = {'E', 'D', 'M', 'C', '\r', '\n', 0x1a, '\n'};
 inline constexpr uint16_t kVersionMajor = 1;  // a reader rejects any other major version
 // Minors add fields and chunks; a reader decodes every older minor (tests/fixtures/streams).
-// 1.1: SEQH first frame and segment length, one TABL per segment.
+// 1.1: SEQH first frame and segment length, one TABL per segment, RSDL residual chunks.
 inline constexpr uint16_t kVersionMinor = 1;
 
 constexpr uint32_t FourCC(char a, char b, char c, char d) {
@@ -25,6 +25,7 @@ inline constexpr uint32_t kChunkEntropyTables = FourCC('T', 'A', 'B', 'L');
 inline constexpr uint32_t kChunkNodeSet = FourCC('N', 'O', 'D', 'E');
 inline constexpr uint32_t kChunkIFrame = FourCC('I', 'F', 'R', 'M');
 inline constexpr uint32_t kChunkPFrame = FourCC('P', 'F', 'R', 'M');
+inline constexpr uint32_t kChunkResidual = FourCC('R', 'S', 'D', 'L');  // 1.1: after its PFRM
 inline constexpr uint32_t kChunkEnd = FourCC('E', 'N', 'D', ' ');
 
 inline bool IsOptionalChunk(uint32_t type) { return (type & 0x20) != 0; }

@@ -17,7 +17,7 @@ uint32_t ChunkCrc(const uint8_t* type_and_length, const uint8_t* payload, size_t
 bool IsKnownChunk(uint32_t type) {
   using namespace format;
   for (uint32_t t : {kChunkSequenceHeader, kChunkGofIndex, kChunkEntropyTables, kChunkNodeSet,
-                     kChunkIFrame, kChunkPFrame, kChunkEnd})
+                     kChunkIFrame, kChunkPFrame, kChunkResidual, kChunkEnd})
     if (t == type) return true;
   return false;
 }

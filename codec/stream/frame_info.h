@@ -12,7 +12,8 @@ struct FrameInfo {
   uint32_t index = 0;
   uint32_t gof = 0;              // which GoF the frame belongs to
   uint32_t source_vertices = 0;  // of the source frame (bpvf denominator)
-  uint64_t bits = 0;             // its chunk (and the node set it introduces), on disk
+  uint64_t bits = 0;             // its chunks (and the node set it introduces), on disk
+  uint64_t residual_bits = 0;    // of them, the residual chunk (P-frames); the rest is motion
 };
 
 inline char FrameTypeLetter(format::FrameType t) { return t == format::FrameType::kIntra ? 'I' : 'P'; }

@@ -91,6 +91,7 @@ std::vector<uint8_t> WriteStream(StreamContent& s) {
       pending_sets.erase(f.node_set);
     }
     f.chunk_bytes = *out.AddFrame(f);
+    f.residual_bytes = f.residual.empty() ? 0 : f.residual.size() + kChunkOverheadBytes;
   }
   s.gofs = out.gofs();
   std::vector<uint8_t> bytes = *out.FinishToMemory(s.header);
@@ -118,6 +119,12 @@ Expected<StreamContent> ReadStream(const uint8_t* data, size_t size) {
       s.tables.emplace_back(c.data, c.data + c.size);
       tables_open = true;
       pending_bytes += c.total_bytes();
+    } else if (c.type == kChunkResidual) {
+      if (s.frames.empty() || chunks[i - 1].type != kChunkPFrame)
+        return CorruptStream("residual chunk at byte " + std::to_string(c.offset) + " does not follow a P-frame");
+      s.frames.back().residual.assign(c.data, c.data + c.size);
+      s.frames.back().residual_bytes = c.total_bytes();
+      s.frames.back().chunk_bytes += c.total_bytes();
     } else if (c.type == kChunkNodeSet) {
       EDMC_ASSIGN_OR_RETURN(NodeSet n, chunks::DecodeNodeSet(c));
       for (const NodeSet& o : s.node_sets)

@@ -49,7 +49,9 @@ struct FrameChunk {
   uint32_t node_set = 0;         // P-frames: id of the NodeSet they use
   uint32_t tables = 0;           // P-frames: 1-based index into StreamContent::tables, 0 = none
   std::vector<uint8_t> payload;  // Draco bytes (I) or coded R/T (P)
+  std::vector<uint8_t> residual; // P-frames: the RSDL chunk's payload, empty = no residuals
   uint64_t chunk_bytes = 0;      // on disk, with chunk overhead (filled by ReadStream/WriteStream)
+  uint64_t residual_bytes = 0;   // of them, the RSDL chunk
 };
 
 struct StreamContent {

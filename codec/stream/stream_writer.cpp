@@ -55,6 +55,7 @@ Expected<uint64_t> StreamWriter::AddFrame(const FrameChunk& f) {
   if (intra || gofs_.empty()) gofs_.push_back({frames_, 0, body_bytes_});
   const uint64_t before = body_bytes_;
   EDMC_RETURN_IF_ERROR(Append(intra ? kChunkIFrame : kChunkPFrame, chunks::EncodeFrame(f)));
+  if (!intra && !f.residual.empty()) EDMC_RETURN_IF_ERROR(Append(kChunkResidual, f.residual));
   gofs_.back().frame_count++;
   ++frames_;
   const uint64_t bytes = body_bytes_ - before + pending_bytes_;  // node sets / tables charged here

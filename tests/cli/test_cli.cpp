@@ -65,7 +65,7 @@ TEST(Cli, EncodeDecodeEvalInfo) {
   std::string dir = WriteSequence("cli_seq", 4);
   std::string out = test::TempDir("cli_out");
   std::string edm = out + "/s.edm";
-  CliRun enc = Edmc("encode " + dir + " -o " + edm + " --gof 2 --nodes 30 -q");
+  CliRun enc = Edmc("encode " + dir + " -o " + edm + " --gof 2 --nodes 30 --residual off --max-drift 0 -q");
   ASSERT_EQ(enc.code, 0) << enc.output;
   EXPECT_TRUE(enc.output.empty()) << "--quiet printed: " << enc.output;
   CliRun info = Edmc("info " + edm);
@@ -116,7 +116,7 @@ TEST(Cli, BadInputIsExitTwo) {
 TEST(Cli, CorruptStreamIsExitThree) {
   std::string dir = WriteSequence("cli_seq_c", 2);
   std::string out = test::TempDir("cli_out_c");
-  ASSERT_EQ(Edmc("encode " + dir + " -o " + out + "/s.edm --gof 2 --nodes 20 -q").code, 0);
+  ASSERT_EQ(Edmc("encode " + dir + " -o " + out + "/s.edm --gof 2 --nodes 20 --residual off --max-drift 0 -q").code, 0);
   std::vector<uint8_t> bytes = *ReadFileBytes(out + "/s.edm");
   std::vector<uint8_t> cut(bytes.begin(), bytes.begin() + bytes.size() / 2);
   ASSERT_TRUE(WriteFileAtomic(out + "/cut.edm", cut, true).ok());

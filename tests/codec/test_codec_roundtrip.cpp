@@ -16,7 +16,7 @@ namespace edmc {
 namespace {
 
 EncoderSettings Fast(int gof, int nodes, format::RtCoding coding) {
-  EncoderSettings s;
+  EncoderSettings s = PaperSettings();
   s.gof_size = gof;
   s.nodes = nodes;
   s.rt_coding = coding;

@@ -18,7 +18,7 @@ namespace edmc {
 namespace {
 
 EncoderSettings Settings(format::RtCoding coding) {
-  EncoderSettings s;
+  EncoderSettings s = PaperSettings();
   s.gof_size = 3;
   s.segment_frames = 4;
   s.nodes = 40;

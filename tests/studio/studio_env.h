@@ -127,6 +127,7 @@ inline std::shared_ptr<const CodingResult> SyntheticResult(const LoadedSequence&
 }
 
 inline void SmallEncoderSettings(EncoderSettings& s) {
+  s = PaperSettings();  // the generated figure predicts poorly: keep its P-frames (no mode decision)
   s.gof_size = 4;
   s.nodes = 24;
   s.iframe.qp = 10;

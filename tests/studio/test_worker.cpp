@@ -24,6 +24,7 @@ std::shared_ptr<const LoadedSequence> Figure(int frames) {
 }
 
 void SmallSettings(Model& m) {
+  m.settings = PaperSettings();  // the generated figure predicts poorly: keep its P-frames
   m.settings.gof_size = 4;
   m.settings.nodes = 16;
   m.settings.solver.reg_schedule = {4.0, 1.0};  // a short schedule: this is about threads

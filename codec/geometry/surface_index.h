@@ -20,6 +20,7 @@ namespace edmc {
 struct SurfaceIndex {
   // `mesh` is borrowed and must outlive the index. Faces must have in-range indices.
   explicit SurfaceIndex(const Mesh& mesh);
+  explicit SurfaceIndex(Mesh&&) = delete;  // it would dangle
 
   // The closest point to `query` on the faces around its nearest vertex (`face`, `barycentric`
   // and `distance` as TriangleBvh's); not found() if the mesh has no vertices or the query is

@@ -10,6 +10,7 @@
 #include "codec/encoder.h"
 #include "codec/io/frame_source.h"
 #include "codec/io/mesh_io.h"
+#include "codec/io/sequence.h"
 #include "codec/stream/concat.h"
 #include "tests/support/mesh_generators.h"
 #include "tests/support/test_data.h"
@@ -76,6 +77,36 @@ INSTANTIATE_TEST_SUITE_P(RtCodings, Shards,
                          [](const auto& info) {
                            return info.param == format::RtCoding::kHuffmanFloat ? "Huffman" : "Adaptive";
                          });
+
+TEST(Shards, WithResidualsAndModeDecisionsToo) {
+  // The default codec (residuals, rate-distortion I/P decisions, safety net) on CesiumMan: every
+  // decision is local to its frame, so shards still join to one encode's bytes.
+  Expected<Sequence> cesium = LoadSequence(test::Asset("cesiumman"), FrameRange{0, 10, 1});
+  ASSERT_TRUE(cesium.ok());
+  const std::vector<Mesh>& seq = cesium->frames;
+  EncoderSettings s;
+  s.gof_size = 3;
+  s.segment_frames = 5;
+  s.nodes = 30;
+  s.rt_coding = format::RtCoding::kQuantizedAdaptive;
+  s.vertex_errors = false;
+  const std::vector<uint8_t> whole = Encode(seq, s);
+  s.bbox = BoxOf(seq);
+  std::vector<StreamContent> shards;
+  for (size_t first : {0u, 5u}) {
+    s.first_frame = uint32_t(first);
+    Expected<StreamContent> c = ReadStream(Encode({seq.begin() + long(first), seq.begin() + long(first + 5)}, s));
+    ASSERT_TRUE(c.ok());
+    shards.push_back(std::move(c).value());
+  }
+  size_t residual_chunks = 0;
+  for (const StreamContent& c : shards)
+    for (const FrameChunk& f : c.frames) residual_chunks += !f.residual.empty();
+  EXPECT_GT(residual_chunks, 2u);
+  Expected<StreamContent> joined = ConcatStreams(shards);
+  ASSERT_TRUE(joined.ok()) << joined.status().message();
+  EXPECT_EQ(WriteStream(*joined), whole);
+}
 
 TEST(Segments, StartAGofAndCarryNothing) {
   const std::vector<Mesh> seq = test::MakeFigureSequence(9, false);

@@ -27,6 +27,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(draco REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(TBB REQUIRED)
+find_package(meshoptimizer REQUIRED)
 
 # Where tests and benchmarks find data; ../shared sits beside the project root.
 set(EDMC_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Research sequences (optional)")

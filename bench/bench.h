@@ -20,5 +20,8 @@ struct Options {
 std::string RdReport(const Options& o);
 // `speed`: encode and decode speed, peak memory and shard throughput against Draco's tools.
 std::string SpeedReport(const Options& o);
+// `layouts`: key-node layouts against node count (the paper's Fig. 6), key-frame rules,
+// the optimiser's time and the solver's convergence.
+std::string LayoutsReport(const Options& o);
 
 }  // namespace edmc::bench

@@ -26,21 +26,30 @@ Expected<ReconstructedFrame> DecodeIntra(const FrameChunk& chunk) {
   return f;
 }
 
-// The GoF model is rebuilt from the decoded I-frame exactly as the encoder built it.
+// The GoF model is rebuilt from the decoded I-frame exactly as the encoder built it. A carried
+// set takes the previous GoF's nodes from its last frame (`before`, null when there is none).
 Expected<std::shared_ptr<const GofModel>> ModelFor(const ParsedStream& s, const FrameChunk& chunk,
-                                                   const ReconstructedFrame& iframe) {
+                                                   const ReconstructedFrame& iframe, const ReconstructedFrame* before) {
   const NodeSet* set = FindNodeSet(s.content, chunk.node_set);
-  for (uint32_t v : set->vertices)
+  std::vector<uint32_t> vertices = set->vertices;
+  if (set->carried_from) {
+    if (!before || !before->model || before->info.node_set != set->carried_from)
+      return CorruptStream("node set " + std::to_string(set->id) + " is carried from set " +
+                           std::to_string(set->carried_from) + ", which the previous GoF does not use");
+    vertices = CarryNodes(before->mesh, before->model->node_vertices, iframe.mesh);
+  }
+  for (uint32_t v : vertices)
     if (v >= iframe.mesh.vertex_count())
       return CorruptStream("node set " + std::to_string(set->id) + " names vertex " + std::to_string(v) +
                            " of an I-frame with " + std::to_string(iframe.mesh.vertex_count()));
   return std::shared_ptr<const GofModel>(
-      std::make_shared<GofModel>(BuildGofModel(iframe.mesh, set->vertices, s.content.header.binding_q, false)));
+      std::make_shared<GofModel>(BuildGofModel(iframe.mesh, std::move(vertices), s.content.header.binding_q, false)));
 }
 
 // What the frames of one GoF share while it is decoded.
 struct GofState {
   std::optional<ResidualTopology> topology;  // built at the GoF's first residual chunk
+  const ReconstructedFrame* before = nullptr;  // the previous GoF's last frame (node-set reuse)
 };
 
 Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameChunk& chunk,
@@ -48,8 +57,8 @@ Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameC
                                              const std::vector<NodeTransform>* previous_rt, GofState& gof) {
   ReconstructedFrame f;
   f.model = previous.model;
-  if (!f.model || FindNodeSet(s.content, chunk.node_set)->vertices != f.model->node_vertices) {
-    EDMC_ASSIGN_OR_RETURN(f.model, ModelFor(s, chunk, iframe));
+  if (!f.model || previous.info.node_set != chunk.node_set) {  // the GoF's first P-frame
+    EDMC_ASSIGN_OR_RETURN(f.model, ModelFor(s, chunk, iframe, gof.before));
   }
   const RtTables* tables = chunk.tables > 0 ? s.tables[chunk.tables - 1].get() : nullptr;
   EDMC_ASSIGN_OR_RETURN(f.transforms, DecodeRt(chunk.payload, f.model->node_vertices.size(), previous_rt, tables,
@@ -84,7 +93,8 @@ Expected<ParsedStream> ParseStream(const uint8_t* data, size_t size) {
 
 // One frame's facts; `gof` is the index of the GoF that holds it.
 static FrameInfo DescribeFrame(const FrameChunk& c, uint32_t gof) {
-  return {c.type, c.index, gof, c.source_vertices, c.chunk_bytes * 8, c.residual_bytes * 8};
+  return {c.type, c.index, gof, c.source_vertices, c.chunk_bytes * 8, c.residual_bytes * 8,
+          c.type == format::FrameType::kPredicted ? c.node_set : 0};
 }
 
 std::vector<FrameInfo> DescribeFrames(const StreamContent& content) {
@@ -95,11 +105,22 @@ std::vector<FrameInfo> DescribeFrames(const StreamContent& content) {
   return out;
 }
 
-Expected<std::vector<ReconstructedFrame>> DecodeGof(const ParsedStream& s, size_t gof) {
-  if (gof >= s.content.gofs.size()) return UsageError("no GoF " + std::to_string(gof));
+namespace {
+
+// True if GoF g's node set is carried over from the GoF before it.
+bool Carried(const ParsedStream& s, size_t g) {
+  const GofEntry& e = s.content.gofs[g];
+  if (e.frame_count < 2) return false;
+  const NodeSet* set = FindNodeSet(s.content, s.content.frames[e.first_frame + 1].node_set);
+  return set && set->carried_from;
+}
+
+Expected<std::vector<ReconstructedFrame>> DecodeGofAfter(const ParsedStream& s, size_t gof,
+                                                         const ReconstructedFrame* before) {
   const GofEntry& g = s.content.gofs[gof];
   std::vector<ReconstructedFrame> frames;
   GofState state;
+  state.before = before;
   for (uint32_t t = g.first_frame; t < g.first_frame + g.frame_count; ++t) {
     auto t0 = Clock::now();
     const FrameChunk& chunk = s.content.frames[t];
@@ -116,14 +137,34 @@ Expected<std::vector<ReconstructedFrame>> DecodeGof(const ParsedStream& s, size_
   return frames;
 }
 
+}  // namespace
+
+Expected<std::vector<ReconstructedFrame>> DecodeGof(const ParsedStream& s, size_t gof) {
+  if (gof >= s.content.gofs.size()) return UsageError("no GoF " + std::to_string(gof));
+  if (!Carried(s, gof) || gof == 0) return DecodeGofAfter(s, gof, nullptr);
+  // A reused node set needs the previous GoF's last frame: decode back along the chain.
+  EDMC_ASSIGN_OR_RETURN(std::vector<ReconstructedFrame> before, DecodeGof(s, gof - 1));
+  return DecodeGofAfter(s, gof, &before.back());
+}
+
 Status DecodeFrames(const ParsedStream& s, size_t first, size_t end, const FrameSink& sink, Progress* progress) {
   end = std::min<size_t>(end, s.content.frames.size());
-  for (size_t g = 0; g < s.content.gofs.size(); ++g) {
+  std::vector<bool> needed(s.content.gofs.size(), false);
+  for (size_t g = s.content.gofs.size(); g-- > 0;) {  // the GoFs that hold the frames, and those they carry from
     const GofEntry& gof = s.content.gofs[g];
-    if (gof.first_frame + gof.frame_count <= first || gof.first_frame >= end) continue;  // not needed
+    const bool holds = gof.first_frame + gof.frame_count > first && gof.first_frame < end;
+    needed[g] = holds || (g + 1 < needed.size() && needed[g + 1] && Carried(s, g + 1));
+  }
+  std::optional<ReconstructedFrame> last;  // of the GoF decoded just before
+  for (size_t g = 0; g < s.content.gofs.size(); ++g) {
+    if (!needed[g]) {
+      last.reset();
+      continue;
+    }
     if (IsCancelled(progress)) return Cancelled();
-    Report(progress, Stage::kDecoding, int(gof.first_frame), int(s.content.frames.size()));
-    EDMC_ASSIGN_OR_RETURN(std::vector<ReconstructedFrame> frames, DecodeGof(s, g));
+    Report(progress, Stage::kDecoding, int(s.content.gofs[g].first_frame), int(s.content.frames.size()));
+    EDMC_ASSIGN_OR_RETURN(std::vector<ReconstructedFrame> frames, DecodeGofAfter(s, g, last ? &*last : nullptr));
+    last = frames.back();
     for (ReconstructedFrame& f : frames)
       if (f.info.index >= first && f.info.index < end) EDMC_RETURN_IF_ERROR(sink(std::move(f)));
   }

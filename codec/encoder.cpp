@@ -9,6 +9,8 @@
 #include <optional>
 
 #include "codec/core/parallel.h"
+#include "codec/deform/admm_nodes.h"
+#include "codec/deform/simplify_nodes.h"
 #include "codec/deform/uniform_nodes.h"
 #include "codec/entropy/rt_coding.h"
 #include "codec/geometry/bvh.h"
@@ -48,10 +50,10 @@ SequenceHeader MakeHeader(const EncoderSettings& s, const Aabb& bbox, size_t fra
 // What the P-frames of one GoF share on the encoder side: the model both sides build, and the
 // solver with its per-GoF pattern (the symbolic factorisation is done once per GoF).
 struct GofCoder {
-  GofCoder(std::shared_ptr<const GofModel> m, uint32_t id, DeformationSolver s)
-      : model(std::move(m)), node_set(id), solver(std::move(s)) {}
+  GofCoder(std::shared_ptr<const GofModel> m, NodeSet set, DeformationSolver s)
+      : model(std::move(m)), set(std::move(set)), solver(std::move(s)) {}
   std::shared_ptr<const GofModel> model;
-  uint32_t node_set = 0;            // its id in the stream
+  NodeSet set;                      // as the NODE chunk describes it (id, layout, origin)
   DeformationSolver solver;
   std::vector<NodeTransform> last;  // the previous P-frame's R, T: warm start and R/T prediction
   std::optional<ResidualTopology> topology;  // with residuals
@@ -196,7 +198,7 @@ class SequenceEncoder {
     pending.chunk.type = intra ? format::FrameType::kIntra : format::FrameType::kPredicted;
     pending.frame = result_.frames.size();
     result_.source_vertices += src->vertex_count();
-    f.info = {pending.chunk.type, uint32_t(t), gof_index_, pending.chunk.source_vertices, 0};
+    f.info = {pending.chunk.type, uint32_t(t), gof_index_, pending.chunk.source_vertices, 0, 0, pending.chunk.node_set};
     f.seconds = SecondsSince(tf);
     previous_ = f;  // the next frame's reference (shares the mesh's model pointer)
     if (!s_.keep_frames) f.mesh = Mesh{}, f.model = nullptr, f.transforms.clear();
@@ -223,7 +225,7 @@ class SequenceEncoder {
     gof_.reset();
     const bool pframes_follow = !s_.intra_only && s_.gof_size > 1 && t + 1 < source_.size() && !SegmentStarts(t + 1);
     if (pframes_follow) {
-      EDMC_ASSIGN_OR_RETURN(GofCoder gof, StartGof(f.mesh));
+      EDMC_ASSIGN_OR_RETURN(GofCoder gof, StartGof(f.mesh, t, &f));
       gof_ = std::move(gof);
       f.model = gof_->model;
       gof_->iframe_bytes = pending->chunk.payload.size() + kChunkOverheadBytes;
@@ -237,13 +239,102 @@ class SequenceEncoder {
     return f;
   }
 
-  Expected<GofCoder> StartGof(const Mesh& iframe) {
-    // Key nodes laid on the decoded I-frame (method.md 3).
-    auto model = std::make_shared<GofModel>(
-        BuildGofModel(iframe, SampleUniformNodes(iframe, s_.nodes), s_.binding_q, /*with_graph=*/true));
+  // The frames this GoF will hold at most (the GoF size, the segment, the sequence).
+  size_t GofEnd(size_t t) const {
+    size_t end = std::min(source_.size(), t + size_t(s_.gof_size));
+    if (s_.segment_frames > 0) end = std::min(end, (t / size_t(s_.segment_frames) + 1) * size_t(s_.segment_frames));
+    return end;
+  }
+
+  // The key frame of the GoF starting at t (paper Fig. 1): the one the node optimiser fits.
+  Expected<size_t> KeyFrameOf(const Mesh& iframe, size_t t) {
+    const size_t end = GofEnd(t);
+    if (s_.key_frame == EncoderSettings::KeyFrame::kMiddle) return std::min(end - 1, t + (end - t) / 2);
+    size_t best = t + 1;
+    double farthest = -1;
+    for (size_t k = t + 1; k < end; ++k) {  // the source farthest from the decoded I-frame
+      EDMC_ASSIGN_OR_RETURN(const Mesh* m, source_.Get(k));
+      const double d = EstimateRmsBackward(iframe, SurfaceIndex(*m));
+      if (d > farthest) farthest = d, best = k;
+    }
+    return best;
+  }
+
+  Expected<std::vector<uint32_t>> LayNodes(const Mesh& iframe, size_t t, EncodedFrame* f) {
+    switch (s_.node_layout) {
+      case EncoderSettings::NodeLayout::kUniform: return SampleUniformNodes(iframe, s_.nodes);
+      case EncoderSettings::NodeLayout::kSimplify: return SimplificationNodes(iframe, s_.nodes);
+      case EncoderSettings::NodeLayout::kAdmm: break;
+    }
+    EDMC_ASSIGN_OR_RETURN(const size_t key, KeyFrameOf(iframe, t));
+    EDMC_ASSIGN_OR_RETURN(const Mesh* key_source, source_.Get(key));
+    AdmmOptions o;
+    o.target_nodes = s_.nodes;
+    o.lambda = s_.lambda;
+    o.binding_q = s_.binding_q;
+    o.solver = s_.solver;
+    Report(progress_, Stage::kKeyNodes, int(t), int(source_.size()));
+    EDMC_ASSIGN_OR_RETURN(AdmmResult r, OptimiseKeyNodes(iframe, SurfaceIndex(*key_source), o, [&](int it, int nodes, double cost) {
+      if (progress_) progress_->SetDetail(it, nodes, cost);
+      return !IsCancelled(progress_);
+    }));
+    f->key_frame = uint32_t(key);
+    f->node_cost = std::move(r.removal_cost);
+    f->admm_seconds = r.seconds;
+    return r.nodes;
+  }
+
+  // The key-frame error of a node set: one solve from the I-frame (the reuse test).
+  Expected<double> KeyFrameError(const Mesh& iframe, const GofModel& model, size_t key) {
+    EDMC_ASSIGN_OR_RETURN(const Mesh* key_source, source_.Get(key));
+    const SurfaceIndex index(*key_source);
+    EDMC_ASSIGN_OR_RETURN(DeformationSolver solver, DeformationSolver::Create(iframe, model.node_vertices, model.binding,
+                                                                              model.graph, s_.solver));
+    EDMC_ASSIGN_OR_RETURN(SolveResult r, solver.Solve(iframe, index));
+    return EstimateFrameError(PredictFrame(iframe, model, r.transforms), index).rms_sym();
+  }
+
+  // Node-set reuse: the previous GoF's nodes carried onto this I-frame, if the policy allows
+  // and (admm) the carried set predicts the key frame nearly as well as the last fresh one.
+  Expected<std::optional<GofModel>> TryCarry(const Mesh& iframe, size_t t) {
+    const bool allowed = s_.node_reuse > 1 && reuse_run_ + 1 < s_.node_reuse && t > 0 && !SegmentStarts(t) &&
+                         previous_.model && previous_.info.type == format::FrameType::kPredicted;
+    if (!allowed) return std::optional<GofModel>();
+    GofModel carried = BuildGofModel(iframe, CarryNodes(previous_.mesh, previous_.model->node_vertices, iframe),
+                                     s_.binding_q, /*with_graph=*/true);
+    if (s_.node_layout == EncoderSettings::NodeLayout::kAdmm) {
+      EDMC_ASSIGN_OR_RETURN(const size_t key, KeyFrameOf(iframe, t));
+      EDMC_ASSIGN_OR_RETURN(const double error, KeyFrameError(iframe, carried, key));
+      if (error > double(s_.reuse_tolerance) * fresh_key_error_) return std::optional<GofModel>();
+    }
+    return std::optional<GofModel>(std::move(carried));
+  }
+
+  Expected<GofCoder> StartGof(const Mesh& iframe, size_t t, EncodedFrame* f) {
+    // Key nodes laid on the decoded I-frame (method.md 3, 5), or carried from the previous GoF.
+    NodeSet set;
+    set.id = ++node_set_id_;
+    EDMC_ASSIGN_OR_RETURN(std::optional<GofModel> carried, TryCarry(iframe, t));
+    std::shared_ptr<GofModel> model;
+    if (carried) {
+      model = std::make_shared<GofModel>(std::move(*carried));
+      set.layout = format::NodeLayout::kCarried;
+      set.carried_from = previous_.info.node_set;
+      ++reuse_run_;
+    } else {
+      EDMC_ASSIGN_OR_RETURN(std::vector<uint32_t> nodes, LayNodes(iframe, t, f));
+      model = std::make_shared<GofModel>(BuildGofModel(iframe, nodes, s_.binding_q, /*with_graph=*/true));
+      set.vertices = std::move(nodes);
+      set.layout = format::NodeLayout(s_.node_layout);
+      set.key_frame = f->key_frame;
+      reuse_run_ = 0;
+      if (s_.node_reuse > 1 && s_.node_layout == EncoderSettings::NodeLayout::kAdmm) {
+        EDMC_ASSIGN_OR_RETURN(fresh_key_error_, KeyFrameError(iframe, *model, f->key_frame));
+      }
+    }
     EDMC_ASSIGN_OR_RETURN(DeformationSolver solver, DeformationSolver::Create(iframe, model->node_vertices,
                                                                               model->binding, model->graph, s_.solver));
-    return GofCoder(std::move(model), ++node_set_id_, std::move(solver));
+    return GofCoder(std::move(model), std::move(set), std::move(solver));
   }
 
   // Closed loop: D fits GT(M'_{t-1}) to the source M_t; the reconstruction uses the values the
@@ -267,9 +358,9 @@ class SequenceEncoder {
     else if (DriftControl()) f.estimate.rms_bwd = EstimateRmsBackward(f.mesh, target);
     if (s_.vertex_errors) f.vertex_error = VertexDistances(f.mesh, TriangleBvh(src));
     gof.last_residual = f.residual;
-    pending->chunk.node_set = gof.node_set;
+    pending->chunk.node_set = gof.set.id;
     pending->transforms = f.transforms;
-    if (gof.last.empty()) pending->node_set = NodeSet{gof.node_set, gof.model->node_vertices};
+    if (gof.last.empty()) pending->node_set = gof.set;
     gof.last = f.transforms;
     return f;
   }
@@ -364,6 +455,8 @@ class SequenceEncoder {
   std::vector<PendingFrame> pending_;
   size_t since_iframe_ = 0;
   uint32_t gof_index_ = 0, node_set_id_ = 0;
+  int reuse_run_ = 0;            // GoFs in a row that carried their nodes over
+  double fresh_key_error_ = 0;   // the last fresh (admm) set's key-frame error
   EncodeResult result_;
 };
 

@@ -26,6 +26,11 @@ struct EncodedFrame : ReconstructedFrame {
   FrameEstimate estimate;           // the encoder's estimate of its error (when it needed one)
   std::string decision;             // why a frame the GoF size made a P-frame is an I-frame ("" if not)
   bool target_met = true;           // P-frames under --max-error: a residual step met the target
+  // I-frames starting a GoF with optimised nodes: the key frame they were fitted to, each node's
+  // removal cost (AdmmResult::removal_cost, in the model's node order) and the optimiser's time.
+  uint32_t key_frame = UINT32_MAX;
+  std::vector<double> node_cost;
+  double admm_seconds = 0;
 };
 
 struct EncodeResult {

@@ -10,6 +10,8 @@ Status ValidateSettings(const EncoderSettings& s) {
     return UsageError("--gof must be in 1..10000 (got " + std::to_string(s.gof_size) + ")");
   if (s.nodes < 4 || s.nodes > int(format::kMaxNodes))
     return UsageError("--nodes must be in 4.." + std::to_string(format::kMaxNodes) + " (got " + std::to_string(s.nodes) + ")");
+  if (!(s.lambda >= 0 && std::isfinite(s.lambda))) return UsageError("--lambda must be a number >= 0");
+  if (s.node_reuse < 0 || s.node_reuse > 1000) return UsageError("--node-reuse must be in 0..1000");
   if (s.binding_q < 1 || s.binding_q > 8) return UsageError("binding q must be in 1..8");
   if (!(s.rotation_step > 0 && s.rotation_step < 1 && s.translation_step_over_diag > 0 &&
         s.translation_step_over_diag < 1))

@@ -15,7 +15,22 @@ struct EncoderSettings {
   int gof_size = 10;         // frames per GoF: one I-frame, gof_size - 1 P-frames
   bool intra_only = false;   // every frame an I-frame (the Draco all-intra baseline)
   IFrameSettings iframe;     // --qp, --level
-  int nodes = 150;           // key nodes per GoF (uniform layout, method.md 3)
+  int nodes = 150;           // key nodes per GoF (the target count of the optimised layout)
+  // Where the key nodes go (method.md 5): farthest-point sampling (uniform), a mesh
+  // simplification's vertices (simplify), or the ADMM optimiser against the GoF's key frame.
+  enum class NodeLayout : uint8_t { kUniform, kSimplify, kAdmm };
+  NodeLayout node_layout = NodeLayout::kUniform;
+  double lambda = 0;         // admm: the price of one node (stop when every removal costs more); 0 = none
+  // The key frame the optimiser fits (paper Fig. 1): the GoF's middle frame, or the one whose
+  // source lies farthest from the decoded I-frame.
+  enum class KeyFrame : uint8_t { kMiddle, kFarthest };
+  KeyFrame key_frame = KeyFrame::kMiddle;
+  // Node-set reuse (method.md 2): a GoF may take the previous GoF's nodes, carried onto its
+  // I-frame (no indices sent, no optimisation run), for up to node_reuse - 1 GoFs after a fresh
+  // set, never across a segment start. With the admm layout a carried set is kept only while it
+  // predicts the key frame within reuse_tolerance of the last fresh set. 0 = never.
+  int node_reuse = 0;
+  float reuse_tolerance = 1.05f;
   int binding_q = 4;         // nearest nodes per vertex
   format::RtCoding rt_coding = format::RtCoding::kHuffmanFloat;
   // kQuantizedAdaptive steps: rotation in radians, translation relative to the sequence's bbox

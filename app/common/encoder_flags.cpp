@@ -9,7 +9,12 @@ std::vector<FlagSpec> EncoderFlagSpecs() {
   return {
       {"--gof", "", "N", "frames per group of frames: 1 I-frame + N-1 P-frames (default 10)"},
       {"--intra", "", "", "all frames as Draco I-frames (the all-intra baseline)"},
-      {"--nodes", "", "N", "key nodes per GoF (default 150)"},
+      {"--nodes", "", "N", "key nodes per GoF (default 150; the optimiser's target count)"},
+      {"--node-layout", "", "L", "where key nodes go: uniform (farthest points, default), simplify (a mesh simplification's\n"
+                                 "vertices) or admm (the paper's optimiser against the GoF's key frame)"},
+      {"--lambda", "", "L", "admm: stop when every removal costs more than L (the price of one node, squared scene units);\n"
+                            "the node count then follows from the content (default 0 = stop at --nodes)"},
+      {"--key-frame", "", "RULE", "admm: the frame the nodes are fitted to: middle (default) or farthest (from the I-frame)"},
       {"--qp", "", "BITS", "I-frame position quantisation bits (default 11)"},
       {"--level", "", "L", "Draco compression level 0..10 (default 7)"},
       {"--residual", "", "off|auto|STEP", "per-vertex residuals along the normal after each prediction: auto (default) takes the\n"
@@ -52,6 +57,18 @@ Status ApplyEncoderFlags(const Args& args, EncoderSettings* s) {
   EDMC_RETURN_IF_ERROR(GetFloat(args, "--max-drift", &s->max_drift_over_diag));
   EDMC_RETURN_IF_ERROR(GetFloat(args, "--max-error", &s->max_error_over_diag));
   if (args.has("--no-mode-decision")) s->mode_decision = false;
+  const std::string layout = args.get("--node-layout", "");
+  if (layout == "uniform") s->node_layout = EncoderSettings::NodeLayout::kUniform;
+  else if (layout == "simplify") s->node_layout = EncoderSettings::NodeLayout::kSimplify;
+  else if (layout == "admm") s->node_layout = EncoderSettings::NodeLayout::kAdmm;
+  else if (!layout.empty()) return UsageError("--node-layout must be uniform, simplify or admm (got '" + layout + "')");
+  const std::string key = args.get("--key-frame", "");
+  if (key == "middle") s->key_frame = EncoderSettings::KeyFrame::kMiddle;
+  else if (key == "farthest") s->key_frame = EncoderSettings::KeyFrame::kFarthest;
+  else if (!key.empty()) return UsageError("--key-frame must be middle or farthest (got '" + key + "')");
+  float lambda = float(s->lambda);
+  EDMC_RETURN_IF_ERROR(GetFloat(args, "--lambda", &lambda));
+  s->lambda = lambda;
   const std::string residual = args.get("--residual", "");
   if (residual == "off") s->residual = EncoderSettings::Residual::kOff;
   else if (residual == "auto") s->residual = EncoderSettings::Residual::kAuto;

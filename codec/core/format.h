@@ -32,6 +32,9 @@ inline bool IsOptionalChunk(uint32_t type) { return (type & 0x20) != 0; }
 
 enum class FrameType : uint8_t { kIntra = 0, kPredicted = 1 };
 
+// How a node set was chosen (NODE chunk, 1.1). kCarried: taken over from the previous GoF.
+enum class NodeLayout : uint8_t { kUniform = 0, kSimplify = 1, kAdmm = 2, kCarried = 3, kUnknown = 255 };
+
 // How P-frame rotations and translations are entropy coded (sequence header field).
 enum class RtCoding : uint8_t {
   kHuffmanFloat = 0,      // paper mode: float32, two static Huffman codes over the sequence
@@ -42,6 +45,7 @@ enum class RtCoding : uint8_t {
 inline constexpr uint32_t kMaxFrames = 1u << 20;
 inline constexpr uint32_t kMaxVerticesPerFrame = 1u << 26;
 inline constexpr uint32_t kMaxNodes = 1u << 16;
+inline constexpr uint32_t kMaxNodeSets = kMaxFrames;  // at most one per GoF
 inline constexpr uint32_t kMaxChunkBytes = 1u << 30;
 
 }  // namespace edmc::format

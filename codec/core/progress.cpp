@@ -12,6 +12,7 @@ const char* StageName(Stage stage) {
     case Stage::kDecoding: return "decoding";
     case Stage::kEvaluating: return "evaluating";
     case Stage::kDone: return "done";
+    case Stage::kKeyNodes: return "optimising key nodes";
   }
   return "?";
 }

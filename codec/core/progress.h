@@ -6,7 +6,7 @@
 
 namespace edmc {
 
-enum class Stage : int { kIdle = 0, kLoading, kIFrame, kPFrame, kEntropy, kDecoding, kEvaluating, kDone };
+enum class Stage : int { kIdle = 0, kLoading, kIFrame, kPFrame, kEntropy, kDecoding, kEvaluating, kDone, kKeyNodes };
 
 const char* StageName(Stage stage);
 
@@ -22,6 +22,15 @@ struct Progress {
     done.store(d);
   }
   bool cancelled() const { return cancel.load(std::memory_order_relaxed); }
+
+  // kKeyNodes: the optimiser's iteration, the nodes left and its current data RMS (scene units).
+  std::atomic<int> iteration{0}, nodes{0};
+  std::atomic<double> cost{0};
+  void SetDetail(int it, int n, double c) {
+    iteration.store(it);
+    nodes.store(n);
+    cost.store(c);
+  }
 };
 
 // Null-safe helpers so a codec function can take `Progress*` that may be null.

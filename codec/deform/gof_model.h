@@ -23,6 +23,12 @@ GofModel BuildGofModel(const Mesh& iframe, std::vector<uint32_t> node_vertices, 
 // GT applied to the previous reconstruction: the P-frame both sides reconstruct.
 Mesh PredictFrame(const Mesh& previous, const GofModel& model, const std::vector<NodeTransform>& transforms);
 
+// Node-set reuse (method.md 2: "not every GoF requires a key frame"): the previous GoF's nodes,
+// at their positions in its last reconstructed frame, each moved to the nearest vertex (in a
+// face) of the new decoded I-frame; a vertex two nodes land on is kept once. Sorted. Encoder and
+// decoder run it on the same floats, so no indices are sent.
+std::vector<uint32_t> CarryNodes(const Mesh& last_frame, const std::vector<uint32_t>& nodes, const Mesh& iframe);
+
 // Current positions of the key nodes in `frame`.
 std::vector<Vec3> NodePositions(const Mesh& frame, const std::vector<uint32_t>& node_vertices);
 

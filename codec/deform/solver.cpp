@@ -252,14 +252,16 @@ Expected<DeformationSolver> DeformationSolver::Create(const Mesh& reference, con
 
 Expected<SolveResult> DeformationSolver::Solve(const Mesh& current, const SurfaceIndex& target,
                                                const std::vector<NodeTransform>& initial,
-                                               const std::atomic<bool>* cancel) {
+                                               const std::atomic<bool>* cancel, const std::vector<Vec3>* offsets) {
   const auto start = std::chrono::steady_clock::now();
   EDMC_RETURN_IF_ERROR(CheckFrame(*gof_, current, target));
   EDMC_RETURN_IF_ERROR(CheckInitial(initial, gof_->node_count));
   SolveResult result;
   if (!equations_) return result;
 
-  const Problem p = BuildProblem(*gof_, current, target, options_);
+  if (offsets && offsets->size() != current.vertex_count()) return InternalError("solver: one offset per vertex expected");
+  Problem p = BuildProblem(*gof_, current, target, options_);
+  p.offsets = offsets;
   Loop loop{p, options_, *equations_, InitialState(p, initial.empty() ? options_.initial : initial),
             options_.initial_damping, {}, {}};
   EDMC_RETURN_IF_ERROR(loop.Run(cancel));

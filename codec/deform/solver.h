@@ -108,10 +108,14 @@ class DeformationSolver {
   ~DeformationSolver();
 
   // Finds R, T for `current` (same topology as the reference) against `target`. `initial`
-  // (empty, or one per node) overrides options.initial as the warm start.
+  // (empty, or one per node) overrides options.initial as the warm start. `offsets` (null, or one
+  // per vertex of `current`, scene units) shifts each vertex's source-to-target point by minus its
+  // offset: the scaled dual variable of the key-node optimiser's augmented Lagrangian
+  // (method.md 5, P-step: || M'_t - C_t + u ||^2).
   Expected<SolveResult> Solve(const Mesh& current, const SurfaceIndex& target,
                               const std::vector<NodeTransform>& initial = {},
-                              const std::atomic<bool>* cancel = nullptr);
+                              const std::atomic<bool>* cancel = nullptr,
+                              const std::vector<Vec3>* offsets = nullptr);
 
  private:
   DeformationSolver();

@@ -77,7 +77,8 @@ void SourceToTarget(const Problem& p, const std::vector<V3>& deformed, const std
     if (!hit.found() || hit.distance > max_world || OnTargetBoundary(p, hit)) return;
     const V3 n = TargetNormalAt(p, hit);
     if (n.dot(normals[v]) < min_cos) return;
-    part.push_back({v, (hit.point - p.centre).cast<double>() / p.scale, n});
+    const Vec3 point = p.offsets ? Vec3(hit.point - (*p.offsets)[v]) : hit.point;
+    part.push_back({v, (point - p.centre).cast<double>() / p.scale, n});
   });
 }
 

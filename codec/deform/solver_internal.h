@@ -50,6 +50,7 @@ struct Problem {
   double mean_edge = 0;             // of the current mesh
 
   const SurfaceIndex* target = nullptr;
+  const std::vector<Vec3>* offsets = nullptr;  // per current vertex, world units (see Solve)
   std::vector<V3> target_x;        // target vertices, normalised
   std::vector<V3> target_normals;  // target vertex normals
   std::vector<uint32_t> source_samples;  // vertices used by the source-to-target term

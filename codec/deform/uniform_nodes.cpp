@@ -27,35 +27,41 @@ uint32_t SeedVertex(const Mesh& mesh, const std::vector<bool>& used) {
 
 }  // namespace
 
-std::vector<uint32_t> SampleUniformNodes(const Mesh& reference, int count) {
-  const std::vector<bool> used = ReferencedVertices(reference);
-  const size_t available = static_cast<size_t>(std::count(used.begin(), used.end(), true));
-  const size_t target = std::min(available, static_cast<size_t>(std::max(count, 0)));
-  std::vector<uint32_t> nodes;
-  if (target == 0) return nodes;
-  nodes.reserve(target);
-
-  // dist[v]: squared distance from v to its nearest chosen node; -1 marks "never choose".
+std::vector<uint32_t> FarthestPointNodes(const Mesh& reference, const std::vector<bool>& allowed,
+                                         std::vector<uint32_t> chosen, size_t count) {
   const size_t n = reference.vertex_count();
+  size_t available = 0;
+  for (size_t v = 0; v < n; ++v) available += allowed[v];
+  const size_t target = std::min(available + chosen.size(), count);
+  // dist[v]: squared distance from v to its nearest chosen node; -1 marks "never choose".
   std::vector<float> dist(n, std::numeric_limits<float>::infinity());
   for (size_t v = 0; v < n; ++v)
-    if (!used[v]) dist[v] = -1.0f;
-  uint32_t next = SeedVertex(reference, used);
-  while (true) {
-    nodes.push_back(next);
-    dist[next] = -1.0f;
-    if (nodes.size() == target) break;
-    const Vec3 p = reference.positions[next];
+    if (!allowed[v]) dist[v] = -1.0f;
+  auto add = [&](uint32_t node) {  // returns the farthest allowed vertex from every node so far
+    dist[node] = -1.0f;
+    const Vec3 p = reference.positions[node];
     float far_d = -1.0f;
+    uint32_t far = 0;
     for (uint32_t v = 0; v < n; ++v) {
       if (dist[v] < 0) continue;
       dist[v] = std::min(dist[v], (reference.positions[v] - p).squaredNorm());
-      if (dist[v] > far_d) far_d = dist[v], next = v;  // strict '>' keeps the lowest index on ties
+      if (dist[v] > far_d) far_d = dist[v], far = v;  // strict '>' keeps the lowest index on ties
     }
-    if (far_d < 0) break;  // cannot happen while nodes.size() < available; a guard, not a path
+    return far_d < 0 ? UINT32_MAX : far;
+  };
+  uint32_t next = UINT32_MAX;
+  if (chosen.empty() && target > 0) chosen.push_back(SeedVertex(reference, allowed));
+  for (uint32_t c : chosen) next = add(c);
+  while (chosen.size() < target && next != UINT32_MAX) {
+    chosen.push_back(next);
+    next = add(next);
   }
-  std::sort(nodes.begin(), nodes.end());
-  return nodes;
+  std::sort(chosen.begin(), chosen.end());
+  return chosen;
+}
+
+std::vector<uint32_t> SampleUniformNodes(const Mesh& reference, int count) {
+  return FarthestPointNodes(reference, ReferencedVertices(reference), {}, size_t(std::max(count, 0)));
 }
 
 }  // namespace edmc

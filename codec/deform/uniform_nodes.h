@@ -17,4 +17,10 @@ namespace edmc {
 // (faces with out-of-range indices are ignored).
 std::vector<uint32_t> SampleUniformNodes(const Mesh& reference, int count);
 
+// Farthest-point sampling in general: continues from the nodes already `chosen` (kept), adding
+// vertices where `allowed` is true until `count` nodes in all (or no allowed vertex is left).
+// With nothing chosen it seeds as SampleUniformNodes. Sorted ascending. Deterministic.
+std::vector<uint32_t> FarthestPointNodes(const Mesh& reference, const std::vector<bool>& allowed,
+                                         std::vector<uint32_t> chosen, size_t count);
+
 }  // namespace edmc

@@ -108,6 +108,11 @@ std::vector<uint8_t> EncodeNodeSet(const NodeSet& s) {
     w.VarU(v - prev);
     prev = v;
   }
+  if (s.layout != NodeLayout::kUnknown) {  // 1.1: how it was chosen, and a carried set's origin
+    w.U8(uint8_t(s.layout));
+    w.VarU(s.key_frame == UINT32_MAX ? 0 : uint64_t(s.key_frame) + 1);
+    if (s.layout == NodeLayout::kCarried) w.VarU(s.carried_from);
+  }
   return w.take();
 }
 
@@ -116,7 +121,7 @@ Expected<NodeSet> DecodeNodeSet(const ChunkView& c) {
   NodeSet s;
   EDMC_ASSIGN_OR_RETURN(uint64_t id, r.VarU("node set id"));
   EDMC_ASSIGN_OR_RETURN(uint64_t n, r.Count("node count", 1));
-  if (id > kMaxNodes || n == 0 || n > kMaxNodes)
+  if (id == 0 || id > kMaxNodeSets || n > kMaxNodes)
     return CorruptStream("node set: id " + std::to_string(id) + " / count " + std::to_string(n) + " out of range");
   s.id = uint32_t(id);
   s.vertices.reserve(n);
@@ -129,6 +134,22 @@ Expected<NodeSet> DecodeNodeSet(const ChunkView& c) {
     v += d;
     s.vertices.push_back(uint32_t(v));
   }
+  if (!r.at_end()) {
+    EDMC_ASSIGN_OR_RETURN(uint8_t layout, r.U8("node layout"));
+    EDMC_ASSIGN_OR_RETURN(uint64_t key, r.VarU("key frame"));
+    if (layout > uint8_t(NodeLayout::kCarried) || key > kMaxFrames)
+      return CorruptStream("node set " + std::to_string(id) + ": layout or key frame out of range");
+    s.layout = NodeLayout(layout);
+    s.key_frame = key == 0 ? UINT32_MAX : uint32_t(key - 1);
+    if (s.layout == NodeLayout::kCarried) {
+      EDMC_ASSIGN_OR_RETURN(uint64_t from, r.VarU("carried node set"));
+      if (from == 0 || from >= id || n != 0)
+        return CorruptStream("node set " + std::to_string(id) + ": carried from set " + std::to_string(from) +
+                             " (must be an earlier set, and send no indices)");
+      s.carried_from = uint32_t(from);
+    }
+  }
+  if (n == 0 && s.carried_from == 0) return CorruptStream("node set " + std::to_string(id) + " has no nodes");
   if (!r.at_end()) return CorruptStream("node set: unexpected trailing bytes");
   return s;
 }
@@ -156,7 +177,7 @@ Expected<FrameChunk> DecodeFrame(const ChunkView& c) {
   f.source_vertices = uint32_t(verts);
   if (f.type == FrameType::kPredicted) {
     EDMC_ASSIGN_OR_RETURN(uint64_t set, r.VarU("node set id"));
-    if (set > kMaxNodes) return CorruptStream("frame " + std::to_string(index) + ": node set id out of range");
+    if (set > kMaxNodeSets) return CorruptStream("frame " + std::to_string(index) + ": node set id out of range");
     f.node_set = uint32_t(set);
   }
   f.payload.assign(r.cursor(), r.cursor() + r.remaining());

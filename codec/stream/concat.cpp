@@ -57,6 +57,14 @@ Expected<StreamContent> ConcatStreams(std::vector<StreamContent> shards) {
     for (NodeSet& n : s.node_sets) {
       ids.emplace_back(n.id, set_base + uint32_t(ids.size()) + 1);
       n.id = ids.back().second;
+    }
+    for (NodeSet& n : s.node_sets) {
+      if (n.carried_from) {  // reuse stays inside a segment, so inside the shard
+        bool found = false;
+        for (const auto& [old_id, new_id] : ids)
+          if (n.carried_from == old_id) n.carried_from = new_id, found = true;
+        if (!found) return UsageError(name + ": node set " + std::to_string(n.id) + " is carried from outside the shard");
+      }
       out.node_sets.push_back(std::move(n));
     }
     for (FrameChunk& f : s.frames) {

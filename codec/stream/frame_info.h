@@ -14,6 +14,7 @@ struct FrameInfo {
   uint32_t source_vertices = 0;  // of the source frame (bpvf denominator)
   uint64_t bits = 0;             // its chunks (and the node set it introduces), on disk
   uint64_t residual_bits = 0;    // of them, the residual chunk (P-frames); the rest is motion
+  uint32_t node_set = 0;         // P-frames: the id of their node set
 };
 
 inline char FrameTypeLetter(format::FrameType t) { return t == format::FrameType::kIntra ? 'I' : 'P'; }

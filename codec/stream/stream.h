@@ -40,6 +40,13 @@ struct GofEntry {
 struct NodeSet {
   uint32_t id = 0;
   std::vector<uint32_t> vertices;  // sorted ascending, indices into the GoF's decoded I-frame
+  // Since 1.1 (informative, except `carried_from`):
+  format::NodeLayout layout = format::NodeLayout::kUnknown;
+  uint32_t key_frame = UINT32_MAX;  // the frame an optimised layout was fitted to
+  // Node-set reuse (method.md 2): nonzero = this set is set `carried_from` moved onto this GoF's
+  // I-frame (no indices are sent; `vertices` is empty and the decoder derives them: each node's
+  // position in the previous GoF's last frame, snapped to the nearest vertex of the new I-frame).
+  uint32_t carried_from = 0;
 };
 
 struct FrameChunk {

@@ -19,6 +19,7 @@ const char* StageLabel(Stage s) {
     case Stage::kEvaluating: return "Measuring frame";
     case Stage::kIdle: return "Starting";
     case Stage::kDone: return "Finishing";
+    case Stage::kKeyNodes: return "Optimising key nodes";
   }
   return StageName(s);
 }
@@ -27,6 +28,12 @@ const char* StageLabel(Stage s) {
 std::string ProgressText(const Progress& p) {
   const Stage s = Stage(p.stage.load());
   const int done = p.done.load(), total = p.total.load();
+  if (s == Stage::kKeyNodes) {  // the ADMM stage: iteration, nodes left, current cost
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "Optimising key nodes: iteration %d, %d nodes left, data RMS %.3g", p.iteration.load() + 1,
+                  p.nodes.load(), p.cost.load());
+    return buf;
+  }
   const bool per_frame = s != Stage::kEntropy && s != Stage::kIdle && s != Stage::kDone;
   if (!per_frame || total <= 0) return StageLabel(s);
   // snprintf rather than string concatenation: GCC 12 warns falsely (-Wrestrict) on the latter.
@@ -51,6 +58,7 @@ float JobFraction(Stage s, int done, int total, int step, int steps, bool encode
   float a = 0, b = 1;
   switch (s) {
     case Stage::kIFrame:
+    case Stage::kKeyNodes:
     case Stage::kPFrame: a = 0, b = 0.85f; break;
     case Stage::kEntropy: a = 0.85f, b = 0.86f; break;
     case Stage::kDecoding: a = encodes ? 0.86f : 0.0f, b = encodes ? 0.90f : 0.4f; break;

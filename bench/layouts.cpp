@@ -1,0 +1,160 @@
+// edmc-bench layouts: the key-node layouts of issue 8 (the paper's Fig. 6 and its convergence
+// claim) on prediction alone (the paper's codec: no residuals, fixed GoFs), GoF 10, qp 10: the
+// sequence RMSE and the mean P-frame error against the node count for uniform, simplify and
+// admm; the two key-frame rules; the optimiser's time per stage; the solver's convergence.
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include "bench/bench.h"
+#include "codec/decoder.h"
+#include "codec/deform/admm_nodes.h"
+#include "codec/deform/gof_model.h"
+#include "codec/deform/simplify_nodes.h"
+#include "codec/deform/uniform_nodes.h"
+#include "codec/encoder.h"
+#include "codec/iframe/draco_iframe.h"
+#include "codec/io/sequence.h"
+#include "codec/metrics/evaluation.h"
+
+namespace edmc::bench {
+
+namespace {
+
+const char* LayoutName(EncoderSettings::NodeLayout l) {
+  switch (l) {
+    case EncoderSettings::NodeLayout::kUniform: return "uniform";
+    case EncoderSettings::NodeLayout::kSimplify: return "simplify";
+    case EncoderSettings::NodeLayout::kAdmm: return "admm";
+  }
+  return "?";
+}
+
+struct Figures {
+  double bpvf = 0, rmse = 0, mean_p = 0, seconds = 0, admm_seconds = 0;
+};
+
+Expected<Figures> Run(const std::vector<Mesh>& frames, EncoderSettings s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  EDMC_ASSIGN_OR_RETURN(EncodeResult enc, EncodeSequence(frames, s));
+  Figures f;
+  f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EDMC_ASSIGN_OR_RETURN(DecodeResult dec, DecodeSequence(enc.stream));
+  std::vector<const Mesh*> views;
+  std::vector<FrameInfo> infos;
+  for (const ReconstructedFrame& r : dec.frames) views.push_back(&r.mesh), infos.push_back(r.info);
+  EDMC_ASSIGN_OR_RETURN(SequenceEvaluation e, EvaluateSequence(frames, views, infos, enc.stream.size() * 8, {}));
+  f.bpvf = e.bpvf();
+  f.rmse = e.summary.rmse_seq_over_diag;
+  int p = 0;
+  for (const FrameEvaluation& fe : e.frames)
+    if (fe.info.type == format::FrameType::kPredicted) f.mean_p += fe.error.rms_sym / e.summary.diag, ++p;
+  f.mean_p = p ? f.mean_p / p : 0;
+  for (const EncodedFrame& ef : enc.frames) f.admm_seconds += ef.admm_seconds;
+  return f;
+}
+
+EncoderSettings Paper(int nodes, EncoderSettings::NodeLayout layout) {
+  EncoderSettings s = PaperSettings();
+  s.gof_size = 10;
+  s.iframe.qp = 10;
+  s.nodes = nodes;
+  s.node_layout = layout;
+  s.vertex_errors = false;
+  s.keep_frames = true;
+  return s;
+}
+
+std::string Fig6(const std::string& name, const std::vector<Mesh>& frames) {
+  std::ostringstream out;
+  out << "\n#### " << name << " (" << frames.size() << " frames)\n\n"
+      << "| nodes | uniform RMSE/diag | simplify | admm | uniform mean P rms/diag | simplify | admm | bpvf (uniform) | admm s/GoF |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
+  for (int nodes : {50, 100, 150, 200, 300}) {
+    Figures f[3];
+    for (int l = 0; l < 3; ++l) {
+      std::fprintf(stderr, "bench layouts: %s %d nodes %s\n", name.c_str(), nodes, LayoutName(EncoderSettings::NodeLayout(l)));
+      Expected<Figures> r = Run(frames, Paper(nodes, EncoderSettings::NodeLayout(l)));
+      if (r.ok()) f[l] = *r;
+      else return out.str() + "| failed: " + r.status().message() + " |\n";
+    }
+    char row[512];
+    std::snprintf(row, sizeof row, "| %d | %.4e | %.4e | **%.4e** | %.4e | %.4e | %.4e | %.3f | %.2f |\n", nodes, f[0].rmse,
+                  f[1].rmse, f[2].rmse, f[0].mean_p, f[1].mean_p, f[2].mean_p, f[0].bpvf, f[2].admm_seconds);
+    out << row;
+  }
+  return out.str();
+}
+
+std::string KeyFrameRules(const std::string& name, const std::vector<Mesh>& frames) {
+  char row[256];
+  Figures f[2];
+  for (int rule = 0; rule < 2; ++rule) {
+    EncoderSettings s = Paper(150, EncoderSettings::NodeLayout::kAdmm);
+    s.key_frame = EncoderSettings::KeyFrame(rule);
+    Expected<Figures> r = Run(frames, s);
+    if (!r.ok()) return "| " + name + " | failed: " + r.status().message() + " |\n";
+    f[rule] = *r;
+  }
+  std::snprintf(row, sizeof row, "| %s | %.4e | %.4e |\n", name.c_str(), f[0].rmse, f[1].rmse);
+  return row;
+}
+
+// One frame pair (the decoded I-frame to the key frame) with the three layouts: the solver's
+// mean residual after every correspondence round, and the optimiser's stages.
+std::string Convergence(const std::vector<Mesh>& frames) {
+  IFrameSettings is;
+  is.qp = 10;
+  Expected<std::vector<uint8_t>> bytes = EncodeIFrame(frames[0], is);
+  if (!bytes.ok()) return "convergence: " + bytes.status().message() + "\n";
+  Expected<Mesh> ref = DecodeIFrame(bytes->data(), bytes->size(), MaxIFrameVertices(frames[0].vertex_count()));
+  const Mesh& key = frames[std::min<size_t>(5, frames.size() - 1)];
+  const SurfaceIndex index(key);
+  const double diag = BoundingBox(key).diagonal();
+  AdmmOptions o;
+  o.target_nodes = 150;
+  Expected<AdmmResult> admm = OptimiseKeyNodes(*ref, index, o);
+  if (!admm.ok()) return "convergence: " + admm.status().message() + "\n";
+  std::ostringstream out;
+  out << "\nADMM 600 -> 150 nodes (I-frame to frame 5): " << admm->seconds << " s in " << admm->trace.size()
+      << " iterations, stopped by " << admm->stopped_by << ". Per iteration (nodes before it, removed, seconds):";
+  for (const AdmmIteration& it : admm->trace) out << " " << it.nodes << "/-" << it.removed << "/" << it.seconds;
+  out << "\n\n| layout (150 nodes) | mean residual / diag after each correspondence round (solver D, default schedule) |\n|---|---|\n";
+  for (int l = 0; l < 3; ++l) {
+    const std::vector<uint32_t> nodes = l == 0 ? SampleUniformNodes(*ref, 150) : l == 1 ? SimplificationNodes(*ref, 150) : admm->nodes;
+    const GofModel m = BuildGofModel(*ref, nodes, 4, true);
+    SolverOptions so;
+    so.trace = true;
+    Expected<SolveResult> r = SolveDeformation(*ref, m.node_vertices, m.binding, m.graph, key, so);
+    if (!r.ok()) return out.str() + "failed: " + r.status().message() + "\n";
+    out << "| " << LayoutName(EncoderSettings::NodeLayout(l)) << " |";
+    char num[32];
+    for (double x : r->stats.residual_trace) std::snprintf(num, sizeof num, " %.3e", x / diag), out << num;
+    out << " |\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+std::string LayoutsReport(const Options& o) {
+  std::ostringstream out;
+  out << "Prediction alone (the paper's codec: `--residual off --max-drift 0 --no-mode-decision`), GoF 10, qp 10,\n"
+         "R/T Huffman float32. RMSE is the sequence RMSE (method.md 8) over the bbox diagonal; mean P is the mean\n"
+         "symmetric RMS of the P-frames.\n";
+  std::string rules = "\n| sequence | admm, key frame = middle | key frame = farthest |\n|---|---|---|\n";
+  std::vector<Mesh> first;
+  for (const std::string& name : o.sequences) {
+    Expected<Sequence> seq = LoadSequence(o.data + "/" + name, FrameRange{0, o.frames, 1});
+    if (!seq.ok()) return "layouts: " + seq.status().message() + "\n";
+    if (first.empty()) first = seq->frames;
+    out << Fig6(name, seq->frames);
+    std::fprintf(stderr, "bench layouts: %s key-frame rules\n", name.c_str());
+    rules += KeyFrameRules(name, seq->frames);
+  }
+  out << "\n### Key-frame rule (admm, 150 nodes; sequence RMSE / diag)\n" << rules;
+  out << "\n### Convergence and the optimiser's time (" << o.sequences.front() << ")\n" << Convergence(first);
+  return out.str();
+}
+
+}  // namespace edmc::bench

@@ -38,18 +38,46 @@ void PrintHeader(const StreamContent& s, uint64_t bytes) {
   if (h.segment_frames) std::printf("segments    every %u frames; first frame %u of the source\n", h.segment_frames, h.first_frame);
 }
 
+const char* LayoutName(format::NodeLayout l) {
+  switch (l) {
+    case format::NodeLayout::kUniform: return "uniform";
+    case format::NodeLayout::kSimplify: return "simplify";
+    case format::NodeLayout::kAdmm: return "admm";
+    case format::NodeLayout::kCarried: return "carried";
+    case format::NodeLayout::kUnknown: break;
+  }
+  return "-";  // 1.0 streams do not say
+}
+
+const NodeSet* FindSet(const StreamContent& s, uint32_t id) {
+  for (const NodeSet& n : s.node_sets)
+    if (n.id == id) return &n;
+  return nullptr;
+}
+
+// A carried set sends no indices: its node count is its origin's (less merged duplicates,
+// which only the decoder's carry finds).
+size_t NodeCount(const StreamContent& s, const NodeSet& n) {
+  const NodeSet* origin = &n;
+  while (origin && origin->layout == format::NodeLayout::kCarried) origin = FindSet(s, origin->carried_from);
+  return origin ? origin->vertices.size() : 0;
+}
+
 void PrintGofs(const StreamContent& s) {
-  std::printf("\n  gof  first  frames      offset  node set (nodes)\n");
+  std::printf("\n  gof  first  frames      offset  set  layout    nodes  key_frame\n");
   for (size_t g = 0; g < s.gofs.size(); ++g) {
     const GofEntry& e = s.gofs[g];
-    std::string nodes = "-";
-    if (e.frame_count > 1) {
-      uint32_t id = s.frames[e.first_frame + 1].node_set;
-      for (const NodeSet& n : s.node_sets)
-        if (n.id == id) nodes = std::to_string(id) + " (" + std::to_string(n.vertices.size()) + ")";
+    std::printf("%5zu %6u %7u %11llu", g, e.first_frame, e.frame_count, (unsigned long long)e.offset);
+    const NodeSet* n = e.frame_count > 1 ? FindSet(s, s.frames[e.first_frame + 1].node_set) : nullptr;
+    if (!n) {
+      std::printf("    -\n");
+      continue;
     }
-    std::printf("%5zu %6u %7u %11llu  %s\n", g, e.first_frame, e.frame_count, (unsigned long long)e.offset,
-                nodes.c_str());
+    const bool carried = n->layout == format::NodeLayout::kCarried;
+    std::string key = n->key_frame == UINT32_MAX ? "-" : std::to_string(n->key_frame);
+    if (carried) key = "from set " + std::to_string(n->carried_from);
+    std::printf(" %4u  %-8s %s%5zu  %s\n", n->id, LayoutName(n->layout), carried ? "<=" : "  ", NodeCount(s, *n),
+                key.c_str());
   }
 }
 

@@ -15,6 +15,10 @@ std::vector<FlagSpec> EncoderFlagSpecs() {
       {"--lambda", "", "L", "admm: stop when every removal costs more than L (the price of one node, squared scene units);\n"
                             "the node count then follows from the content (default 0 = stop at --nodes)"},
       {"--key-frame", "", "RULE", "admm: the frame the nodes are fitted to: middle (default) or farthest (from the I-frame)"},
+      {"--node-reuse", "", "K", "a fresh node set at most every K GoFs; the GoFs between carry the previous set onto their\n"
+                                "I-frame (no indices sent, no optimisation); admm keeps a carried set only while it predicts\n"
+                                "the key frame within --reuse-tolerance of the last fresh set (default 0 = never reuse)"},
+      {"--reuse-tolerance", "", "X", "admm reuse: a carried set may be at most X times worse on the key frame (default 1.05)"},
       {"--qp", "", "BITS", "I-frame position quantisation bits (default 11)"},
       {"--level", "", "L", "Draco compression level 0..10 (default 7)"},
       {"--residual", "", "off|auto|STEP", "per-vertex residuals along the normal after each prediction: auto (default) takes the\n"
@@ -51,6 +55,8 @@ Status ApplyEncoderFlags(const Args& args, EncoderSettings* s) {
   EDMC_ASSIGN_OR_RETURN(s->nodes, args.GetInt("--nodes", s->nodes));
   EDMC_ASSIGN_OR_RETURN(s->iframe.qp, args.GetInt("--qp", s->iframe.qp));
   EDMC_ASSIGN_OR_RETURN(s->iframe.level, args.GetInt("--level", s->iframe.level));
+  EDMC_ASSIGN_OR_RETURN(s->node_reuse, args.GetInt("--node-reuse", s->node_reuse));
+  EDMC_RETURN_IF_ERROR(GetFloat(args, "--reuse-tolerance", &s->reuse_tolerance));
   EDMC_ASSIGN_OR_RETURN(s->threads, args.GetInt("--threads", s->threads));
   EDMC_ASSIGN_OR_RETURN(s->segment_frames, args.GetInt("--segment", s->segment_frames));
   if (args.has("--intra")) s->intra_only = true;

@@ -73,11 +73,6 @@ double DataRms(const DataTerm& d) {
   return n ? std::sqrt(sum / double(n)) : 0;
 }
 
-// Node j's moved position of vertex v: T_j(x) = R_j (x - g_j) + g_j + t_j.
-Vec3 NodeMotion(const Vec3& x, const Vec3& g, const Eigen::Matrix3f& r, const NodeTransform& t) {
-  return r * (x - g) + g + t.translation;
-}
-
 // The reduced GT of Algorithm 2: what removing node j costs, from the cached deformation. A
 // vertex that only j moves would be left unbound: such a node cannot go (infinite cost).
 std::vector<double> RemovalCosts(const Mesh& reference, const GofModel& model, const std::vector<NodeTransform>& p,
@@ -99,7 +94,7 @@ std::vector<double> RemovalCosts(const Mesh& reference, const GofModel& model, c
           break;
         }
         if (!d.used[v]) continue;
-        const Vec3 without = (d.deformed[v] - w * NodeMotion(reference.positions[v], g, rotations[j], p[j])) / (1 - w);
+        const Vec3 without = WithoutNode(d.deformed[v], reference.positions[v], w, g, rotations[j], p[j].translation);
         c += d.Energy(v, without) - d.Energy(v, d.deformed[v]);
       }
       cost[j] = c;
@@ -174,6 +169,11 @@ struct Step {  // a P-step and what follows from it
 };
 
 }  // namespace
+
+Vec3 WithoutNode(const Vec3& deformed, const Vec3& rest, float w, const Vec3& node, const Eigen::Matrix3f& rotation,
+                 const Vec3& translation) {
+  return (deformed - w * (rotation * (rest - node) + node + translation)) / (1 - w);
+}
 
 Expected<AdmmResult> OptimiseKeyNodes(const Mesh& reference, const SurfaceIndex& key, const AdmmOptions& o,
                                       const AdmmProgress& progress) {

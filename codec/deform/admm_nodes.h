@@ -71,6 +71,13 @@ struct AdmmResult {
 // Called after each iteration (iteration, nodes left, data RMS); a false return cancels.
 using AdmmProgress = std::function<bool(int iteration, int nodes, double data_rms)>;
 
+// The reduced GT of Algorithm 2 for one vertex: its deformed position x' with node j taken out of
+// its binding and the other weights renormalised, from the cached x' alone:
+//   x'_{-j} = (x' - w_j T_j(x)) / (1 - w_j),  T_j(x) = R_j (x - g_j) + g_j + t_j,
+// where x is the rest position, g_j the node, w_j < 1 the vertex's weight on j.
+Vec3 WithoutNode(const Vec3& deformed, const Vec3& rest, float w, const Vec3& node, const Eigen::Matrix3f& rotation,
+                 const Vec3& translation);
+
 // `reference`: the decoded I-frame (M'_{t-1}); `key`: the key frame's source, indexed. kCancelled
 // when progress says so; the solver's errors otherwise.
 Expected<AdmmResult> OptimiseKeyNodes(const Mesh& reference, const SurfaceIndex& key, const AdmmOptions& options,

@@ -23,5 +23,8 @@ std::string SpeedReport(const Options& o);
 // `layouts`: key-node layouts against node count (the paper's Fig. 6), key-frame rules,
 // the optimiser's time and the solver's convergence.
 std::string LayoutsReport(const Options& o);
+// `residuals`: residual steps, node counts, mode decision and the quality target against Draco
+// all-intra qp 8..12: the bit split, drift, Hausdorff, time per frame.
+std::string ResidualsReport(const Options& o);
 
 }  // namespace edmc::bench

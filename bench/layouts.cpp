@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "bench/bench.h"
+#include "bench/measure.h"
 #include "codec/decoder.h"
 #include "codec/deform/admm_nodes.h"
 #include "codec/deform/gof_model.h"
@@ -32,25 +33,20 @@ const char* LayoutName(EncoderSettings::NodeLayout l) {
 
 struct Figures {
   double bpvf = 0, rmse = 0, mean_p = 0, seconds = 0, admm_seconds = 0;
+  int optimised_sets = 0;  // GoFs whose nodes the optimiser laid (admm)
 };
 
-Expected<Figures> Run(const std::vector<Mesh>& frames, EncoderSettings s) {
-  const auto t0 = std::chrono::steady_clock::now();
-  EDMC_ASSIGN_OR_RETURN(EncodeResult enc, EncodeSequence(frames, s));
+Expected<Figures> Run(const std::vector<Mesh>& frames, const EncoderSettings& s) {
+  EDMC_ASSIGN_OR_RETURN(Measured m, EncodeDecodeEvaluate(frames, s));
   Figures f;
-  f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EDMC_ASSIGN_OR_RETURN(DecodeResult dec, DecodeSequence(enc.stream));
-  std::vector<const Mesh*> views;
-  std::vector<FrameInfo> infos;
-  for (const ReconstructedFrame& r : dec.frames) views.push_back(&r.mesh), infos.push_back(r.info);
-  EDMC_ASSIGN_OR_RETURN(SequenceEvaluation e, EvaluateSequence(frames, views, infos, enc.stream.size() * 8, {}));
-  f.bpvf = e.bpvf();
-  f.rmse = e.summary.rmse_seq_over_diag;
+  f.seconds = m.encode_seconds;
+  f.bpvf = m.eval.bpvf();
+  f.rmse = m.eval.summary.rmse_seq_over_diag;
   int p = 0;
-  for (const FrameEvaluation& fe : e.frames)
-    if (fe.info.type == format::FrameType::kPredicted) f.mean_p += fe.error.rms_sym / e.summary.diag, ++p;
+  for (const FrameEvaluation& fe : m.eval.frames)
+    if (fe.info.type == format::FrameType::kPredicted) f.mean_p += fe.error.rms_sym / m.eval.summary.diag, ++p;
   f.mean_p = p ? f.mean_p / p : 0;
-  for (const EncodedFrame& ef : enc.frames) f.admm_seconds += ef.admm_seconds;
+  for (const EncodedFrame& ef : m.enc.frames) f.admm_seconds += ef.admm_seconds, f.optimised_sets += ef.key_frame != UINT32_MAX;
   return f;
 }
 
@@ -135,6 +131,30 @@ std::string Convergence(const std::vector<Mesh>& frames) {
   return out.str();
 }
 
+// Node-set reuse (paper section 3) on one sequence: bits and RMSE with a fresh set every GoF,
+// and with reuse (every K GoFs for uniform; admm while the carried set stays within tolerance).
+std::string Reuse(const std::string& name, const std::vector<Mesh>& frames) {
+  std::ostringstream out;
+  out << "\n### Node-set reuse (" << name << ", " << frames.size() << " frames, 150 nodes)\n\n"
+      << "| layout | reuse | bpvf | RMSE/diag | optimised sets | encode s |\n|---|---|---|---|---|---|\n";
+  for (auto layout : {EncoderSettings::NodeLayout::kUniform, EncoderSettings::NodeLayout::kAdmm}) {
+    for (int reuse : {0, 5}) {
+      EncoderSettings s = Paper(150, layout);
+      s.node_reuse = reuse;
+      std::fprintf(stderr, "bench layouts: reuse %s %d\n", LayoutName(layout), reuse);
+      Expected<Figures> f = Run(frames, s);
+      if (!f.ok()) return out.str() + "| failed: " + f.status().message() + " |\n";
+      const int fresh = layout == EncoderSettings::NodeLayout::kAdmm ? f->optimised_sets : -1;
+      char row[256];
+      std::snprintf(row, sizeof row, "| %s | %s | %.4f | %.4e | %s | %.1f |\n", LayoutName(layout),
+                    reuse ? "every 5 GoFs at most" : "none", f->bpvf, f->rmse,
+                    fresh < 0 ? "-" : std::to_string(fresh).c_str(), f->seconds);
+      out << row;
+    }
+  }
+  return out.str();
+}
+
 }  // namespace
 
 std::string LayoutsReport(const Options& o) {
@@ -154,6 +174,8 @@ std::string LayoutsReport(const Options& o) {
   }
   out << "\n### Key-frame rule (admm, 150 nodes; sequence RMSE / diag)\n" << rules;
   out << "\n### Convergence and the optimiser's time (" << o.sequences.front() << ")\n" << Convergence(first);
+  Expected<Sequence> samba = LoadSequence(o.data + "/samba", FrameRange{0, 50, 1});
+  if (samba.ok()) out << Reuse("samba", samba->frames);
   return out.str();
 }
 

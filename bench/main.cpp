@@ -16,7 +16,7 @@ using namespace edmc;
 using namespace edmc::bench;
 
 const char kUsage[] =
-    "usage: edmc-bench rd|speed|layouts [--data DIR] [--seq A,B] [--frames N] [--repeats N] [--edmc PATH] [--out FILE]\n";
+    "usage: edmc-bench rd|speed|layouts|residuals [--data DIR] [--seq A,B] [--frames N] [--repeats N] [--edmc PATH] [--out FILE]\n";
 
 bool ParseOptions(int argc, char** argv, Options* o) {
   for (int i = 2; i < argc; ++i) {
@@ -44,11 +44,11 @@ bool ParseOptions(int argc, char** argv, Options* o) {
 int main(int argc, char** argv) {
   Options o;
   const std::string mode = argc > 1 ? argv[1] : "";
-  if ((mode != "rd" && mode != "speed" && mode != "layouts") || !ParseOptions(argc, argv, &o))
+  if ((mode != "rd" && mode != "speed" && mode != "layouts" && mode != "residuals") || !ParseOptions(argc, argv, &o))
     return std::fputs(kUsage, stderr), 1;
   std::string report = "Command: `edmc-bench";
   for (int i = 1; i < argc; ++i) report += std::string(" ") + argv[i];
-  report += "`\n\n" + (mode == "rd" ? RdReport(o) : mode == "speed" ? SpeedReport(o) : LayoutsReport(o));
+  report += "`\n\n" + (mode == "rd" ? RdReport(o) : mode == "speed" ? SpeedReport(o) : mode == "layouts" ? LayoutsReport(o) : ResidualsReport(o));
   std::fputs(report.c_str(), stdout);
   if (!o.out.empty()) {
     Status s = WriteFileAtomic(o.out, report, true);

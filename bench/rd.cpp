@@ -13,6 +13,7 @@
 #include "codec/core/file_util.h"
 #include "codec/io/sequence.h"
 #include "bench/bench.h"
+#include "bench/measure.h"
 
 namespace edmc::bench {
 
@@ -26,31 +27,18 @@ struct Point {
   double worst_ratio = 0;                   // max over P-frames of rms_sym / repeat-previous rms_sym
 };
 
-double Mean(double sum, int n) { return n ? sum / n : 0; }
-
 // Encodes, decodes and evaluates one setting.
 Expected<Point> Measure(const std::vector<Mesh>& source, const EncoderSettings& s, const std::string& label) {
-  EDMC_ASSIGN_OR_RETURN(EncodeResult enc, EncodeSequence(source, s));
-  EDMC_ASSIGN_OR_RETURN(DecodeResult dec, DecodeSequence(enc.stream));
-  std::vector<const Mesh*> views;
-  for (const ReconstructedFrame& f : dec.frames) views.push_back(&f.mesh);
-  std::vector<FrameInfo> infos;
-  for (const ReconstructedFrame& f : dec.frames) infos.push_back(f.info);
-  EDMC_ASSIGN_OR_RETURN(SequenceEvaluation e, EvaluateSequence(source, views, infos, enc.stream.size() * 8, {}));
+  EDMC_ASSIGN_OR_RETURN(Measured m, EncodeDecodeEvaluate(source, s));
   Point p{label, s.intra_only ? 1 : s.gof_size, s.intra_only ? 0 : s.nodes, s.iframe.qp,
-          e.bpvf(), e.summary.rmse_seq_over_diag, e.summary.hausdorff_over_diag};
-  double enc_s = 0, dec_s = 0;
-  int pframes = 0;
-  for (size_t t = 0; t < dec.frames.size(); ++t) {
-    if (dec.frames[t].info.type != format::FrameType::kPredicted) continue;
-    ++pframes;
-    enc_s += enc.frames[t].seconds;
-    dec_s += dec.frames[t].seconds;
-    double repeat = CompareFrames(source[t], dec.frames[t - 1].mesh).rms_sym;
-    p.worst_ratio = std::max(p.worst_ratio, e.frames[t].error.rms_sym / std::max(repeat, 1e-30));
+          m.eval.bpvf(), m.eval.summary.rmse_seq_over_diag, m.eval.summary.hausdorff_over_diag};
+  for (size_t t = 0; t < m.dec.frames.size(); ++t) {
+    if (m.dec.frames[t].info.type != format::FrameType::kPredicted) continue;
+    const double repeat = CompareFrames(source[t], m.dec.frames[t - 1].mesh).rms_sym;
+    p.worst_ratio = std::max(p.worst_ratio, m.eval.frames[t].error.rms_sym / std::max(repeat, 1e-30));
   }
-  p.p_encode_ms = 1000 * Mean(enc_s, pframes);
-  p.p_decode_ms = 1000 * Mean(dec_s, pframes);
+  p.p_encode_ms = MeanPFrameMs(m.enc.frames);
+  p.p_decode_ms = MeanPFrameMs(m.dec.frames);
   return p;
 }
 

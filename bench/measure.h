@@ -1,0 +1,26 @@
+// One encode + decode + evaluation, the unit every edmc-bench table is made of.
+#pragma once
+
+#include <vector>
+
+#include "codec/decoder.h"
+#include "codec/encoder.h"
+#include "codec/metrics/evaluation.h"
+
+namespace edmc::bench {
+
+struct Measured {
+  EncodeResult enc;
+  DecodeResult dec;
+  SequenceEvaluation eval;  // the decoded frames against the source, with the stream's rate
+  double encode_seconds = 0;
+};
+
+// Encodes `source` with `s` in memory, decodes the bytes, evaluates (METRO, method.md 8).
+Expected<Measured> EncodeDecodeEvaluate(const std::vector<Mesh>& source, const EncoderSettings& s);
+
+// Mean over P-frames of the encoder's and decoder's time per frame, in ms.
+double MeanPFrameMs(const std::vector<EncodedFrame>& frames);
+double MeanPFrameMs(const std::vector<ReconstructedFrame>& frames);
+
+}  // namespace edmc::bench

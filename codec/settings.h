@@ -32,7 +32,9 @@ struct EncoderSettings {
   int node_reuse = 0;
   float reuse_tolerance = 1.05f;
   int binding_q = 4;         // nearest nodes per vertex
-  format::RtCoding rt_coding = format::RtCoding::kHuffmanFloat;
+  // Adaptive by default: at the same error it costs 0.7 bpvf less than the paper's Huffman over
+  // float32 on tvm/dancer and 1.7 less on samba (docs/results.md, issue 3).
+  format::RtCoding rt_coding = format::RtCoding::kQuantizedAdaptive;
   // kQuantizedAdaptive steps: rotation in radians, translation relative to the sequence's bbox
   // diagonal (so the setting means the same in metres and in odd units).
   float rotation_step = 1.0f / 4096;
@@ -80,12 +82,14 @@ struct EncoderSettings {
 
 Status ValidateSettings(const EncoderSettings& s);
 
-// The paper's codec: no residuals, fixed GoFs (no drift control, safety net or mode decision).
+// The paper's codec: no residuals, fixed GoFs (no drift control, safety net or mode decision),
+// R/T as float32 under two Huffman codes.
 inline EncoderSettings PaperSettings() {
   EncoderSettings s;
   s.residual = EncoderSettings::Residual::kOff;
   s.max_drift_over_diag = 0;
   s.mode_decision = false;
+  s.rt_coding = format::RtCoding::kHuffmanFloat;
   return s;
 }
 

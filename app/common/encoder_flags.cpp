@@ -29,7 +29,7 @@ std::vector<FlagSpec> EncoderFlagSpecs() {
       {"--max-drift", "", "X", "safety net / drift control: a P-frame whose RMS error passes X * bbox diagonal becomes an\n"
                                "I-frame (default 0.01; 0 = off)"},
       {"--no-mode-decision", "", "", "keep every P-frame the GoF size gives (no rate-distortion I/P decision)"},
-      {"--rt", "", "MODE", "R/T coding: huffman (paper, float32) or adaptive (quantised) (default huffman)"},
+      {"--rt", "", "MODE", "R/T coding: adaptive (quantised, temporally predicted; default) or huffman (the paper's float32)"},
       {"--segment", "", "N", "a segment (no state carried into it) starts every N frames; shards cut there join byte for byte (default 300, 0 = one)"},
       {"--threads", "", "N", "worker threads, 0 = every core (default 0); the output is the same for any N"},
   };

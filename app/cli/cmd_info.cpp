@@ -3,6 +3,7 @@
 
 #include "app/cli/commands.h"
 #include "app/common/args.h"
+#include "app/common/bits_split.h"
 #include "app/common/exit_codes.h"
 #include "codec/decoder.h"
 #include "codec/core/file_util.h"
@@ -60,11 +61,12 @@ void PrintFrames(const StreamContent& s) {
   uint64_t motion = 0, residual = 0, vertices = 0;
   for (const FrameInfo& f : DescribeFrames(s)) {
     const double v = f.source_vertices ? double(f.source_vertices) : 1.0;
+    const BitsSplit split = SplitBits(f);
     std::printf("%5u    %c %4u %10llu %10u %7.3f %12.3f %14.3f\n", f.index, FrameTypeLetter(f.type), f.gof,
-                (unsigned long long)(f.bits / 8), f.source_vertices, double(f.bits) / v,
-                double(f.bits - f.residual_bits) / v, double(f.residual_bits) / v);
+                (unsigned long long)(f.bits / 8), f.source_vertices, double(f.bits) / v, double(split.motion) / v,
+                double(split.residual) / v);
     if (f.type == format::FrameType::kPredicted)
-      motion += f.bits - f.residual_bits, residual += f.residual_bits, vertices += f.source_vertices;
+      motion += split.motion, residual += split.residual, vertices += f.source_vertices;
   }
   if (vertices)
     std::printf("\nP-frames    %.3f bpvf motion + %.3f bpvf residual\n", double(motion) / double(vertices),

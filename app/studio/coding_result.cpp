@@ -90,6 +90,23 @@ void ComputeSignedErrors(const std::vector<Mesh>& source, CodingResult* r) {
   other.join();
 }
 
+void ComputePredictedErrors(const std::vector<Mesh>& source, CodingResult* r) {
+  r->predicted_error.assign(r->frames.size(), {});
+  if (source.size() != r->frames.size()) return;
+  auto run = [&](size_t from, size_t step) {
+    for (size_t t = from; t < r->frames.size(); t += step) {
+      const EncodedFrame& f = r->frames[t];
+      if (f.predicted.size() != f.mesh.vertex_count() || f.predicted.empty() || source[t].faces.empty()) continue;
+      Mesh before = f.mesh;
+      before.positions = f.predicted;
+      r->predicted_error[t] = VertexDistances(before, TriangleBvh(source[t]));
+    }
+  };
+  std::thread other(run, 1, 2);  // as ComputeSignedErrors: two cores
+  run(0, 2);
+  other.join();
+}
+
 void PrepareDerivedData(CodingResult* r) {
   std::map<const GofModel*, std::shared_ptr<const GofOverlay>> made;
   r->overlay.assign(r->frames.size(), nullptr);
@@ -101,7 +118,9 @@ void PrepareDerivedData(CodingResult* r) {
       if (!slot) slot = std::make_shared<GofOverlay>(MakeGofOverlay(*f.model, f.mesh.vertex_count()));
       r->overlay[t] = slot;
     }
-    r->frame_error_scale[t] = RobustMax(f.vertex_error);
+    std::vector<float> both = f.vertex_error;
+    if (t < r->predicted_error.size()) both.insert(both.end(), r->predicted_error[t].begin(), r->predicted_error[t].end());
+    r->frame_error_scale[t] = RobustMax(both);
   }
   r->region_rms.assign(r->frames.size(), {});
   for (size_t t = 0; t < r->frames.size(); ++t)
@@ -109,6 +128,7 @@ void PrepareDerivedData(CodingResult* r) {
       r->region_rms[t] = RegionRms(*r->overlay[t], r->frames[t].vertex_error);
   std::vector<float> all;
   for (const EncodedFrame& f : r->frames) all.insert(all.end(), f.vertex_error.begin(), f.vertex_error.end());
+  for (const std::vector<float>& e : r->predicted_error) all.insert(all.end(), e.begin(), e.end());
   r->sequence_error_scale = RobustMax(all);
 }
 

@@ -47,6 +47,9 @@ struct CodingResult {
   // Per frame: the vertex error with a sign, + outside the source surface, - inside (the side of
   // the closest source triangle's face normal); empty when not computed.
   std::vector<std::vector<float>> signed_error;
+  // Per frame: the vertex error of the prediction GT(M'_{t-1}) before its residuals were added
+  // (EncodedFrame::predicted, same vertices as the mesh); empty for frames without residuals.
+  std::vector<std::vector<float>> predicted_error;
 
   int frame_count() const { return int(frames.size()); }
   int pframe_count() const;
@@ -56,12 +59,18 @@ struct CodingResult {
 // Control regions and their tints for one GoF model.
 GofOverlay MakeGofOverlay(const GofModel& model, size_t vertex_count);
 
-// Fills overlay (one GofOverlay per distinct model, shared by its frames) and the heatmap scales.
+// Fills overlay (one GofOverlay per distinct model, shared by its frames) and the heatmap scales
+// (over the errors after and before the residuals together: one scale for both, so switching
+// between them compares by colour).
 void PrepareDerivedData(CodingResult* result);
 
 // The signed vertex errors (signed_error) against the source frames; frames whose count
 // differs from the source's are left empty.
 void ComputeSignedErrors(const std::vector<Mesh>& source, CodingResult* result);
+
+// The errors of the predictions before their residuals (predicted_error) against the source
+// frames; frames without residuals, or whose count differs from the source's, are left empty.
+void ComputePredictedErrors(const std::vector<Mesh>& source, CodingResult* result);
 
 // The 98th percentile of the finite values (0 for none): the heatmap's upper end ignores the
 // few outliers (a stray sliver of the capture) that would wash out everything else.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "codec/geometry/bvh.h"
@@ -65,7 +67,37 @@ EncoderSettings SettingsOf(const SequenceHeader& h, const std::vector<Reconstruc
       s.nodes = std::max(4, int(f.model->node_vertices.size()));
       break;
     }
+  // Residuals: none sent is "off"; the I-frames' quantisation step is "auto"; else the first step.
+  s.residual = EncoderSettings::Residual::kOff;
+  const Vec3 e = h.bbox.extent();
+  const float auto_step = std::max({e.x(), e.y(), e.z()}) / float((1 << std::clamp(int(h.qp), 1, 30)) - 1);
+  for (const ReconstructedFrame& f : frames)
+    if (f.residual_step > 0) {
+      const bool is_auto = std::abs(f.residual_step - auto_step) <= 1e-3f * auto_step;
+      s.residual = is_auto ? EncoderSettings::Residual::kAuto : EncoderSettings::Residual::kStep;
+      if (!is_auto && h.bbox.diagonal() > 0) s.residual_step_over_diag = f.residual_step / h.bbox.diagonal();
+      break;
+    }
   return s;
+}
+
+// What the node sets of a stream say (format 1.1): the layout the encoder used, and the key
+// frame each optimised set was fitted to (marked on its GoF's I-frame, as the encoder does).
+void NodeSetFacts(const StreamContent& content, CodingResult* r) {
+  bool layout_known = false;
+  for (const GofEntry& g : content.gofs) {
+    if (g.frame_count < 2 || g.first_frame + 1 >= content.frames.size()) continue;
+    const uint32_t id = content.frames[g.first_frame + 1].node_set;
+    auto it = std::find_if(content.node_sets.begin(), content.node_sets.end(), [id](const NodeSet& n) { return n.id == id; });
+    const NodeSet* set = it == content.node_sets.end() ? nullptr : &*it;
+    if (!set || set->carried_from) continue;
+    if (!layout_known && set->layout <= format::NodeLayout::kAdmm) {
+      r->settings.node_layout = EncoderSettings::NodeLayout(set->layout);
+      layout_known = true;
+    }
+    if (set->key_frame != UINT32_MAX && g.first_frame < r->frames.size())
+      r->frames[g.first_frame].key_frame = set->key_frame;
+  }
 }
 
 }  // namespace
@@ -122,6 +154,7 @@ Expected<CodingResult> EncodeJob(const LoadedSequence& sequence, const EncoderSe
   r.frames = std::move(encoded.frames);
   EDMC_RETURN_IF_ERROR(Evaluate(sequence.frames, metrics, progress, &r));
   ComputeSignedErrors(sequence.frames, &r);
+  ComputePredictedErrors(sequence.frames, &r);
   PrepareDerivedData(&r);
   return r;
 }
@@ -143,6 +176,8 @@ Expected<CodingResult> DecodeJob(const std::string& path, const LoadedSequence* 
     static_cast<ReconstructedFrame&>(e) = std::move(f);
     r.frames.push_back(std::move(e));
   }
+  if (Expected<ParsedStream> parsed = ParseStream(bytes.data(), bytes.size()); parsed.ok())
+    NodeSetFacts(parsed->content, &r);
   std::string why;
   if (source && source->frames.size() != r.frames.size())
     why = "the source has " + std::to_string(source->frames.size()) + " frames, the stream " +
@@ -157,6 +192,7 @@ Expected<CodingResult> DecodeJob(const std::string& path, const LoadedSequence* 
     }
     EDMC_RETURN_IF_ERROR(Evaluate(source->frames, metrics, progress, &r));
     ComputeSignedErrors(source->frames, &r);
+    ComputePredictedErrors(source->frames, &r);
   } else if (source && note) {
     *note = why + ": no error heatmap";
   }
@@ -169,6 +205,11 @@ std::vector<RdPoint> PlanRdSweep(const EncoderSettings& base, size_t min_vertice
   const int limit = int(std::min<size_t>(min_vertices / 4, 100000));
   for (int nodes : {25, 50, 100, 200, 400})
     if (nodes <= limit) plan.push_back({RdPoint::kDeformation, nodes, base.iframe.qp});
+  // The residual curve (method.md 7): the base node count at steps around the I-frames' own
+  // quantisation step (qp 10 on a person: ~6e-4 of the diagonal), halving from 4e-3.
+  if (!base.intra_only)
+    for (float step : kRdResidualSteps)
+      plan.push_back({RdPoint::kResidual, std::min(base.nodes, std::max(4, limit)), base.iframe.qp, step});
   for (int dq : {-2, 0, 2}) {
     const int qp = std::clamp(base.iframe.qp + dq, 4, 20);
     if (std::none_of(plan.begin(), plan.end(), [&](const RdPoint& p) { return p.kind == RdPoint::kIntra && p.qp == qp; }))
@@ -182,6 +223,13 @@ EncoderSettings RdPointSettings(const EncoderSettings& base, const RdPoint& poin
   s.iframe.qp = point.qp;
   s.intra_only = point.kind == RdPoint::kIntra;
   if (!s.intra_only) s.nodes = point.nodes;
+  if (point.kind == RdPoint::kResidual) {
+    s.residual = EncoderSettings::Residual::kStep;
+    s.residual_step_over_diag = point.residual_step;
+    s.max_error_over_diag = 0;  // a quality target would pick the steps itself
+  } else if (point.kind == RdPoint::kDeformation && s.residual == EncoderSettings::Residual::kStep) {
+    s.residual = EncoderSettings::Residual::kAuto;  // fixed steps have their own curve
+  }
   return s;
 }
 
@@ -193,10 +241,51 @@ int FileNumber(const std::string& path) {
   return std::stoi(stem.substr(i));
 }
 
+namespace {
+
+// "5e-04" -> "5e-4": a step or a fraction of the diagonal, short enough for a run name.
+std::string Short(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g", v);
+  std::string t = buf;
+  if (size_t e = t.find("e-0"); e != std::string::npos) t.erase(e + 2, 1);
+  return t;
+}
+
+}  // namespace
+
+const char* NodeLayoutName(EncoderSettings::NodeLayout l) {
+  switch (l) {
+    case EncoderSettings::NodeLayout::kSimplify: return "simplify";
+    case EncoderSettings::NodeLayout::kAdmm: return "admm";
+    case EncoderSettings::NodeLayout::kUniform: break;
+  }
+  return "uniform";
+}
+
+std::string ResidualName(const EncoderSettings& s) {
+  switch (s.residual) {
+    case EncoderSettings::Residual::kOff: return "off";
+    case EncoderSettings::Residual::kStep: return Short(s.residual_step_over_diag);
+    case EncoderSettings::Residual::kAuto: break;
+  }
+  return "auto";
+}
+
 std::string DescribeSettings(const EncoderSettings& s) {
   if (s.intra_only) return "Draco, qp " + std::to_string(s.iframe.qp);
-  return "GoF " + std::to_string(s.gof_size) + ", " + std::to_string(s.nodes) + " nodes, qp " +
-         std::to_string(s.iframe.qp);
+  // Defaults (uniform nodes, auto residual, no target) are left out: names stay short.
+  std::string nodes = std::to_string(s.nodes) + " nodes";
+  if (s.node_layout == EncoderSettings::NodeLayout::kAdmm)
+    nodes = s.lambda > 0 ? "ADMM lambda " + Short(s.lambda) + " (>= " + std::to_string(s.nodes) + " nodes)"
+                         : std::to_string(s.nodes) + " ADMM nodes";
+  else if (s.node_layout == EncoderSettings::NodeLayout::kSimplify)
+    nodes = std::to_string(s.nodes) + " simplify nodes";
+  std::string name = "GoF " + std::to_string(s.gof_size) + ", " + nodes + ", qp " + std::to_string(s.iframe.qp);
+  if (s.residual == EncoderSettings::Residual::kOff) name += ", no residual";
+  else if (s.residual == EncoderSettings::Residual::kStep) name += ", residual " + ResidualName(s);
+  if (s.max_error_over_diag > 0) name += ", max error " + Short(s.max_error_over_diag);
+  return name;
 }
 
 }  // namespace edmc::studio

@@ -37,18 +37,30 @@ Expected<CodingResult> EncodeJob(const LoadedSequence& sequence, const EncoderSe
 Expected<CodingResult> DecodeJob(const std::string& path, const LoadedSequence* source, bool check_box,
                                  const MetricOptions& metrics, Progress& progress, std::string* note);
 
+// The residual steps of the sweep's residual curve, as fractions of the bbox diagonal.
+inline constexpr float kRdResidualSteps[] = {0.004f, 0.002f, 0.001f, 0.0005f, 0.00025f};
+
 // The points of a rate-distortion sweep around `base`: the deformation codec at several key-node
-// counts (same GoF and qp), and the Draco all-intra baseline at qp - 2, qp, qp + 2 (method.md 8:
-// the reference measured in the same run). Node counts stay below the smallest frame's size.
+// counts (same GoF and qp), at the base node count over residual steps (kRdResidualSteps), and
+// the Draco all-intra baseline at qp - 2, qp, qp + 2 (method.md 8: the reference measured in the
+// same run). Node counts stay below the smallest frame's size.
 std::vector<RdPoint> PlanRdSweep(const EncoderSettings& base, size_t min_vertices);
 
-// The settings of one planned point: `base` with its node count, or Draco all-intra at its qp.
+// The settings of one planned point: `base` with its node count (and for a node point the auto
+// residual if `base` has a fixed step: steps have their own curve), with a fixed residual step,
+// or Draco all-intra at its qp.
 EncoderSettings RdPointSettings(const EncoderSettings& base, const RdPoint& point);
 
 // The number at the end of a frame file's name ("cesiumman_0010.obj" -> 10), -1 if none.
 int FileNumber(const std::string& path);
 
-// "GoF 10, 150 nodes, qp 11" (or "Draco, qp 11" for all-intra).
+// "GoF 10, 150 nodes, qp 11" (or "Draco, qp 11" for all-intra); settings off their defaults
+// follow: "GoF 10, 150 ADMM nodes, qp 10, residual 5e-4, max error 5e-4", "ADMM lambda 0.02
+// (>= 50 nodes)", "no residual".
 std::string DescribeSettings(const EncoderSettings& s);
+// "uniform", "simplify", "admm" (the CLI's --node-layout values).
+const char* NodeLayoutName(EncoderSettings::NodeLayout layout);
+// "off", "auto" or the fixed step relative to the diagonal ("5e-4"): the CLI's --residual value.
+std::string ResidualName(const EncoderSettings& s);
 
 }  // namespace edmc::studio

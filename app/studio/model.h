@@ -51,13 +51,19 @@ struct ViewSettings {
   bool signed_error = false;  // heatmap of the signed distance (outside +, inside -)
   bool file_numbers = false;  // timeline and titles number frames by their files
   bool show_timings = true;  // golden tests hide times, which differ from run to run
+  // Residuals (method.md 7): the decoded view and the heatmap can each show the prediction
+  // GT(M'_{t-1}) before its residuals instead of M'_t after them (X switches both).
+  bool decoded_before_residual = false;
+  bool error_before_residual = false;
+  bool nodes_by_cost = true;  // key nodes coloured by their ADMM removal cost, where known (K)
 };
 
 // One planned point of a rate-distortion sweep; finished points become runs.
 struct RdPoint {
-  enum Kind { kDeformation, kIntra } kind = kDeformation;
-  int nodes = 0;  // kDeformation
+  enum Kind { kDeformation, kIntra, kResidual } kind = kDeformation;
+  int nodes = 0;  // kDeformation, kResidual
   int qp = 0;
+  float residual_step = 0;  // kResidual: fraction of the bbox diagonal
 };
 
 struct RdSweep {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "app/studio/frame_queries.h"
 #include "codec/deform/gof_model.h"
 #include "render/picking.h"
 
@@ -53,8 +54,10 @@ HeatRange CurrentHeatRange(const Model& model) {
 std::vector<float> NodeCentres(const Model& model, int side) {
   const EncodedFrame* f = model.coded_frame(side);
   std::vector<float> xyz;
-  if (!f || !f->model) return xyz;
-  for (const Vec3& p : NodePositions(f->mesh, f->model->node_vertices)) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
+  const std::vector<Vec3>* shown = ShownPositions(model, side);  // on the mesh as drawn
+  if (!f || !f->model || !shown) return xyz;
+  for (uint32_t v : f->model->node_vertices)
+    if (v < shown->size()) xyz.insert(xyz.end(), {(*shown)[v].x(), (*shown)[v].y(), (*shown)[v].z()});
   return xyz;
 }
 
@@ -84,6 +87,10 @@ NodeInfo DescribeNode(const Model& model, int index, int side) {
     info.angle_degrees = angle * 180.0f / std::numbers::pi_v<float>;
     if (angle > 0) info.axis = t.rotation / angle;
     info.translation = t.translation;
+  }
+  if (const std::vector<double> costs = NodeCosts(model, side); size_t(index) < costs.size()) {
+    info.cost = costs[size_t(index)];
+    info.cost_rank = 1 + int(std::count_if(costs.begin(), costs.end(), [&](double c) { return c < info.cost; }));
   }
   return info;
 }

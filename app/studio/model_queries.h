@@ -40,6 +40,10 @@ struct NodeInfo {
   float angle_degrees = 0;    // |R| as axis-angle
   Vec3 axis = Vec3::UnitY();
   Vec3 translation = Vec3::Zero();
+  // ADMM layouts: what removing it cost in the optimiser's last iteration (squared scene units
+  // over its region), and its rank among the GoF's nodes (1 = cheapest); -1 / 0 when not known.
+  double cost = -1;
+  int cost_rank = 0;
 };
 // Facts about node `index` in the current frame; index -1 if there is no such node.
 NodeInfo DescribeNode(const Model& model, int index, int side = 0);

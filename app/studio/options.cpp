@@ -41,6 +41,7 @@ cli::CommandSpec StudioSpec(size_t positionals) {
       {"--camera", "", "NAME", "start from a camera preset: front, side, top or three-quarter"},
       {"--colormap", "", "NAME", "heatmap colours: turbo, viridis or coolwarm (diverging: signed error)"},
       {"--lock", "", "F", "lock the heatmap top at F x bbox diagonal (e.g. 0.001 or 0.1%)"},
+      {"--nodes-csv", "", "FILE", "write the shown frame's key nodes (vertex, position, region, ADMM cost) as CSV"},
   };
   for (const cli::FlagSpec& f : cli::EncoderFlagSpecs()) spec.flags.push_back(f);
   return spec;
@@ -100,6 +101,7 @@ Status ReadOptions(const cli::Args& args, StudioOptions* o) {
   o->screenshot = args.get("--screenshot");
   o->record_dir = args.get("--record");
   o->source = args.get("--source");
+  o->nodes_csv = args.get("--nodes-csv");
   EDMC_ASSIGN_OR_RETURN(o->frame, args.GetInt("--frame", 0));
   if (o->frame < 0) return UsageError("--frame must be >= 0");
   EDMC_ASSIGN_OR_RETURN(o->quit_after, args.GetInt("--quit-after", -1));

@@ -43,6 +43,7 @@ struct StudioOptions {
   int camera = -1;            // --camera NAME: a CameraPreset to start from, -1: home
   int colormap = -1;          // --colormap NAME: render::Colormap, -1: default
   double lock = 0;            // --lock F: lock the heatmap top at F x bbox diagonal (0: not given)
+  std::string nodes_csv;      // --nodes-csv FILE: the shown frame's key nodes (position, cost) as CSV
   bool help = false;
 };
 

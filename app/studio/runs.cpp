@@ -68,20 +68,30 @@ void DropOldReconstructions(RunList& list, size_t recent) {
   }
 }
 
+bool ResidualStepRun(const Run& run) {
+  return !run.intra() && run.settings.residual == EncoderSettings::Residual::kStep;
+}
+
 std::string RunPointLabel(const Run& run) {
-  return run.intra() ? "qp " + std::to_string(run.settings.iframe.qp) : std::to_string(run.settings.nodes);
+  if (run.intra()) return "qp " + std::to_string(run.settings.iframe.qp);
+  if (ResidualStepRun(run)) return ResidualName(run.settings);
+  return std::to_string(run.settings.nodes);
 }
 
 std::string RunSeriesKey(const Run& run) {
   const EncoderSettings& s = run.settings;
-  char buf[160];
+  char buf[200];
   if (run.intra()) {
     std::snprintf(buf, sizeof buf, "draco l%d", s.iframe.level);
-  } else {
-    std::snprintf(buf, sizeof buf, "ed g%d q%d l%d rt%d b%d d%g", s.gof_size, s.iframe.qp, s.iframe.level,
-                  int(s.rt_coding), s.binding_q, double(s.max_drift_over_diag));
+    return buf;
   }
-  return buf;
+  // What every deformation curve shares; then its free axis is left out of the key: the step
+  // for a fixed-step residual run (a residual curve), else the node count (a node-count curve).
+  std::snprintf(buf, sizeof buf, "g%d q%d l%d rt%d b%d d%g %s k%d lam%g e%g", s.gof_size, s.iframe.qp, s.iframe.level,
+                int(s.rt_coding), s.binding_q, double(s.max_drift_over_diag), NodeLayoutName(s.node_layout),
+                int(s.key_frame), s.lambda, double(s.max_error_over_diag));
+  if (ResidualStepRun(run)) return "res " + std::string(buf) + " n" + std::to_string(s.nodes);
+  return "ed " + std::string(buf) + " r" + ResidualName(s);
 }
 
 namespace {
@@ -102,21 +112,36 @@ std::string Quoted(const std::string& s) {
 
 }  // namespace
 
+namespace {
+
+// The settings columns after binding_q: layout, lambda, key frame rule, residual, target.
+std::string SettingsCells(const Run& r) {
+  const EncoderSettings& s = r.settings;
+  if (r.intra()) return ",,,,,";
+  const bool step = s.residual == EncoderSettings::Residual::kStep;
+  return std::string(NodeLayoutName(s.node_layout)) + "," + Cell(s.lambda, true) + "," +
+         (s.key_frame == EncoderSettings::KeyFrame::kMiddle ? "middle" : "farthest") + "," +
+         (step ? "step" : ResidualName(s)) + "," + Cell(s.residual_step_over_diag, step) + "," +
+         Cell(s.max_error_over_diag, s.max_error_over_diag > 0);
+}
+
+}  // namespace
+
 std::string RunsCsv(const RunList& list) {
   std::string csv =
-      "id,name,origin,intra,gof,nodes,qp,level,rt,binding_q,max_drift,frames,bpvf,rmse,rmse_over_diag,hausdorff,"
-      "hausdorff_over_diag,encode_s,decode_s,kept\n";
+      "id,name,origin,intra,gof,nodes,qp,level,rt,binding_q,layout,lambda,key_frame,residual,residual_step,max_error,"
+      "max_drift,frames,bpvf,rmse,rmse_over_diag,hausdorff,hausdorff_over_diag,encode_s,decode_s,kept\n";
   for (const Run& r : list.runs) {
     const EncoderSettings& s = r.settings;
     csv += std::to_string(r.id) + "," + Quoted(r.name) + "," + RunOriginName(r.origin) + "," + (r.intra() ? "1" : "0") +
            "," + std::to_string(s.gof_size) + "," + (r.intra() ? "" : std::to_string(s.nodes)) + "," +
            std::to_string(s.iframe.qp) + "," + std::to_string(s.iframe.level) + "," +
            (s.rt_coding == format::RtCoding::kHuffmanFloat ? "huffman" : "adaptive") + "," +
-           std::to_string(s.binding_q) + "," + Cell(s.max_drift_over_diag, true) + "," + std::to_string(r.frames) +
-           "," + Cell(r.bpvf, true) + "," + Cell(r.rmse, r.evaluated) + "," + Cell(r.rmse_over_diag, r.evaluated) +
-           "," + Cell(r.hausdorff, r.evaluated) + "," + Cell(r.hausdorff_over_diag, r.evaluated) + "," +
-           Cell(r.encode_seconds, r.encode_seconds >= 0) + "," + Cell(r.decode_seconds, r.decode_seconds >= 0) + "," +
-           (r.kept ? "1" : "0") + "\n";
+           std::to_string(s.binding_q) + "," + SettingsCells(r) + "," + Cell(s.max_drift_over_diag, true) + "," +
+           std::to_string(r.frames) + "," + Cell(r.bpvf, true) + "," + Cell(r.rmse, r.evaluated) + "," +
+           Cell(r.rmse_over_diag, r.evaluated) + "," + Cell(r.hausdorff, r.evaluated) + "," +
+           Cell(r.hausdorff_over_diag, r.evaluated) + "," + Cell(r.encode_seconds, r.encode_seconds >= 0) + "," +
+           Cell(r.decode_seconds, r.decode_seconds >= 0) + "," + (r.kept ? "1" : "0") + "\n";
   }
   return csv;
 }

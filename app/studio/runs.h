@@ -50,15 +50,21 @@ int ClearUnkept(RunList& list);
 // so a long tuning session does not hold every encode in memory. Their figures stay listed.
 void DropOldReconstructions(RunList& list, size_t recent);
 
-// "150" for a key-node run, "qp 11" for a Draco one: the point labels of the RD plot.
+// A deformation run with a fixed residual step: a point of a residual curve of the RD plot.
+bool ResidualStepRun(const Run& run);
+// "150" for a key-node run, "5e-4" for a fixed-step residual run, "qp 11" for a Draco one: the
+// point labels of the RD plot.
 std::string RunPointLabel(const Run& run);
-// Runs of one curve on the RD plot share everything but the key-node count (Draco runs: all
-// but qp); returns that key.
+// Runs of one curve on the RD plot share everything but their free axis: the key-node count
+// (node-count curves), the residual step (residual curves, ResidualStepRun) or qp (Draco runs);
+// returns that key.
 std::string RunSeriesKey(const Run& run);
 
 // The list as CSV, one row per run (header first): id, name, origin, intra, gof, nodes, qp,
-// level, rt, binding_q, max_drift, frames, bpvf, rmse, rmse_over_diag, hausdorff,
-// hausdorff_over_diag, encode_s, decode_s, kept. Unknown figures are empty cells.
+// level, rt, binding_q, layout (uniform|simplify|admm), lambda, key_frame (middle|farthest),
+// residual (off|auto|step), residual_step (over the diagonal), max_error (over the diagonal),
+// max_drift, frames, bpvf, rmse, rmse_over_diag, hausdorff, hausdorff_over_diag, encode_s,
+// decode_s, kept. Unknown or not applicable figures are empty cells.
 std::string RunsCsv(const RunList& list);
 
 }  // namespace edmc::studio

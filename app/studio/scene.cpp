@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "app/studio/frame_queries.h"
 #include "app/studio/model_queries.h"
 #include "render/palette.h"
 #include "render/view.h"
@@ -94,14 +95,23 @@ int Scene::SideOf(const Model& model, ViewId view) {
   return model.comparing() && model.compare.flip && model.compare.show_b ? 1 : 0;
 }
 
+// The key of what a side shows of the current frame: run, frame, before or after the residuals,
+// and the node colours.
+uint64_t Scene::CodedKey(const Model& model, int side) const {
+  if (!model.coded_frame(side)) return 0;
+  const uint64_t key = Key(model.result_generation * 2 + uint64_t(side), model.frame());
+  const bool by_cost = model.view.nodes_by_cost && !NodeCosts(model, side).empty();
+  return key ^ (uint64_t(ShowsBeforeResidual(model, side, false)) << 62) ^ (uint64_t(by_cost) << 61);
+}
+
 void Scene::UploadCoded(const Model& model, int side) {
   CodedSide& c = sides_[side];
   const EncodedFrame* f = model.coded_frame(side);
-  const uint64_t key = f ? Key(model.result_generation * 2 + uint64_t(side), model.frame()) : 0;
+  const uint64_t key = CodedKey(model, side);
   if (key == c.key) return;
   c.key = key;
   c.mask_key = 0;  // the mask and the scalars belong to the mesh; re-send them
-  c.signed_scalars = false;
+  c.signed_scalars = c.before_scalars = false;
   if (!f || f->mesh.empty()) {
     c.mesh = render::GpuMesh();
     c.topology = 0;
@@ -109,10 +119,14 @@ void Scene::UploadCoded(const Model& model, int side) {
     return;
   }
   // Every frame of a GoF has the decoded I-frame's topology: only positions change.
+  const std::vector<Vec3>& positions = *ShownPositions(model, side);
   const uint64_t topology = Key(model.result_generation * 2 + uint64_t(side), int(f->info.gof));
   const bool same = topology == c.topology && c.mesh.vertex_count() == f->mesh.vertex_count();
-  const bool ok = same ? c.mesh.UpdatePositions(f->mesh.position_data(), f->mesh.vertex_count()).ok()
-                       : c.mesh.Upload(Arrays(f->mesh)).ok();
+  Mesh shown;
+  if (!same && &positions != &f->mesh.positions) shown = f->mesh, shown.positions = positions;
+  const Mesh& upload = shown.empty() ? f->mesh : shown;
+  const bool ok = same ? c.mesh.UpdatePositions(positions.data()->data(), positions.size()).ok()
+                       : c.mesh.Upload(Arrays(upload)).ok();
   if (!ok) {
     c.mesh = render::GpuMesh();
     c.topology = 0;
@@ -125,22 +139,28 @@ void Scene::UploadCoded(const Model& model, int side) {
   UploadScalars(model, side);
   const std::vector<float> centres = NodeCentres(model, side);
   c.nodes_drawn = centres.size() / 3;
-  if (!centres.empty()) (void)c.glyphs.Update(centres.data(), c.nodes_drawn, nullptr, NodeRadius(model) / model.view.node_scale);
+  const std::vector<float> colors =
+      model.view.nodes_by_cost ? NodeCostColors(NodeCosts(model, side), kNodeCostColormap) : std::vector<float>{};
+  if (!centres.empty())
+    (void)c.glyphs.Update(centres.data(), c.nodes_drawn, nullptr, NodeRadius(model) / model.view.node_scale,
+                          colors.size() == centres.size() ? colors.data() : nullptr);
 }
 
-// The heatmap's values: the distance, or the signed distance when that is shown and known.
+// The heatmap's values: the signed distance when that is shown and known, else the distance of
+// M'_t or (asked for) of the prediction before its residuals.
 void Scene::UploadScalars(const Model& model, int side) {
   CodedSide& c = sides_[side];
   const EncodedFrame* f = model.coded_frame(side);
   const CodingResult* r = model.result_of(side);
   if (!f || c.mesh.empty()) return;
   const size_t t = size_t(model.frame());
-  const bool want_signed = model.view.signed_error && r && t < r->signed_error.size() &&
+  const bool before = ShowsBeforeResidual(model, side, true);
+  const bool want_signed = !before && model.view.signed_error && r && t < r->signed_error.size() &&
                            r->signed_error[t].size() == f->mesh.vertex_count();
   if (want_signed) (void)c.mesh.SetScalars(r->signed_error[t].data(), f->mesh.vertex_count());
-  else if (f->vertex_error.size() == f->mesh.vertex_count())
-    (void)c.mesh.SetScalars(f->vertex_error.data(), f->vertex_error.size());
+  else if (const std::vector<float>* e = ShownErrors(model, side)) (void)c.mesh.SetScalars(e->data(), e->size());
   c.signed_scalars = want_signed;
+  c.before_scalars = before;
 }
 
 void Scene::UploadMask(const Model& model, int side, int node) {
@@ -182,6 +202,7 @@ Scene::ViewState Scene::StateOf(const Model& model, ViewId view) const {
     s.heat_max = r.max;
     s.colormap = int(model.view.colormap);
     s.signed_error = c.signed_scalars;
+    s.before_error = c.before_scalars;
   }
   return s;
 }
@@ -227,8 +248,7 @@ void Scene::Draw(const Model& model, ViewId view) {
     // The selected region as an outline: a tint would change the error colours under it.
     style.use_highlight_mask = c.mask_node >= 0;
     style.highlight_outline = true;
-    const EncodedFrame* f = model.coded_frame(side);
-    if (f && f->vertex_error.size() == f->mesh.vertex_count()) renderer_.Draw(c.mesh, vp, style);
+    if (ShownErrors(model, side)) renderer_.Draw(c.mesh, vp, style);
   }
   v.target.Resolve();
   ++redraws_;
@@ -242,7 +262,9 @@ void Scene::Render(const Model& model) {
     const size_t t = size_t(model.frame());
     const CodingResult* r = model.result_of(side);
     const bool can_sign = r && t < r->signed_error.size() && !r->signed_error[t].empty();
-    if (c.signed_scalars != (model.view.signed_error && can_sign)) UploadScalars(model, side);
+    const bool before = ShowsBeforeResidual(model, side, true);
+    if (c.before_scalars != before || c.signed_scalars != (model.view.signed_error && can_sign && !before))
+      UploadScalars(model, side);
     UploadMask(model, side, HighlightedNode(model, side));
   }
   for (int i = 0; i < kViewCount; ++i) {

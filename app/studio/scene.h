@@ -50,6 +50,7 @@ class Scene {
     uint64_t source_key = 0, coded_key = 0, mask_key = 0;
     glm::mat4 view{0.0f}, projection{0.0f};
     bool wireframe = false, flat = false, regions = false, nodes = false, hidden_nodes = false, signed_error = false;
+    bool before_error = false;  // the heatmap of the prediction before its residuals
     float node_scale = 0, heat_min = 0, heat_max = 0;
     int highlighted = -2, side = -1, colormap = 0;
     bool operator==(const ViewState&) const = default;
@@ -61,6 +62,7 @@ class Scene {
     uint64_t key = 0, topology = 0, mask_key = 0;
     int mask_node = -1;
     bool signed_scalars = false;
+    bool before_scalars = false;  // the scalars are the errors before the residuals
     size_t nodes_drawn = 0;
   };
   struct View {
@@ -76,6 +78,7 @@ class Scene {
   static int SideOf(const Model& model, ViewId view);
  private:
   void UploadSource(const Model& model);
+  uint64_t CodedKey(const Model& model, int side) const;
   void UploadCoded(const Model& model, int side);
   void UploadScalars(const Model& model, int side);
   void UploadMask(const Model& model, int side, int node);

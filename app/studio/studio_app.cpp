@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "app/studio/controller.h"
+#include "app/studio/frame_queries.h"
 #include "codec/core/file_util.h"
 #include "render/image_io.h"
 #include "app/studio/ui/theme.h"
@@ -235,7 +236,16 @@ void StudioApp::AfterFrame(const render::Image& shot) {
     StartVideo(path, r.turntable_video, 30);
   }
   if (r.export_runs) ExportRuns();
+  if (r.export_nodes) ExportNodes();
   if (r.draco_reference && !worker_.busy()) StartDracoReference(model_, worker_);
+}
+
+void StudioApp::ExportNodes() {
+  std::string path = NewScreenshotPath("nodes");
+  path.replace(path.size() - 4, 4, ".csv");
+  Status st = WriteFileAtomic(path, NodesCsv(model_), /*overwrite=*/false);
+  if (st.ok()) model_.Info("Saved the key nodes to " + path);
+  else model_.Error("Exporting the key nodes failed: " + st.message(), st.code());
 }
 
 void StudioApp::ExportRuns() {

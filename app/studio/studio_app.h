@@ -74,6 +74,7 @@ class StudioApp {
   void ApplyStartupView();
   std::string NewScreenshotPath(const std::string& what) const;
   void ExportRuns();
+  void ExportNodes();
 
   StudioOptions options_;
   RunQueue queue_;

@@ -10,7 +10,9 @@
 #include <algorithm>
 
 #include "app/common/exit_codes.h"
+#include "app/studio/frame_queries.h"
 #include "app/studio/recent.h"
+#include "codec/core/file_util.h"
 
 namespace edmc::studio {
 
@@ -33,6 +35,14 @@ bool Finished(StudioApp& app, const StudioOptions& o, StartupActions& s, bool he
     if (headless && !app.first_error().ok()) {
       *exit_code = cli::ExitCodeFor(app.first_error());
       return true;
+    }
+    if (!o.nodes_csv.empty()) {
+      const Status st = WriteFileAtomic(o.nodes_csv, NodesCsv(app.model()), /*overwrite=*/true);
+      if (!st.ok()) {
+        std::fprintf(stderr, "edmc-studio: %s\n", st.message().c_str());
+        *exit_code = cli::kExitCannotWrite;
+        return true;
+      }
     }
     if (!o.record_dir.empty()) app.StartRecording(o.record_dir);
     if (!o.video.empty()) app.StartVideo(o.video, o.turntable, o.fps);

@@ -201,6 +201,8 @@ Expected<AdmmResult> OptimiseKeyNodes(const Mesh& reference, const SurfaceIndex&
   const PointIndex snap(candidates);
   std::vector<NodeTransform> warm;
   AdmmResult result;
+  // Before the first (longest) solve: the dense start's size, and a chance to cancel.
+  if (progress && !progress(-1, int(nodes.size()), 0.0)) return Cancelled();
   for (int it = 0;; ++it) {
     const auto ti = Clock::now();
     Step s;

@@ -68,7 +68,8 @@ struct AdmmResult {
   double seconds = 0;
 };
 
-// Called after each iteration (iteration, nodes left, data RMS); a false return cancels.
+// Called once before the first solve (iteration -1, the dense start count, 0) and after each
+// iteration (iteration, nodes left, data RMS); a false return cancels.
 using AdmmProgress = std::function<bool(int iteration, int nodes, double data_rms)>;
 
 // `reference`: the decoded I-frame (M'_{t-1}); `key`: the key frame's source, indexed. kCancelled

@@ -6,6 +6,7 @@
 // intended change with EDMC_UPDATE_GOLDEN=1 and look at tests/golden/studio_*.png.
 #include <gtest/gtest.h>
 
+#include "app/studio/frame_queries.h"
 #include "tests/studio/studio_env.h"
 
 namespace edmc::studio {
@@ -126,6 +127,89 @@ TEST(StudioGolden, Window1024x600) {
   EXPECT_FALSE(env.app->layout().plots[0].empty());
   EXPECT_FALSE(env.app->layout().footers[2].empty());
   ExpectGolden(CaptureUi(env, "1024"), "studio_ui_1024x600");
+  EXPECT_EQ(OverlappingText(), std::vector<std::string>{});
+}
+
+// SyntheticResult with what an ADMM layout and residuals add: a key frame in the middle of each
+// GoF, a removal cost per node (rising away from the figure's vertical centre line, as an
+// optimised layout's limbs do), and per P-frame a prediction 1.8x as far off the source as
+// M'_t (the residual took the rest back), with its residual bits.
+std::shared_ptr<const CodingResult> AdmmResidualResult(const LoadedSequence& seq, int gof) {
+  auto r = std::make_shared<CodingResult>(*SyntheticResult(seq, gof));
+  r->settings.node_layout = EncoderSettings::NodeLayout::kAdmm;
+  r->predicted_error.assign(r->frames.size(), {});
+  const Vec3 centre = seq.box.center();
+  for (size_t t = 0; t < r->frames.size(); ++t) {
+    EncodedFrame& f = r->frames[t];
+    const Mesh& src = seq.frames[t];
+    if (f.info.type == format::FrameType::kIntra) {
+      f.key_frame = uint32_t(std::min(t + size_t(gof) / 2, r->frames.size() - 1));
+      for (uint32_t v : f.model->node_vertices) {
+        const Vec3 d = src.positions[v] - centre;
+        f.node_cost.push_back(1e-6 * std::exp(12.0 * std::hypot(d.x(), d.z()) / seq.diag));
+      }
+      continue;
+    }
+    f.predicted.resize(src.vertex_count());
+    for (size_t v = 0; v < src.vertex_count(); ++v) {
+      f.predicted[v] = src.positions[v] + 1.8f * (f.mesh.positions[v] - src.positions[v]);
+      r->predicted_error[t].push_back(1.8f * f.vertex_error[v]);
+    }
+    f.info.residual_bits = 3000 + 400 * (t % size_t(gof));
+    f.info.bits += f.info.residual_bits;
+    r->stream_bytes += f.info.residual_bits / 8;
+  }
+  PrepareDerivedData(r.get());
+  return r;
+}
+
+// Nodes coloured by their removal cost, and the decoded and error views before the residual
+// (X), which differ from the views after it.
+TEST(StudioGolden, NodeCostColoursAndTheViewsBeforeTheResidual) {
+  StudioEnv env;
+  MakeEnv(&env, 960, 540);
+  if (IsSkipped() || HasFatalFailure()) return;
+  StudioApp& app = *env.app;
+  Model& m = app.model();
+  SmallEncoderSettings(m.settings);
+  m.SetSequence(StillFigure(8));
+  m.SetResult(AdmmResidualResult(*m.sequence, 4));
+  m.view.show_timings = false;
+  SeekFrame(m.playback, 3, m.frame_count());
+  env.Frames(2);
+  ASSERT_FALSE(NodeCosts(m).empty());
+  ExpectGolden(app.scene().ReadView(ViewId::kDecoded), "studio_view_node_cost");
+  const render::Image decoded_after = app.scene().ReadView(ViewId::kDecoded);
+  const render::Image error_after = app.scene().ReadView(ViewId::kError);
+  ToggleBeforeResidual(m.view);
+  env.Frames(2);
+  const render::Image decoded_before = app.scene().ReadView(ViewId::kDecoded);
+  const render::Image error_before = app.scene().ReadView(ViewId::kError);
+  ExpectGolden(decoded_before, "studio_view_before_residual");
+  ExpectGolden(error_before, "studio_error_before_residual");
+  // The prediction before the residual is another surface, and it is further off: warmer colours.
+  EXPECT_GT(render::CompareImages(decoded_after, decoded_before, 10).pixels_over, 200);
+  EXPECT_GT(render::CompareImages(error_after, error_before, 10).pixels_over, 200);
+}
+
+// The smallest window with the ADMM and residual extras: node-cost legend, key-frame marks on
+// the timeline, bits split into motion and residual; no text over text.
+TEST(StudioGolden, AdmmAndResidualsAt1024x600) {
+  StudioEnv env;
+  MakeEnv(&env, 1024, 600);
+  if (IsSkipped() || HasFatalFailure()) return;
+  Model& m = env.app->model();
+  SmallEncoderSettings(m.settings);
+  m.settings.node_layout = EncoderSettings::NodeLayout::kAdmm;
+  m.settings.residual = EncoderSettings::Residual::kStep;
+  m.settings.residual_step_over_diag = 0.0005f;
+  m.SetSequence(StillFigure(8));
+  m.SetResult(AdmmResidualResult(*m.sequence, 4));
+  m.view.show_timings = false;
+  SeekFrame(m.playback, 2, m.frame_count());  // a key frame
+  env.Frames(3);
+  ASSERT_TRUE(IsKeyFrame(*m.result, 2));
+  ExpectGolden(CaptureUi(env, "admm1024"), "studio_ui_admm_1024x600");
   EXPECT_EQ(OverlappingText(), std::vector<std::string>{});
 }
 

@@ -287,7 +287,10 @@ TEST(Rd, PlanSweepsNodeCountsAndTheIntraBaseline) {
   s.iframe.qp = 10;
   const std::vector<RdPoint> plan = PlanRdSweep(s, 20000);
   int ed = 0, intra = 0;
-  for (const RdPoint& p : plan) (p.kind == RdPoint::kIntra ? intra : ed) += 1;
+  for (const RdPoint& p : plan) {
+    if (p.kind == RdPoint::kIntra) ++intra;
+    if (p.kind == RdPoint::kDeformation) ++ed;  // the residual points: test_studio_nodes_residuals
+  }
   EXPECT_EQ(ed, 5);
   EXPECT_EQ(intra, 3);
   EXPECT_EQ(plan.back().qp, 12);

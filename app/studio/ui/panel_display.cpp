@@ -75,6 +75,20 @@ void HeatRangeControls(Model& m) {
   if (v.custom_max <= v.custom_min) v.custom_max = v.custom_min + 1e-6f;
 }
 
+// The prediction before its residuals, in the decoded view and in the heatmap (X: both).
+void ResidualControls(ViewSettings& v) {
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted("Before residual (X):");
+  ImGui::SameLine();
+  ImGui::Checkbox("view", &v.decoded_before_residual);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The decoded view shows the prediction GT(M'_t-1) before the residuals were added\n"
+                      "(P-frames with residuals; others are shown as they are)");
+  ImGui::SameLine();
+  ImGui::Checkbox("error", &v.error_before_residual);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The heatmap shows the error of the prediction before the residuals");
+}
+
 }  // namespace
 
 void DrawDisplayPanel(PanelContext& c) {
@@ -92,8 +106,14 @@ void DrawDisplayPanel(PanelContext& c) {
     ImGui::TableNextColumn();
     ImGui::Checkbox("Hidden nodes", &v.show_hidden_nodes);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Nodes behind the surface as faint ghosts");
+    ImGui::TableNextColumn();
+    ImGui::Checkbox("Node cost (K)", &v.nodes_by_cost);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Colour key nodes by what removing them cost the ADMM optimiser (Optimised layout):\n"
+                        "blue nodes were cheap to lose, red ones hold regions that move on their own");
     ImGui::EndTable();
   }
+  ResidualControls(v);
   ImGui::PushItemWidth(-ImGui::CalcTextSize("Node size").x - 12);
   ImGui::SliderFloat("Node size", &v.node_scale, 0.3f, 4.0f, "%.1fx", ImGuiSliderFlags_Logarithmic);
   ImGui::PopItemWidth();

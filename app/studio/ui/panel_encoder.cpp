@@ -18,14 +18,87 @@ void Hint(const char* text) {
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", text);
 }
 
-// Node layouts of method.md 5: only uniform sampling exists in the codec so far.
-void NodeLayoutCombo() {
-  if (ImGui::BeginCombo("Node layout", "Uniform")) {
-    ImGui::Selectable("Uniform (farthest point)", true);
-    ImGui::Selectable("Optimised (ADMM)", false, ImGuiSelectableFlags_Disabled);
-    ImGui::EndCombo();
+using Layout = EncoderSettings::NodeLayout;
+using Residual = EncoderSettings::Residual;
+
+// Node layouts of method.md 5; the ADMM optimiser's own fields only while it is chosen.
+void NodeLayoutFields(EncoderSettings& s) {
+  int layout = int(s.node_layout);
+  const char* names[] = {"Uniform", "Simplify", "Optimised (ADMM)"};
+  if (ImGui::Combo("Node layout", &layout, names, 3)) s.node_layout = Layout(layout);
+  Hint("Uniform: farthest-point sampling on the decoded I-frame.\n"
+       "Simplify: the vertices of a mesh simplification to N vertices.\n"
+       "Optimised (ADMM): the fewest, best-placed nodes that predict the GoF's key frame (method.md 5);\n"
+       "about 10 s a GoF on a 20k-vertex frame.");
+  ImGui::SliderInt("Key nodes", &s.nodes, 4, 2000, "%d", ImGuiSliderFlags_Logarithmic);
+  Hint(s.node_layout == Layout::kAdmm ? "ADMM: the target count (it stops there unless Lambda stops it first)."
+                                      : "Key nodes per GoF: each P-frame sends one rotation and one translation per node.");
+  if (s.node_layout != Layout::kAdmm) return;
+  ImGui::InputDouble("Lambda", &s.lambda, 0, 0, s.lambda > 0 ? "%.4g" : "0: node count");
+  s.lambda = std::max(0.0, s.lambda);
+  Hint("The price of one node (squared scene units over its region): the optimiser stops when every\n"
+       "removal costs more, so the node count follows the content. 0 = stop at Key nodes.");
+  int key = int(s.key_frame);
+  const char* keys[] = {"Middle of the GoF", "Farthest from the I-frame"};
+  if (ImGui::Combo("Key frame", &key, keys, 2)) s.key_frame = EncoderSettings::KeyFrame(key);
+  Hint("The frame the nodes are fitted to, from the decoded I-frame (marked on the timeline).");
+}
+
+// Residuals along the normals (method.md 7) and the quality target.
+void ResidualFields(EncoderSettings& s) {
+  int mode = int(s.residual);
+  const char* names[] = {"Off (paper)", "Auto (I-frame step)", "Step"};
+  if (ImGui::Combo("Residual", &mode, names, 3)) {
+    s.residual = Residual(mode);
+    if (s.residual == Residual::kStep && !(s.residual_step_over_diag > 0)) s.residual_step_over_diag = 0.0005f;
   }
-  Hint("Uniform: farthest-point sampling on the decoded I-frame.\nADMM key-node optimisation (method.md 5) is not in the codec yet.");
+  Hint("Per-vertex corrections along the normal after each prediction, so P-frames do not drift.\n"
+       "Auto: the I-frames' quantisation step; Step: a step relative to the bbox diagonal.");
+  if (s.residual == Residual::kStep) {
+    float percent = 100.0f * s.residual_step_over_diag;
+    if (ImGui::InputFloat("Step", &percent, 0, 0, "%.3g %% diag") && percent > 0)
+      s.residual_step_over_diag = std::clamp(percent, 1e-4f, 9.0f) / 100.0f;
+    Hint("The residual quantisation step as a share of the bbox diagonal (0.05 % = 5e-4):\n"
+         "smaller steps cost more bits and lower the error.");
+  }
+  ImGui::BeginDisabled(s.residual == Residual::kOff);
+  bool target = s.max_error_over_diag > 0 && s.residual != Residual::kOff;
+  if (ImGui::Checkbox("Quality target", &target)) s.max_error_over_diag = target ? 0.0005f : 0.0f;
+  Hint("--max-error: every frame's symmetric RMS stays at most this share of the bbox diagonal;\n"
+       "the encoder picks residual steps, I-frames and the I-frame qp. Needs residuals.");
+  if (target) {
+    ImGui::SameLine();
+    float percent = 100.0f * s.max_error_over_diag;
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::InputFloat("##max_error", &percent, 0, 0, "%.3g %% diag") && percent > 0)
+      s.max_error_over_diag = std::clamp(percent, 1e-4f, 9.0f) / 100.0f;
+  }
+  ImGui::EndDisabled();
+  if (s.residual == Residual::kOff) s.max_error_over_diag = 0;
+}
+
+void MoreSettings(EncoderSettings& s) {
+  ImGui::SliderInt("I-frame level", &s.iframe.level, 0, 10);
+  Hint("Draco compression level (10 - speed).");
+  ImGui::BeginDisabled(s.intra_only);
+  int rt = s.rt_coding == format::RtCoding::kHuffmanFloat ? 0 : 1;
+  const char* rt_names[] = {"Huffman float32", "Quantised adaptive"};
+  if (ImGui::Combo("R/T coding", &rt, rt_names, 2))
+    s.rt_coding = rt == 0 ? format::RtCoding::kHuffmanFloat : format::RtCoding::kQuantizedAdaptive;
+  Hint("Huffman over float32 values (the paper), or quantised R, T with an adaptive range coder.");
+  ImGui::SliderInt("Binding Q", &s.binding_q, 1, 8, "%d nodes");
+  Hint("Nearest nodes that move each vertex (Sumner weights).");
+  ImGui::SliderInt("Node reuse", &s.node_reuse, 0, 10, s.node_reuse > 1 ? "%d GoFs" : "off");
+  Hint("A GoF may take the previous GoF's nodes (no indices sent, no optimisation), for up to this\n"
+       "many GoFs in a row; with ADMM only while they predict the key frame nearly as well.");
+  ImGui::Checkbox("Mode decision", &s.mode_decision);
+  Hint("With residuals: a P-frame that would cost more than an I-frame at its quality becomes one.");
+  float drift_percent = 100.0f * s.max_drift_over_diag;
+  if (ImGui::SliderFloat("Max drift", &drift_percent, 0.0f, 0.5f, drift_percent > 0 ? "%.3f %% diag" : "off"))
+    s.max_drift_over_diag = std::clamp(drift_percent, 0.0f, 50.0f) / 100.0f;
+  Hint("Drift control: a P-frame whose RMS error passes this share of the bbox diagonal is sent as an "
+       "I-frame, starting a new GoF. Off keeps fixed GoFs, as in the paper.");
+  ImGui::EndDisabled();
 }
 
 void Settings(EncoderSettings& s) {
@@ -34,34 +107,13 @@ void Settings(EncoderSettings& s) {
   ImGui::Checkbox("All-intra (Draco only)", &s.intra_only);
   Hint("Every frame an I-frame: the baseline the rate-distortion claims are measured against.");
   ImGui::BeginDisabled(s.intra_only);
-  NodeLayoutCombo();
-  ImGui::SliderInt("Key nodes", &s.nodes, 4, 2000, "%d", ImGuiSliderFlags_Logarithmic);
-  Hint("Key nodes per GoF: each P-frame sends one rotation and one translation per node.");
-  ImGui::BeginDisabled(true);
-  float lambda = 0;
-  ImGui::SliderFloat("Lambda", &lambda, 0, 1, "ADMM only");
-  ImGui::EndDisabled();
-  Hint("The price of one node in the ADMM key-node optimisation (not in the codec yet).");
+  NodeLayoutFields(s);
+  ResidualFields(s);
   ImGui::EndDisabled();
   ImGui::SliderInt("I-frame qp", &s.iframe.qp, 6, 18, "%d bits");
   Hint("Draco position quantisation: step = largest bbox side / (2^qp - 1).");
   if (ImGui::TreeNode("More settings")) {
-    ImGui::SliderInt("I-frame level", &s.iframe.level, 0, 10);
-    Hint("Draco compression level (10 - speed).");
-    ImGui::BeginDisabled(s.intra_only);
-    int rt = s.rt_coding == format::RtCoding::kHuffmanFloat ? 0 : 1;
-    const char* rt_names[] = {"Huffman float32", "Quantised adaptive"};
-    if (ImGui::Combo("R/T coding", &rt, rt_names, 2))
-      s.rt_coding = rt == 0 ? format::RtCoding::kHuffmanFloat : format::RtCoding::kQuantizedAdaptive;
-    Hint("Huffman over float32 values (the paper), or quantised R, T with an adaptive range coder.");
-    ImGui::SliderInt("Binding Q", &s.binding_q, 1, 8, "%d nodes");
-    Hint("Nearest nodes that move each vertex (Sumner weights).");
-    float drift_percent = 100.0f * s.max_drift_over_diag;
-    if (ImGui::SliderFloat("Max drift", &drift_percent, 0.0f, 0.5f, drift_percent > 0 ? "%.3f %% diag" : "off"))
-      s.max_drift_over_diag = std::clamp(drift_percent, 0.0f, 50.0f) / 100.0f;
-    Hint("Drift control: a P-frame whose RMS error passes this share of the bbox diagonal is sent as an "
-         "I-frame, starting a new GoF. Off keeps fixed GoFs, as in the paper.");
-    ImGui::EndDisabled();
+    MoreSettings(s);
     ImGui::TreePop();
   }
   s.nodes = std::clamp(s.nodes, 4, 100000);

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "app/studio/options.h"
+#include "app/studio/frame_queries.h"
 #include "app/studio/ui/keys.h"
 #include "app/studio/ui/panels.h"
 #include "app/studio/ui/theme.h"
@@ -35,6 +36,8 @@ constexpr KeyHelp kKeys[] = {
     {"Esc", "cancel the job; else close help, leave presentation, clear the selection"},
     {"N", "key nodes on / off"},
     {"C", "control regions (tint by dominant node)"},
+    {"K", "colour key nodes by their ADMM removal cost"},
+    {"X", "show the prediction before / after the residuals (view and heatmap)"},
     {"W", "wireframe"},
     {"S", "flat / smooth shading"},
     {"F", "fit the sequence in view (keeps the direction)"},
@@ -72,6 +75,8 @@ bool Pressed(int key, bool repeat = false) { return ImGui::IsKeyPressed(key, rep
 void ViewKeys(Model& m) {
   if (Pressed('N')) m.view.show_nodes = !m.view.show_nodes;
   if (Pressed('C')) m.view.show_regions = !m.view.show_regions;
+  if (Pressed('K')) m.view.nodes_by_cost = !m.view.nodes_by_cost;
+  if (Pressed('X')) ToggleBeforeResidual(m.view);
   if (Pressed('W')) m.view.wireframe = !m.view.wireframe;
   if (Pressed('S')) m.view.flat = !m.view.flat;
   if (Pressed('F')) FitCamera(m);

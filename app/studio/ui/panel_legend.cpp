@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <string>
 
+#include "app/studio/frame_queries.h"
 #include "app/studio/model_queries.h"
 #include "app/studio/ui/format.h"
 #include "app/studio/ui/panels.h"
@@ -85,7 +86,8 @@ void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
   Ticks(d, r, x0, x1, y + bar_h + 3);
   const std::string top = FormatValue(r.max), rel = FormatPercent(r.max / c.model.diag());
   const bool locked = HeatLocked(c.model);
-  const std::string what = c.model.view.signed_error ? "signed, " : "";
+  const std::string what = std::string(ShowsBeforeResidual(c.model, 0, true) ? "before residual, " : "") +
+                           (c.model.view.signed_error ? "signed, " : "");
   const std::string text =
       locked ? FitText({what + "scene units;  top locked at " + rel + " of the bbox diagonal (" + top + ")",
                         "top locked at " + rel + " of bbox diagonal", "locked: " + rel + " of diag", "locked " + rel},
@@ -97,6 +99,23 @@ void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
   d->PushClipRect({x0, area.y}, {x1, area.y + area.h}, true);
   d->AddText({x0, y + bar_h + 4 + line}, theme::kTextDim, text.c_str());
   d->PopClipRect();
+}
+
+float DrawNodeCostLegend(ImDrawList* d, float x, float y, float width, const std::vector<double>& costs) {
+  const CostScale s = CostScaleOf(costs);
+  if (!s.valid()) return x;
+  const std::string lo = FormatValue(s.lo), hi = FormatValue(s.hi);
+  const float line = ImGui::GetTextLineHeight(), bar = std::clamp(0.3f * width, 40.0f, 110.0f);
+  const char* label = width > bar + 260 ? "removal cost, cheap to dear:" : "cost";
+  float px = x;
+  d->AddText({px, y}, theme::kTextDim, label);
+  px += ImGui::CalcTextSize(label).x + 6;
+  d->AddText({px, y}, theme::kTextDim, lo.c_str());
+  px += ImGui::CalcTextSize(lo.c_str()).x + 4;
+  Bar(d, kNodeCostColormap, px, px + bar, y + 0.2f * line, 0.6f * line);
+  px += bar + 4;
+  d->AddText({px, y}, theme::kTextDim, hi.c_str());
+  return px + ImGui::CalcTextSize(hi.c_str()).x + 16;
 }
 
 }  // namespace edmc::studio

@@ -52,6 +52,7 @@ void FileMenu(PanelContext& c) {
   if (ImGui::MenuItem("Export turntable video (MP4)", nullptr, false, frames)) c.requests.turntable_video = true;
   if (ImGui::MenuItem("Record playback (PNG sequence)", nullptr, false, frames)) c.requests.record = true;
   if (ImGui::MenuItem("Export runs as CSV", nullptr, false, !c.model.runs.runs.empty())) c.requests.export_runs = true;
+  if (ImGui::MenuItem("Export key nodes as CSV", nullptr, false, c.model.overlay() != nullptr)) c.requests.export_nodes = true;
   ImGui::Separator();
   if (ImGui::MenuItem("Quit", "Ctrl+Q")) c.requests.quit = true;
   ImGui::EndMenu();

@@ -1,7 +1,8 @@
 // The selected (or hovered) key node: its index, vertex, control-region size, and this frame's
-// rotation (axis-angle) and translation.
+// rotation (axis-angle) and translation; with an optimised layout, its ADMM removal cost.
 #include <imgui.h>
 
+#include "app/studio/frame_queries.h"
 #include "app/studio/model_queries.h"
 #include "app/studio/ui/format.h"
 #include "app/studio/ui/panels.h"
@@ -48,6 +49,9 @@ void DrawNodePanel(PanelContext& c) {
     } else {
       row("R, T", "I-frame: no motion sent");
     }
+    if (n.cost >= 0)  // what the ADMM optimiser would have lost without it
+      row("removal cost", FormatValue(n.cost) + "  (" + std::to_string(n.cost_rank) + ". cheapest of " +
+                              std::to_string(NodeCosts(m, side).size()) + ")");
     ImGui::EndTable();
   }
   ImGui::Spacing();

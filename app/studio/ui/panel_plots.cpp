@@ -1,11 +1,13 @@
 // Per-frame plots: the error of each reconstructed frame (drift: it grows along a GoF, since
-// prediction error is never sent, and drops at the next I-frame) and the bits each frame costs.
+// prediction error is never sent, and drops at the next I-frame) and the bits each frame costs,
+// P-frames split into motion (R, T) and residual as `edmc info` splits them.
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "app/common/bits_split.h"
 #include "app/studio/model_queries.h"
 #include "app/studio/ui/format.h"
 #include "app/studio/ui/panels.h"
@@ -132,8 +134,11 @@ void DrawBitsPlot(PanelContext& c) {
     const CodingResult* rb = c.model.comparing() ? c.model.result_b.get() : nullptr;
     for (int t = 0; t < n; ++t) top = std::max(top, r->frames[size_t(t)].info.bits / 1000.0);
     for (int t = 0; rb && t < rb->frame_count(); ++t) top = std::max(top, rb->frames[size_t(t)].info.bits / 1000.0);
+    bool residuals = false;
+    for (int t = 0; t < n && !residuals; ++t) residuals = SplitBits(r->frames[size_t(t)].info).residual > 0;
     PlotSpec spec{"Bits per frame", "frame", "kbit", -0.5, std::max(0.5, n - 0.5), 0, top > 0 ? 1.12 * top : 1, true,
-                  {{"I-frame", theme::kIntra}, {"P-frame", theme::kPredicted}}};
+                  {{"I-frame", theme::kIntra}, {residuals ? "motion" : "P-frame", theme::kPredicted}}};
+    if (residuals) spec.legend.push_back({"residual", theme::kResidual});
     if (rb) spec.legend.push_back({"B", theme::kRunB});
     const PlotArea a = BeginPlot("##bits_plot", spec, PlotSize(c.layout.plots[1]));
     if (n == 0) {
@@ -145,7 +150,10 @@ void DrawBitsPlot(PanelContext& c) {
       for (int t = 0; t < n; ++t) {
         const ImVec2 p = a.Map(t, r->frames[size_t(t)].info.bits / 1000.0);
         const ImU32 col = IsIntra(*r, t) ? theme::kIntra : theme::kPredicted;
-        a.draw->AddRectFilled({p.x + shift - 0.5f * w, p.y}, {p.x + shift + 0.5f * w, a.max.y}, col);
+        // Motion from the axis up, the residual stacked on it (the bar's top is the frame's bits).
+        const float split_y = a.Map(t, SplitBits(r->frames[size_t(t)].info).motion / 1000.0).y;
+        a.draw->AddRectFilled({p.x + shift - 0.5f * w, split_y}, {p.x + shift + 0.5f * w, a.max.y}, col);
+        if (split_y > p.y) a.draw->AddRectFilled({p.x + shift - 0.5f * w, p.y}, {p.x + shift + 0.5f * w, split_y}, theme::kResidual);
         if (rb && t < rb->frame_count()) {
           const ImVec2 q = a.Map(t, rb->frames[size_t(t)].info.bits / 1000.0);
           a.draw->AddRectFilled({q.x, q.y}, {q.x + w, a.max.y}, theme::kRunB);
@@ -154,8 +162,16 @@ void DrawBitsPlot(PanelContext& c) {
       }
       if (int t = HoveredFrame(a, n); t >= 0) {
         const FrameInfo& f = r->frames[size_t(t)].info;
-        ImGui::SetTooltip("frame %d (%s)\n%s, %s bpv", t, IsIntra(*r, t) ? "I" : "P", FormatBits(f.bits).c_str(),
-                          FormatValue(f.source_vertices ? double(f.bits) / f.source_vertices : 0).c_str());
+        const BitsSplit split = SplitBits(f);
+        const double v = f.source_vertices ? double(f.source_vertices) : 1.0;
+        if (split.residual > 0)
+          ImGui::SetTooltip("frame %d (P)\n%s, %s bpv\nmotion %s (%s bpv), residual %s (%s bpv)", t, FormatBits(f.bits).c_str(),
+                            FormatValue(double(f.bits) / v).c_str(), FormatBits(split.motion).c_str(),
+                            FormatValue(double(split.motion) / v).c_str(), FormatBits(split.residual).c_str(),
+                            FormatValue(double(split.residual) / v).c_str());
+        else
+          ImGui::SetTooltip("frame %d (%s)\n%s, %s bpv", t, IsIntra(*r, t) ? "I" : "P", FormatBits(f.bits).c_str(),
+                            FormatValue(f.source_vertices ? double(f.bits) / f.source_vertices : 0).c_str());
         if (ImGui::IsMouseClicked(0)) SeekFrame(c.model.playback, t, n);
       }
     }

@@ -1,5 +1,6 @@
 // Rate-distortion: the sequence RMSE against bpvf of every run (encodes, sweep points, opened
-// streams), as curves of runs that differ only in their key-node count, beside Draco all-intra
+// streams), as curves of runs that differ only in their key-node count or only in their fixed
+// residual step (method.md 7: bits bought back as quality), beside Draco all-intra
 // (method.md 8: the reference any RD claim is measured against, in the same run). The A/B pair
 // is ringed. Log axes by default: bpvf runs from ~1 (many P-frames) to ~20 (Draco at high qp),
 // and a linear axis squeezes the key-node curve into a corner.
@@ -44,8 +45,8 @@ std::map<std::string, std::vector<const Run*>> Curves(const RunList& list, Bound
 
 // Draws one curve; returns the run under the mouse, if any.
 const Run* Curve(const PlotArea& a, const std::vector<const Run*>& runs, std::vector<ImVec4>* taken) {
-  const bool draco = runs.front()->intra();
-  const ImU32 col = draco ? theme::kIntraRd : theme::kPredicted;
+  const bool draco = runs.front()->intra(), residual = ResidualStepRun(*runs.front());
+  const ImU32 col = draco ? theme::kIntraRd : residual ? theme::kResidualRd : theme::kPredicted;
   std::vector<ImVec2> line;
   for (const Run* r : runs) line.push_back(a.Map(r->bpvf, r->rmse));
   if (line.size() > 1) a.draw->AddPolyline(line.data(), int(line.size()), col, 0, 2.0f);
@@ -55,6 +56,7 @@ const Run* Curve(const PlotArea& a, const std::vector<const Run*>& runs, std::ve
   for (size_t i = 0; i < runs.size(); ++i) {
     const ImVec2 p = line[i];
     if (draco) a.draw->AddRectFilled({p.x - 3.5f, p.y - 3.5f}, {p.x + 3.5f, p.y + 3.5f}, col);
+    else if (residual) a.draw->AddTriangleFilled({p.x, p.y - 4.5f}, {p.x + 4.5f, p.y + 3.5f}, {p.x - 4.5f, p.y + 3.5f}, col);
     else a.draw->AddCircleFilled(p, 3.5f, col);
     taken->push_back({p.x - 4, p.y - 4, p.x + 4, p.y + 4});  // no label (nor the legend) over a point
     if (a.hovered && std::abs(mouse.x - p.x) < 6 && std::abs(mouse.y - p.y) < 6) hovered = runs[i];
@@ -115,6 +117,8 @@ void DrawRdPanel(PanelContext& c) {
     }
     if (any) {
       spec.legend = {{"key nodes", theme::kPredicted}, {"Draco", theme::kIntraRd}};
+      if (std::any_of(m.runs.runs.begin(), m.runs.runs.end(), [](const Run& r) { return r.evaluated && ResidualStepRun(r); }))
+        spec.legend.insert(spec.legend.begin() + 1, {"residual step", theme::kResidualRd});
       spec.legend.push_back({m.comparing() ? "A / B" : "shown", theme::kHighlight});
     }
     const ImGuiStyle& st = ImGui::GetStyle();
@@ -161,7 +165,8 @@ void DrawRdPanel(PanelContext& c) {
       if (ImGui::SmallButton("Sweep")) c.requests.rd_sweep = true;
       ImGui::EndDisabled();
       if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-        ImGui::SetTooltip("Encode at 25, 50, 100, 200, 400 key nodes and Draco all-intra at qp-2, qp, qp+2\n"
+        ImGui::SetTooltip("Encode at 25, 50, 100, 200, 400 key nodes, at the current node count with residual\n"
+                          "steps 4e-3 ... 2.5e-4 of the diagonal, and Draco all-intra at qp-2, qp, qp+2\n"
                           "(current GoF and qp), in the background; every point becomes a run");
       ImGui::SameLine(0, 6);
       if (ImGui::SmallButton(m.rd.log_axes ? "lin" : "log")) m.rd.log_axes = !m.rd.log_axes;

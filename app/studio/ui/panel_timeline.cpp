@@ -1,12 +1,14 @@
 // The timeline: transport (first, step back, play/pause, step, last), loop, speed, and a scrub
-// track with a marker per frame (I-frames tall and orange, P-frames short and cyan; the codec has
-// no key frames yet) over alternating GoF bands. Click or drag the track to scrub.
+// track with a marker per frame (I-frames tall and orange, P-frames short and cyan, key frames, the
+// frames an optimised node layout was fitted to, a green triangle over theirs) over alternating
+// GoF bands. Click or drag the track to scrub.
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "app/studio/frame_queries.h"
 #include "app/studio/ui/panels.h"
 #include "app/studio/ui/theme.h"
 
@@ -81,14 +83,26 @@ void Transport(Model& m, int count) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Number frames by their files (cesiumman_0010.obj: 10), not by position");
 }
 
-void Legend() {
+// The key-frame mark: a small triangle pointing down onto the frame's marker.
+void KeyMark(ImDrawList* d, float x, float top, float half) {
+  d->AddTriangleFilled({x - half, top}, {x + half, top}, {x, top + 1.2f * half}, theme::kKeyFrame);
+}
+
+void Legend(bool key_frames) {
   ImDrawList* d = ImGui::GetWindowDrawList();
   const float line = ImGui::GetTextLineHeight();
   const float right = ImGui::GetWindowPos().x + ImGui::GetWindowWidth() - 12;
   const float y = ImGui::GetItemRectMin().y + 0.5f * (ImGui::GetItemRectSize().y - line);
   const float wp = ImGui::CalcTextSize("P-frame").x, wi = ImGui::CalcTextSize("I-frame").x;
+  const float wk = key_frames ? ImGui::CalcTextSize("key frame").x + 30 : 0;
+  if (right - wp - wi - wk - 40 < ImGui::GetItemRectMax().x + 16) key_frames = false;
   if (right - wp - wi - 40 < ImGui::GetItemRectMax().x + 16) return;  // no room beside the controls
   float x = right - wp;
+  if (key_frames) {
+    x -= wk;
+    d->AddText({right - ImGui::CalcTextSize("key frame").x, y}, theme::kTextDim, "key frame");
+    KeyMark(d, right - ImGui::CalcTextSize("key frame").x - 8, y + 0.25f * line, 4);
+  }
   d->AddText({x, y}, theme::kTextDim, "P-frame");
   d->AddRectFilled({x - 10, y + 0.35f * line}, {x - 6, y + 0.85f * line}, theme::kPredicted);
   x -= wi + 30;
@@ -123,6 +137,7 @@ void Track(Model& m, int count) {
     if (!r) d->AddLine({x, b.y - 0.3f * h}, {x, b.y - 3}, theme::kAxis);
     else if (intra) d->AddRectFilled({x - half, a.y + 3}, {x + half, b.y - 3}, theme::kIntra);
     else d->AddRectFilled({x - half, a.y + 0.45f * h}, {x + half, b.y - 3}, theme::kPredicted);
+    if (r && t < rn && IsKeyFrame(*r, t)) KeyMark(d, x, a.y + 0.12f * h, std::max(3.0f, std::min(0.4f * cell, 6.0f)));
   }
   const float px = x_of(m.frame());
   d->AddRectFilled({px - 0.5f * cell, a.y}, {px + 0.5f * cell, b.y}, IM_COL32(255, 255, 255, 40));
@@ -134,7 +149,9 @@ void Track(Model& m, int count) {
   if (ImGui::IsItemHovered()) {
     const int t = std::clamp(int(std::floor((ImGui::GetIO().MousePos.x - a.x) / cell)), 0, count - 1);
     const char* type = !r || t >= r->frame_count() ? ""
-                       : r->frames[size_t(t)].info.type == format::FrameType::kIntra ? "  I-frame" : "  P-frame";
+                       : r->frames[size_t(t)].info.type == format::FrameType::kIntra ? "  I-frame"
+                       : IsKeyFrame(*r, t)                                            ? "  P-frame, key frame of its GoF"
+                                                                                      : "  P-frame";
     if (const int file = FileNumberOf(m, t); file >= 0) ImGui::SetTooltip("frame %d (file %d)%s", t, file, type);
     else ImGui::SetTooltip("frame %d%s", t, type);
   }
@@ -146,7 +163,10 @@ void DrawTimelinePanel(PanelContext& c) {
   if (BeginFixedWindow("##timeline", c.layout.timeline, ImGuiWindowFlags_NoScrollbar)) {
     const int count = c.model.frame_count();
     Transport(c.model, count);
-    Legend();
+    const CodingResult* r = c.model.result.get();
+    bool keys = false;
+    for (int t = 0; r && t < r->frame_count() && !keys; ++t) keys = IsKeyFrame(*r, t);
+    Legend(keys);
     Track(c.model, count);
   }
   ImGui::End();

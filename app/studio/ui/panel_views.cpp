@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/studio/frame_queries.h"
 #include "app/studio/model_queries.h"
 #include "app/studio/scene.h"
 #include "app/studio/ui/format.h"
@@ -63,16 +64,18 @@ Titles TitlesOf(const Model& m, ViewId v) {
                       std::to_string(f->info.gof);
       if (f->model) r += "  |  " + std::to_string(f->model->node_vertices.size()) + " nodes";
       const bool intra = f->info.type == format::FrameType::kIntra;
+      if (ShowsBeforeResidual(m, side, false)) return {"Before residual  GT(M'_t-1)", r, "Before residual"};
       return {intra ? "Decoded  M'_t" : "Predicted  M'_t", r, intra ? "Decoded" : "Predicted"};
     }
     case ViewId::kError:
     case ViewId::kErrorB: {
       std::string r;
-      if (f && !f->vertex_error.empty()) {
+      if (const std::vector<float>* e = ShownErrors(m, side); e && !e->empty()) {
         double sum = 0;
-        for (float e : f->vertex_error) sum += std::isfinite(e) ? e : 0;
-        r = "mean " + FormatValue(sum / double(f->vertex_error.size())) + " units";
+        for (float v : *e) sum += std::isfinite(v) ? v : 0;
+        r = "mean " + FormatValue(sum / double(e->size())) + " units";
       }
+      if (ShowsBeforeResidual(m, side, true)) return {"Error before residual", r, "Before res."};
       return {"Error  |M'_t - M_t|", r, "Error"};
     }
   }
@@ -138,8 +141,10 @@ void Footer(PanelContext& c, ViewId v, const Rect& r, bool any_error) {
     const EncodedFrame* f = m.coded_frame();
     if (f && f->model) {
       const bool wide = room > 2 * ImGui::CalcTextSize("selected / hovered  key node").x;
-      float px = dot(x, y, theme::kPredicted, "key node");
-      px = dot(px, y, theme::kHighlight, wide ? "selected / hovered" : "selected");
+      const std::vector<double> costs = m.view.nodes_by_cost ? NodeCosts(m) : std::vector<double>{};
+      float px = costs.empty() ? dot(x, y, theme::kPredicted, "key node") : DrawNodeCostLegend(d, x, y, room, costs);
+      if (costs.empty() || px + ImGui::CalcTextSize("selected").x + 20 < r.x + r.w)
+        px = dot(px, y, theme::kHighlight, wide && costs.empty() ? "selected / hovered" : "selected");
       if (m.view.show_regions && px + ImGui::CalcTextSize("tint: dominant node").x < r.x + r.w)
         d->AddText({px, y}, theme::kTextDim, "tint: dominant node");
       const std::string nv = FormatCount(f->mesh.vertex_count()), q = std::to_string(f->model->binding.q);
@@ -185,7 +190,8 @@ void NodeInput(Model& m, const Rect& img, int side) {
   }
   if (m.hovered_node >= 0 && m.hovered_side == side && !dragging && ImGui::IsItemHovered()) {
     const NodeInfo n = DescribeNode(m, m.hovered_node, side);
-    ImGui::SetTooltip("node %d  |  %zu vertices%s", n.index, n.region_vertices,
+    const std::string cost = n.cost >= 0 ? "  |  removal cost " + FormatValue(n.cost) : "";
+    ImGui::SetTooltip("node %d  |  %zu vertices%s%s", n.index, n.region_vertices, cost.c_str(),
                       m.selected_node == n.index && m.selected_side == side ? "  (selected)" : "\nclick to select");
   }
 }

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <imgui.h>
+
 #include "app/studio/model.h"
 #include "app/studio/scene.h"
 #include "app/studio/ui/layout.h"
@@ -24,6 +26,7 @@ struct UiRequests {
   bool video = false;          // MP4 of one playback (PNG frames without ffmpeg)
   bool turntable_video = false;  // MP4 of one whole turn of the camera
   bool export_runs = false;    // the run list as CSV
+  bool export_nodes = false;   // the shown frame's key nodes as CSV (frame_queries.h NodesCsv)
   bool draco_reference = false;  // encode Draco all-intra at A's qp (the caption's ratio)
   bool quit = false;
 };
@@ -48,6 +51,9 @@ void DrawStatsPanel(PanelContext& c);        // panel_stats.cpp
 void DrawViewsPanel(PanelContext& c);        // panel_views.cpp: three images, camera, picking
 // panel_legend.cpp: in the error view's footer, or (overlay) as a strip over its image.
 void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay);
+// panel_legend.cpp: the node-cost colour bar (cheapest to dearest, log scale) at x, y on one
+// line of `width`; returns the x after it (x itself when there are no costs).
+float DrawNodeCostLegend(ImDrawList* d, float x, float y, float width, const std::vector<double>& costs);
 void DrawTimelinePanel(PanelContext& c);     // panel_timeline.cpp
 void DrawDriftPlot(PanelContext& c);         // panel_plots.cpp: error per frame
 void DrawBitsPlot(PanelContext& c);          // panel_plots.cpp

@@ -28,10 +28,14 @@ const char* StageLabel(Stage s) {
 std::string ProgressText(const Progress& p) {
   const Stage s = Stage(p.stage.load());
   const int done = p.done.load(), total = p.total.load();
-  if (s == Stage::kKeyNodes) {  // the ADMM stage: iteration, nodes left, current cost
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "Optimising key nodes: iteration %d, %d nodes left, data RMS %.3g", p.iteration.load() + 1,
-                  p.nodes.load(), p.cost.load());
+  if (s == Stage::kKeyNodes) {  // the ADMM stage (done = the GoF's first frame): iteration, nodes left, cost
+    char buf[160];
+    const int it = p.iteration.load();
+    if (it < 0)
+      std::snprintf(buf, sizeof buf, "ADMM nodes, GoF at frame %d: first fit of %d nodes", done, p.nodes.load());
+    else
+      std::snprintf(buf, sizeof buf, "ADMM nodes, GoF at frame %d: iteration %d, %d nodes left, RMS %s", done,
+                    it + 1, p.nodes.load(), FormatValue(p.cost.load()).c_str());
     return buf;
   }
   const bool per_frame = s != Stage::kEntropy && s != Stage::kIdle && s != Stage::kDone;

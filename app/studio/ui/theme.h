@@ -16,6 +16,9 @@ ImFont* LargeFont();
 namespace theme {
 inline constexpr ImU32 kIntra = IM_COL32(242, 160, 62, 255);      // I-frames (warm orange)
 inline constexpr ImU32 kPredicted = IM_COL32(56, 190, 235, 255);  // P-frames (palette::kAccent)
+inline constexpr ImU32 kKeyFrame = IM_COL32(128, 222, 110, 255);  // key frames (the ADMM fit's target)
+inline constexpr ImU32 kResidual = IM_COL32(176, 140, 255, 255);  // residual bits (violet)
+inline constexpr ImU32 kResidualRd = IM_COL32(150, 220, 120, 255); // the RD plot's residual-step curve
 inline constexpr ImU32 kHighlight = IM_COL32(255, 184, 46, 255);  // selection (palette::kHighlight)
 inline constexpr ImU32 kIntraRd = IM_COL32(200, 200, 205, 255);   // Draco all-intra points
 inline constexpr ImU32 kRunB = IM_COL32(236, 96, 200, 255);       // run B of a comparison (magenta)

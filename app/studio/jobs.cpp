@@ -243,13 +243,18 @@ int FileNumber(const std::string& path) {
 
 namespace {
 
-// "5e-04" -> "5e-4": a step or a fraction of the diagonal, short enough for a run name.
+// A step or a fraction of the diagonal short enough for a run name: 0.02, 5e-4, 2.5e-4.
 std::string Short(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2g", v);
-  std::string t = buf;
-  if (size_t e = t.find("e-0"); e != std::string::npos) t.erase(e + 2, 1);
-  return t;
+  if (!(v > 0) || v >= 0.01) {
+    std::snprintf(buf, sizeof buf, "%.2g", v);
+    return buf;
+  }
+  int exponent = int(std::floor(std::log10(v)));
+  double mantissa = v / std::pow(10.0, exponent);
+  if (mantissa >= 9.95) mantissa /= 10, ++exponent;  // 9.99e-5 rounds to 1e-4
+  std::snprintf(buf, sizeof buf, "%.2ge%d", mantissa, exponent);
+  return buf;
 }
 
 }  // namespace

@@ -175,6 +175,7 @@ TEST(StudioGolden, NodeCostColoursAndTheViewsBeforeTheResidual) {
   m.SetSequence(StillFigure(8));
   m.SetResult(AdmmResidualResult(*m.sequence, 4));
   m.view.show_timings = false;
+  m.view.node_scale = 2.5f;  // big enough to read the colours at this size
   SeekFrame(m.playback, 3, m.frame_count());
   env.Frames(2);
   ASSERT_FALSE(NodeCosts(m).empty());

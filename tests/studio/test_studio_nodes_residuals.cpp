@@ -147,7 +147,7 @@ TEST(NodesResiduals, SweepAddsACurveOverFiveResidualSteps) {
     if (p.kind != RdPoint::kIntra) ids.push_back(AddRun(list, ResultWith(RdPointSettings(base, p), 0.01), RunOrigin::kSweep));
   std::set<std::string> node_keys, step_keys;
   for (int id : ids) {
-    const Run& r = *list.Find(id);
+    const studio::Run& r = *list.Find(id);
     (ResidualStepRun(r) ? step_keys : node_keys).insert(RunSeriesKey(r));
   }
   EXPECT_EQ(node_keys.size(), 1u);

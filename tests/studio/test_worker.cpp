@@ -122,6 +122,34 @@ TEST(Worker, CancelStopsAnEncodeAndIsNotAnError) {
   EXPECT_EQ(model.result->frame_count(), 2);
 }
 
+// Cancel while the ADMM optimiser runs (the stage that can take 10 s a GoF on a real capture):
+// the optimiser polls the flag, so the job ends soon after, as cancelled.
+TEST(Worker, CancelDuringTheAdmmStageStopsTheEncode) {
+  RunQueue queue;
+  Model model;
+  Worker worker(&queue);
+  SmallSettings(model);
+  model.settings.node_layout = EncoderSettings::NodeLayout::kAdmm;
+  model.settings.nodes = 8;  // from a dense start of V / 8: many iterations
+  model.SetSequence(Figure(8));
+  ASSERT_TRUE(StartEncode(model, worker));
+  const auto t0 = std::chrono::steady_clock::now();
+  while (worker.busy() && worker.progress().stage.load() != int(Stage::kKeyNodes) &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::yield();
+  ASSERT_EQ(worker.progress().stage.load(), int(Stage::kKeyNodes)) << "the encode never reached the ADMM stage";
+  const auto cancelled_at = std::chrono::steady_clock::now();
+  worker.Cancel();
+  PollUntilIdle(worker);
+  worker.Wait();
+  const double latency = std::chrono::duration<double>(std::chrono::steady_clock::now() - cancelled_at).count();
+  queue.RunAll();
+  EXPECT_EQ(model.result, nullptr);
+  ASSERT_FALSE(model.messages.empty());
+  EXPECT_NE(model.messages.back().text.find("cancelled"), std::string::npos) << model.messages.back().text;
+  EXPECT_LT(latency, 5.0) << "cancel waits for at most one optimiser iteration";
+}
+
 TEST(Worker, ReportsFailuresAndEscapedExceptionsAsMessages) {
   RunQueue queue;
   Model model;

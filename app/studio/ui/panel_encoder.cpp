@@ -34,7 +34,7 @@ void NodeLayoutFields(EncoderSettings& s) {
   Hint(s.node_layout == Layout::kAdmm ? "ADMM: the target count (it stops there unless Lambda stops it first)."
                                       : "Key nodes per GoF: each P-frame sends one rotation and one translation per node.");
   if (s.node_layout != Layout::kAdmm) return;
-  ImGui::InputDouble("Lambda", &s.lambda, 0, 0, s.lambda > 0 ? "%.4g" : "0: node count");
+  ImGui::InputDouble("Lambda", &s.lambda, 0, 0, "%.4g");
   s.lambda = std::max(0.0, s.lambda);
   Hint("The price of one node (squared scene units over its region): the optimiser stops when every\n"
        "removal costs more, so the node count follows the content. 0 = stop at Key nodes.");
@@ -56,7 +56,7 @@ void ResidualFields(EncoderSettings& s) {
        "Auto: the I-frames' quantisation step; Step: a step relative to the bbox diagonal.");
   if (s.residual == Residual::kStep) {
     float percent = 100.0f * s.residual_step_over_diag;
-    if (ImGui::InputFloat("Step", &percent, 0, 0, "%.3g %% diag") && percent > 0)
+    if (ImGui::InputFloat("Step % diag", &percent, 0, 0, "%.3g") && percent > 0)
       s.residual_step_over_diag = std::clamp(percent, 1e-4f, 9.0f) / 100.0f;
     Hint("The residual quantisation step as a share of the bbox diagonal (0.05 % = 5e-4):\n"
          "smaller steps cost more bits and lower the error.");
@@ -69,8 +69,8 @@ void ResidualFields(EncoderSettings& s) {
   if (target) {
     ImGui::SameLine();
     float percent = 100.0f * s.max_error_over_diag;
-    ImGui::SetNextItemWidth(-1);
-    if (ImGui::InputFloat("##max_error", &percent, 0, 0, "%.3g %% diag") && percent > 0)
+    ImGui::SetNextItemWidth(-ImGui::CalcTextSize("% diag").x - 8);
+    if (ImGui::InputFloat("% diag##max_error", &percent, 0, 0, "%.3g") && percent > 0)
       s.max_error_over_diag = std::clamp(percent, 1e-4f, 9.0f) / 100.0f;
   }
   ImGui::EndDisabled();

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The paper's Fig. 4 on our data (docs/studio.md, "Optimised key nodes"): one tvm/dancer frame
-# with 150, 70 and 50 ADMM key nodes (GoF 10), as headless studio pictures of the decoded view
+# with 150, 70 and 50 ADMM key nodes (GoF 10, one GoF: --no-mode-decision), as headless studio pictures of the decoded view
 # with the nodes coloured by their removal cost, and the count of nodes on head/torso against
 # limbs (scripts/node_split.py; uniform nodes at the same counts for comparison).
 #   bash scripts/fig4_admm.sh [DATA_DIR] [FRAME]
@@ -18,7 +18,7 @@ for layout in admm uniform; do
     csv=out/fig4/${layout}_${n}.csv
     shot=()
     [ "$layout" = admm ] && shot=(--screenshot "docs/images/fig4_admm_${n}.png" --view decoded)
-    "$studio" "$data" --headless --encode --gof 10 --qp 10 --node-layout "$layout" --nodes "$n" \
+    "$studio" "$data" --headless --encode --gof 10 --qp 10 --no-mode-decision --node-layout "$layout" --nodes "$n" \
       --frame "$frame" --size 2000x1125 "${shot[@]}" --nodes-csv "$csv" 2>/dev/null
     csvs+=("$csv")
   done

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <new>
 #include <thread>
 
@@ -14,6 +15,7 @@
 #include "app/studio/model.h"
 #include "app/studio/worker.h"
 #include "tests/support/mesh_generators.h"
+#include "tests/support/test_data.h"
 
 namespace edmc::studio {
 namespace {
@@ -148,6 +150,38 @@ TEST(Worker, CancelDuringTheAdmmStageStopsTheEncode) {
   ASSERT_FALSE(model.messages.empty());
   EXPECT_NE(model.messages.back().text.find("cancelled"), std::string::npos) << model.messages.back().text;
   EXPECT_LT(latency, 5.0) << "cancel waits for at most one optimiser iteration";
+}
+
+// The same on a real capture (dancer, 20k vertices, 600 nodes at the start): cancelled during
+// the first solve, and later during the removals, the encode ends within one optimiser
+// iteration (about a second here).
+TEST(Worker, CancelDuringAdmmOnDancerIsPrompt) {
+  EDMC_REQUIRE_SHARED_DATA("tvm/dancer");
+  RunQueue queue;
+  Model model;
+  Worker worker(&queue);
+  Progress loading;
+  Expected<LoadedSequence> seq = LoadSequenceJob(test::SharedData("tvm/dancer"), *ParseFrameRange("0:3"), loading);
+  ASSERT_TRUE(seq.ok()) << seq.status().message();
+  model.SetSequence(std::make_shared<const LoadedSequence>(std::move(*seq)));
+  model.settings.node_layout = EncoderSettings::NodeLayout::kAdmm;
+  model.settings.gof_size = 3;
+  for (int delay_ms : {300, 1500, 3000}) {
+    ASSERT_TRUE(StartEncode(model, worker));
+    while (worker.busy() && worker.progress().stage.load() != int(Stage::kKeyNodes))
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    const int iteration = worker.progress().iteration.load();
+    const auto cancelled_at = std::chrono::steady_clock::now();
+    worker.Cancel();
+    worker.Wait();
+    const double latency = std::chrono::duration<double>(std::chrono::steady_clock::now() - cancelled_at).count();
+    queue.RunAll();
+    std::printf("[ measured ] cancel %d ms into ADMM (%s) stopped the encode in %.2f s\n", delay_ms,
+                iteration < 0 ? "first solve" : ("after iteration " + std::to_string(iteration + 1)).c_str(), latency);
+    EXPECT_EQ(model.result, nullptr);
+    EXPECT_LT(latency, 10.0);
+  }
 }
 
 TEST(Worker, ReportsFailuresAndEscapedExceptionsAsMessages) {

@@ -52,6 +52,11 @@ void ResultRows(const Model& m, const CodingResult& r) {
   }
   if (m.view.show_timings) {
     Row("encode", FormatSeconds(r.encode_seconds));
+    double admm = 0;  // the optimiser's share of the encode (method.md 5)
+    int gofs = 0;
+    for (const EncodedFrame& f : r.frames)
+      if (f.admm_seconds > 0) admm += f.admm_seconds, ++gofs;
+    if (gofs) Row("  of it ADMM", FormatSeconds(admm) + " (" + std::to_string(gofs) + (gofs == 1 ? " GoF)" : " GoFs)"));
     Row("decode", FormatSeconds(r.decode_seconds));
   }
   const EncodedFrame* f = m.coded_frame();

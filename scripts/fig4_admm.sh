@@ -21,6 +21,12 @@ for layout in admm uniform; do
     "$studio" "$data" --headless --encode --gof 10 --qp 10 --no-mode-decision --node-layout "$layout" --nodes "$n" \
       --frame "$frame" --size 2000x1125 "${shot[@]}" --nodes-csv "$csv" 2>/dev/null
     csvs+=("$csv")
+    # A 192-colour palette keeps each picture near 55 kB instead of 360 kB (ffmpeg is installed by setup.sh).
+    if [ "$layout" = admm ] && command -v ffmpeg >/dev/null; then
+      ffmpeg -loglevel error -y -i "docs/images/fig4_admm_${n}.png" \
+        -vf "split[a][b];[a]palettegen=max_colors=192:stats_mode=full[p];[b][p]paletteuse=dither=none" out/fig4/small.png
+      mv out/fig4/small.png "docs/images/fig4_admm_${n}.png"
+    fi
   done
 done
 python3 scripts/node_split.py "${csvs[0]}" "$obj" "${csvs[@]:1}"

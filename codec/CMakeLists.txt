@@ -4,7 +4,7 @@ add_library(edmc_codec STATIC ${EDMC_CODEC_SOURCES})
 target_include_directories(edmc_codec PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(edmc_codec
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE edmc_warnings draco::draco tinyobjloader::tinyobjloader TBB::tbb meshoptimizer::meshoptimizer)
+  PRIVATE edmc_warnings draco::draco TBB::tbb meshoptimizer::meshoptimizer)
 
 # The dependency rule (codec/layering.cmake, docs/architecture.md): checked before every build of
 # the library, so an include from a higher block fails the build.

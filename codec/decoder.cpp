@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "codec/iframe/draco_iframe.h"
+#include "codec/plausibility.h"
 #include "codec/residual/residual_coding.h"
 
 namespace edmc {
@@ -115,36 +116,60 @@ bool Carried(const ParsedStream& s, size_t g) {
   return set && set->carried_from;
 }
 
-Expected<std::vector<ReconstructedFrame>> DecodeGofAfter(const ParsedStream& s, size_t gof,
-                                                         const ReconstructedFrame* before) {
+// Decodes GoF `gof` frame by frame: `sink` (may be null) gets a copy of each frame and *last
+// becomes the GoF's last frame. Only the I-frame and the previous frame are held, so a GoF of
+// thousands of P-frames decodes in the memory of two (hardening case 4).
+Status DecodeGofFrames(const ParsedStream& s, size_t gof, const ReconstructedFrame* before, const FrameSink& sink,
+                       std::optional<ReconstructedFrame>* last) {
   const GofEntry& g = s.content.gofs[gof];
-  std::vector<ReconstructedFrame> frames;
+  std::optional<ReconstructedFrame> iframe, previous;
   GofState state;
   state.before = before;
   for (uint32_t t = g.first_frame; t < g.first_frame + g.frame_count; ++t) {
     auto t0 = Clock::now();
     const FrameChunk& chunk = s.content.frames[t];
     const std::vector<NodeTransform>* previous_rt =
-        frames.size() > 1 ? &frames.back().transforms : nullptr;  // none before the first P-frame
+        t > g.first_frame + 1 ? &previous->transforms : nullptr;  // none before the first P-frame
     Expected<ReconstructedFrame> f = chunk.type == format::FrameType::kIntra
                                          ? DecodeIntra(chunk)
-                                         : DecodePredicted(s, chunk, frames.back(), frames.front(), previous_rt, state);
+                                         : DecodePredicted(s, chunk, *previous, *iframe, previous_rt, state);
     if (!f.ok()) return f.status().WithContext("frame " + std::to_string(t));
+    EDMC_RETURN_IF_ERROR(CheckDecodedFrame(f->mesh, s.content.header.bbox).WithContext("frame " + std::to_string(t)));
     f->info = DescribeFrame(chunk, uint32_t(gof));
     f->seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    frames.push_back(std::move(f).value());
+    if (t == g.first_frame) iframe = *f;
+    if (sink) EDMC_RETURN_IF_ERROR(sink(ReconstructedFrame(*f)));
+    previous = std::move(f).value();
   }
-  return frames;
+  if (last) *last = std::move(previous);
+  return Status::Ok();
+}
+
+// The last frame of the GoF before `gof`, if `gof` carries its node set from it: decoded along
+// the chain of carried GoFs, front to back (a loop, not a recursion: chains can be long).
+Expected<std::optional<ReconstructedFrame>> FrameBefore(const ParsedStream& s, size_t gof) {
+  std::optional<ReconstructedFrame> last;
+  if (gof == 0 || !Carried(s, gof)) return last;
+  size_t first = gof - 1;
+  while (first > 0 && Carried(s, first)) --first;
+  for (size_t g = first; g < gof; ++g) {
+    std::optional<ReconstructedFrame> before = std::move(last);
+    EDMC_RETURN_IF_ERROR(DecodeGofFrames(s, g, before ? &*before : nullptr, nullptr, &last));
+  }
+  return last;
 }
 
 }  // namespace
 
 Expected<std::vector<ReconstructedFrame>> DecodeGof(const ParsedStream& s, size_t gof) {
   if (gof >= s.content.gofs.size()) return UsageError("no GoF " + std::to_string(gof));
-  if (!Carried(s, gof) || gof == 0) return DecodeGofAfter(s, gof, nullptr);
-  // A reused node set needs the previous GoF's last frame: decode back along the chain.
-  EDMC_ASSIGN_OR_RETURN(std::vector<ReconstructedFrame> before, DecodeGof(s, gof - 1));
-  return DecodeGofAfter(s, gof, &before.back());
+  EDMC_ASSIGN_OR_RETURN(std::optional<ReconstructedFrame> before, FrameBefore(s, gof));
+  std::vector<ReconstructedFrame> frames;
+  EDMC_RETURN_IF_ERROR(DecodeGofFrames(s, gof, before ? &*before : nullptr, [&](ReconstructedFrame&& f) {
+    frames.push_back(std::move(f));
+    return Status::Ok();
+  }, nullptr));
+  return frames;
 }
 
 Status DecodeFrames(const ParsedStream& s, size_t first, size_t end, const FrameSink& sink, Progress* progress) {
@@ -156,6 +181,9 @@ Status DecodeFrames(const ParsedStream& s, size_t first, size_t end, const Frame
     needed[g] = holds || (g + 1 < needed.size() && needed[g + 1] && Carried(s, g + 1));
   }
   std::optional<ReconstructedFrame> last;  // of the GoF decoded just before
+  const FrameSink wanted = [&](ReconstructedFrame&& f) {
+    return f.info.index >= first && f.info.index < end ? sink(std::move(f)) : Status::Ok();
+  };
   for (size_t g = 0; g < s.content.gofs.size(); ++g) {
     if (!needed[g]) {
       last.reset();
@@ -163,10 +191,8 @@ Status DecodeFrames(const ParsedStream& s, size_t first, size_t end, const Frame
     }
     if (IsCancelled(progress)) return Cancelled();
     Report(progress, Stage::kDecoding, int(s.content.gofs[g].first_frame), int(s.content.frames.size()));
-    EDMC_ASSIGN_OR_RETURN(std::vector<ReconstructedFrame> frames, DecodeGofAfter(s, g, last ? &*last : nullptr));
-    last = frames.back();
-    for (ReconstructedFrame& f : frames)
-      if (f.info.index >= first && f.info.index < end) EDMC_RETURN_IF_ERROR(sink(std::move(f)));
+    std::optional<ReconstructedFrame> before = std::move(last);
+    EDMC_RETURN_IF_ERROR(DecodeGofFrames(s, g, before ? &*before : nullptr, wanted, &last));
   }
   Report(progress, Stage::kDone, int(end), int(s.content.frames.size()));
   return Status::Ok();

@@ -96,6 +96,7 @@ class SequenceEncoder {
         Report(progress_, Stage::kLoading, int(done), int(total));
         return !IsCancelled(progress_);
       }));
+      EDMC_RETURN_IF_ERROR(ValidateSettingsFor(s_, extent));
       bbox = extent.bbox;
     }
     header_ = MakeHeader(s_, bbox, source_.size());

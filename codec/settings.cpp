@@ -35,4 +35,13 @@ Status ValidateSettings(const EncoderSettings& s) {
   return Status::Ok();
 }
 
+Status ValidateSettingsFor(const EncoderSettings& s, const SequenceExtent& extent) {
+  if (s.max_node_share <= 0) return Status::Ok();
+  const uint64_t most = uint64_t(s.max_node_share * double(extent.min_vertices));
+  if (uint64_t(s.nodes) <= most) return Status::Ok();
+  return UsageError("--nodes " + std::to_string(s.nodes) + " is more than a P-frame can use: the smallest frame has " +
+                    std::to_string(extent.min_vertices) + " vertices, so at most " + std::to_string(most) +
+                    " key nodes (a quarter of them; each node sends 6 values, each vertex has 3 coordinates)");
+}
+
 }  // namespace edmc

@@ -8,6 +8,7 @@
 #include "codec/geometry/mesh.h"
 #include "codec/iframe/draco_iframe.h"
 #include "codec/core/status.h"
+#include "codec/io/frame_source.h"
 
 namespace edmc {
 
@@ -16,6 +17,9 @@ struct EncoderSettings {
   bool intra_only = false;   // every frame an I-frame (the Draco all-intra baseline)
   IFrameSettings iframe;     // --qp, --level
   int nodes = 150;           // key nodes per GoF (the target count of the optimised layout)
+  // > 0: refuse (kUsage) more nodes than this share of the smallest frame's vertices, checked
+  // when the encoder measures the sequence. The CLI sets 1/4 (docs/hardening.md); 0 = no limit.
+  double max_node_share = 0;
   // Where the key nodes go (method.md 5): farthest-point sampling (uniform), a mesh
   // simplification's vertices (simplify), or the ADMM optimiser against the GoF's key frame.
   enum class NodeLayout : uint8_t { kUniform, kSimplify, kAdmm };
@@ -79,6 +83,9 @@ struct EncoderSettings {
 };
 
 Status ValidateSettings(const EncoderSettings& s);
+// The settings against the measured sequence: kUsage when --nodes passes max_node_share of the
+// smallest frame's vertex count.
+Status ValidateSettingsFor(const EncoderSettings& s, const SequenceExtent& extent);
 
 // The paper's codec: no residuals, fixed GoFs (no drift control, safety net or mode decision).
 inline EncoderSettings PaperSettings() {

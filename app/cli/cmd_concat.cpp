@@ -38,9 +38,9 @@ int RunConcat(int argc, char** argv) {
   if (!overwrite && std::filesystem::exists(out)) return Fail(IoError(out + ": exists (use -y to overwrite)"));
   std::vector<StreamContent> shards;
   for (const std::string& path : args->positionals()) {
-    Expected<std::vector<uint8_t>> bytes = ReadFileBytes(path);
+    Expected<MappedFile> bytes = MappedFile::Open(path, format::kMaxStreamFileBytes);
     if (!bytes.ok()) return Fail(bytes.status());
-    Expected<StreamContent> s = ReadStream(*bytes);
+    Expected<StreamContent> s = ReadStream(bytes->data(), bytes->size());
     if (!s.ok()) return Fail(s.status().WithContext(path));
     shards.push_back(std::move(s).value());
   }

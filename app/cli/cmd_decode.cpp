@@ -66,9 +66,9 @@ int RunDecode(int argc, char** argv) {
   Expected<int> threads = args->GetInt("--threads", 0);
   if (!threads.ok() || *threads < 0) return Fail(UsageError("--threads expects a count >= 0"));
 
-  Expected<std::vector<uint8_t>> bytes = ReadFileBytes(in);
-  if (!bytes.ok()) return Fail(bytes.status());
-  Expected<ParsedStream> stream = ParseStream(bytes->data(), bytes->size());
+  Expected<MappedFile> file = MappedFile::Open(in, format::kMaxStreamFileBytes);
+  if (!file.ok()) return Fail(file.status());
+  Expected<ParsedStream> stream = ParseStream(file->data(), file->size());
   if (!stream.ok()) return Fail(stream.status().WithContext(in));
   Expected<Range> range = FramesToDecode(args->get("--frames"), stream->content.frames.size());
   if (!range.ok()) return Fail(range.status());

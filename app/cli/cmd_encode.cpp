@@ -70,6 +70,7 @@ int RunEncode(int argc, char** argv) {
   EncoderSettings settings;
   settings.vertex_errors = false;  // the CLI never shows a per-vertex error map
   settings.keep_frames = false;    // nor the reconstruction: memory follows the GoF
+  settings.max_node_share = 0.25;  // --nodes past a quarter of the vertices is refused, not run for minutes
   if (Status s = ApplyEncoderFlags(*args, &settings); !s.ok()) return Fail(s);
   Expected<FrameRange> range = ParseFrameRange(args->get("--frames", "::"));
   if (!range.ok()) return Fail(range.status());

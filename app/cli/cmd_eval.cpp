@@ -49,7 +49,7 @@ bool IsStream(const std::string& path) {
 Expected<SequenceEvaluation> EvaluateStream(const std::string& source_input, const std::string& path,
                                             const std::optional<FrameRange>& range, const MetricOptions& options,
                                             Progress* progress) {
-  EDMC_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, ReadFileBytes(path));
+  EDMC_ASSIGN_OR_RETURN(const MappedFile bytes, MappedFile::Open(path, format::kMaxStreamFileBytes));
   Expected<ParsedStream> stream = ParseStream(bytes.data(), bytes.size());
   if (!stream.ok()) return stream.status().WithContext(path);
   const size_t frames = stream->content.frames.size(), first = stream->content.header.first_frame;

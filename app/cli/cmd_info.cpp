@@ -78,8 +78,8 @@ int RunInfo(int argc, char** argv) {
   std::optional<Args> args = ParseCommand(InfoSpec(), argc, argv, &exit_code);
   if (!args) return exit_code;
   const std::string& path = args->positionals()[0];
-  Expected<std::vector<uint8_t>> bytes = ReadFileBytes(path);
-  if (!bytes.ok()) return Fail(CorruptStream(bytes.status().message()));
+  Expected<MappedFile> bytes = MappedFile::Open(path, format::kMaxStreamFileBytes);
+  if (!bytes.ok()) return Fail(bytes.status());  // a missing input is exit 2, as in every command
   Expected<ParsedStream> s = ParseStream(bytes->data(), bytes->size());
   if (!s.ok()) return Fail(s.status().WithContext(path));
   PrintHeader(s->content, bytes->size());

@@ -15,7 +15,8 @@ std::vector<FlagSpec> EncoderFlagSpecs() {
       {"--lambda", "", "L", "admm: stop when every removal costs more than L (the price of one node, squared scene units);\n"
                             "the node count then follows from the content (default 0 = stop at --nodes)"},
       {"--key-frame", "", "RULE", "admm: the frame the nodes are fitted to: middle (default) or farthest (from the I-frame)"},
-      {"--qp", "", "BITS", "I-frame position quantisation bits (default 11)"},
+      {"--qp", "", "BITS", "I-frame position quantisation bits, 1..20 (default 11); capped at 20: past it Draco's\n"
+                           "encoder grows ~4x in time and memory per 2 bits (qp 30: 151 s, 3.7 GB for 4 small frames)"},
       {"--level", "", "L", "Draco compression level 0..10 (default 7)"},
       {"--residual", "", "off|auto|STEP", "per-vertex residuals along the normal after each prediction: auto (default) takes the\n"
                                            "I-frames' quantisation step; STEP is a step relative to the bbox diagonal (e.g. 0.0005);\n"

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -29,6 +30,42 @@ Expected<std::vector<uint8_t>> ReadFileBytes(const std::string& path) {
   if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size))
     return BadInput(path + ": read failed");
   return bytes;
+}
+
+Expected<MappedFile> MappedFile::Open(const std::string& path, uint64_t max_bytes) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return BadInput(path + (errno == ENOENT ? ": no such file" : ": cannot open: " + std::string(std::strerror(errno))));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return BadInput(path + ": not a regular file");
+  }
+  if (uint64_t(st.st_size) > max_bytes) {
+    ::close(fd);
+    return BadInput(path + ": " + std::to_string(st.st_size) + " bytes, more than the " + std::to_string(max_bytes) +
+                    " a file may have (docs/hardening.md)");
+  }
+  void* p = nullptr;
+  if (st.st_size > 0) {
+    p = ::mmap(nullptr, size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+    if (p == MAP_FAILED) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      return BadInput(path + ": cannot map: " + why);
+    }
+    ::madvise(p, size_t(st.st_size), MADV_SEQUENTIAL);  // readers go front to back
+  }
+  ::close(fd);  // the mapping keeps the file
+  return MappedFile(static_cast<const uint8_t*>(p), size_t(st.st_size));
+}
+
+MappedFile::MappedFile(MappedFile&& o) noexcept : data_(o.data_), size_(o.size_) {
+  o.data_ = nullptr;
+  o.size_ = 0;
+}
+
+MappedFile::~MappedFile() {
+  if (data_) ::munmap(const_cast<uint8_t*>(data_), size_);
 }
 
 Expected<AtomicFile> AtomicFile::Open(const std::string& path, bool overwrite) {

@@ -13,6 +13,30 @@ namespace edmc {
 // kBadInput naming the path when the file is missing or unreadable.
 Expected<std::vector<uint8_t>> ReadFileBytes(const std::string& path);
 
+// A file mapped read-only into memory: readers parse it in place, so a big input costs no
+// copy (and no RSS beyond the pages actually read). Open refuses with kBadInput a missing
+// file, something that is not a regular file, or one larger than `max_bytes` before reading
+// a byte of it (docs/hardening.md: the input size guard).
+class MappedFile {
+ public:
+  static Expected<MappedFile> Open(const std::string& path, uint64_t max_bytes);
+  MappedFile(MappedFile&& o) noexcept;
+  MappedFile& operator=(MappedFile&&) = delete;
+  ~MappedFile();
+  const uint8_t* data() const { return data_; }
+  size_t size() const { return size_; }
+  std::string_view text() const { return {reinterpret_cast<const char*>(data_), size_}; }
+
+ private:
+  MappedFile(const uint8_t* data, size_t size) : data_(data), size_(size) {}
+  const uint8_t* data_ = nullptr;  // null for an empty file
+  size_t size_ = 0;
+};
+
+// The largest mesh file a reader opens (1 GiB: about 25 million vertices of OBJ text, 100x
+// the largest capture frame we know of); past it a file is refused before it is read.
+inline constexpr uint64_t kMaxMeshFileBytes = 1ull << 30;
+
 // A file written in pieces that appears at `path` only when committed: the bytes go to
 // "path.tmp-XXXX" in the same folder, Commit() flushes and renames it into place, and a writer
 // destroyed without a commit removes the temporary file. Open fails with kIoError if `path`

@@ -47,5 +47,14 @@ inline constexpr uint32_t kMaxVerticesPerFrame = 1u << 26;
 inline constexpr uint32_t kMaxNodes = 1u << 16;
 inline constexpr uint32_t kMaxNodeSets = kMaxFrames;  // at most one per GoF
 inline constexpr uint32_t kMaxChunkBytes = 1u << 30;
+// The largest .edm file a reader maps (64 GiB; a 20k-vertex capture takes ~1 MB a second).
+inline constexpr uint64_t kMaxStreamFileBytes = 1ull << 36;
+// The coordinate range of the codec (docs/hardening.md): source frames and the header's
+// bounding box lie within +-kMaxAbsCoordinate scene units. float32 still resolves 0.06 units at
+// 1e6, so this covers metres, millimetres and odd capture units; a 1e30 is a broken exporter.
+inline constexpr float kMaxAbsCoordinate = 1e6f;
+// A decoded vertex farther than this many bbox diagonals from the bbox centre is implausible:
+// every vertex the encoder sends lies within the bbox plus its drift bound (1% by default).
+inline constexpr float kMaxDecodedReach = 10;
 
 }  // namespace edmc::format

@@ -124,7 +124,9 @@ Status CheckDracoHeader(const uint8_t* data, size_t size, size_t max_vertices) {
 }  // namespace
 
 Status ValidateIFrameSettings(const IFrameSettings& s) {
-  if (s.qp < 1 || s.qp > 30) return UsageError("--qp must be in 1..30 (got " + std::to_string(s.qp) + ")");
+  if (s.qp < 1 || s.qp > kMaxEncoderQp)
+    return UsageError("--qp must be in 1.." + std::to_string(kMaxEncoderQp) + " (got " + std::to_string(s.qp) +
+                      "; capped where Draco stays fast, see edmc encode --help)");
   if (s.level < 0 || s.level > 10) return UsageError("--level must be in 0..10 (got " + std::to_string(s.level) + ")");
   return Status::Ok();
 }

@@ -16,6 +16,13 @@ struct IFrameSettings {
   int level = 7;   // compression level 0..10 (Draco speed = 10 - level)
 };
 
+// The largest --qp the encoder takes. Past 20 bits Draco 1.5.5's entropy estimate grows about
+// 4x in time and memory per 2 bits on small meshes (CesiumMan, 4 frames: qp 20 0.3 s / 16 MB,
+// 22 0.6 s / 39 MB, 24 2.5 s / 73 MB, 26 11.5 s / 267 MB, 30 151 s / 3.7 GB), and 20 bits already
+// resolve 1e-6 of the bbox side, finer than a float32 capture. Streams of up to qp 30 decode.
+inline constexpr int kMaxEncoderQp = 20;
+
+// kUsage unless qp is in 1..kMaxEncoderQp and level in 0..10.
 Status ValidateIFrameSettings(const IFrameSettings& s);
 
 // Encodes `mesh` with Draco. kBadInput if Draco refuses it.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <unordered_set>
 
 namespace edmc {
@@ -123,6 +124,23 @@ Status ValidateMesh(const Mesh& mesh, const std::string& name) {
                         " out of range (" + std::to_string(mesh.positions.size()) + " vertices)");
     }
   }
+  return Status::Ok();
+}
+
+}  // namespace edmc
+
+namespace edmc {
+
+Status CheckCoordinateRange(const Mesh& mesh, const std::string& name) {
+  static const char* const kAxis[3] = {"x", "y", "z"};
+  for (size_t v = 0; v < mesh.positions.size(); ++v)
+    for (int k = 0; k < 3; ++k)
+      if (!(std::fabs(mesh.positions[v][k]) <= format::kMaxAbsCoordinate)) {
+        char value[32];
+        std::snprintf(value, sizeof value, "%g", double(mesh.positions[v][k]));
+        return BadInput((name.empty() ? "" : name + ": ") + "vertex " + std::to_string(v) + ": " + kAxis[k] + " = " +
+                        value + " is outside the input range +-1e6 scene units (docs/hardening.md)");
+      }
   return Status::Ok();
 }
 

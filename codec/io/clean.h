@@ -8,6 +8,7 @@
 #include <string>
 
 #include "codec/geometry/mesh.h"
+#include "codec/core/format.h"
 #include "codec/core/status.h"
 
 namespace edmc {
@@ -32,6 +33,11 @@ struct MeshCleanReport {
 // ValidateMesh; a face with an out-of-range index is dropped as degenerate rather than read.
 // Deterministic: the result depends only on the input.
 Mesh CleanMesh(Mesh mesh, MeshCleanReport* report);
+
+// Ok, or kBadInput "<name>: vertex 3: x = 1e+30 is outside the input range ..." for the first
+// coordinate past format::kMaxAbsCoordinate (+-1e6: a 1e30 would overflow the squared distances
+// the solver and the metrics sum).
+Status CheckCoordinateRange(const Mesh& mesh, const std::string& name);
 
 // Ok, or kBadInput "<name>: face 12: index 99 out of range (50 vertices)" /
 // "<name>: vertex 3: y is nan" for the first bad element. Does not require a non-empty mesh.

@@ -63,9 +63,14 @@ class FileFrames : public FrameSource {
 struct SequenceExtent {
   Aabb bbox;
   uint64_t vertices = 0;
+  uint64_t min_vertices = 0;  // of the smallest frame (the most key nodes a GoF can have)
 };
+// Consecutive frames whose bounding-box diagonals differ by more than this factor are refused:
+// a human does not grow 10x in 1/30 s; mixed units (m and mm) or a stray far-away vertex do.
+inline constexpr double kMaxScaleJump = 10;
 // One pass over the source (a file source reads each frame and, beyond its window, drops it).
-// `progress(done, total)` may return false to cancel (kCancelled).
+// `progress(done, total)` may return false to cancel (kCancelled). kBadInput for a frame with
+// a coordinate outside the input range (CheckCoordinateRange) or a scale jump (kMaxScaleJump).
 Expected<SequenceExtent> MeasureExtent(FrameSource& source, const LoadProgress& progress = {});
 
 }  // namespace edmc

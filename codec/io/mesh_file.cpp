@@ -30,9 +30,12 @@ bool IsMeshFileName(const std::string& path) {
 
 Expected<Mesh> ReadMesh(const std::string& path, MeshCleanReport* report) {
   const std::string ext = LowerExtension(path);
-  if (ext == ".obj") return ReadObj(path, report);
-  if (ext == ".ply") return ReadPly(path, report);
-  return BadInput(path + ": unsupported mesh format '" + ext + "' (expected .obj or .ply)");
+  if (ext != ".obj" && ext != ".ply")
+    return BadInput(path + ": unsupported mesh format '" + ext + "' (expected .obj or .ply)");
+  EDMC_ASSIGN_OR_RETURN(Mesh mesh, ext == ".obj" ? ReadObj(path, report) : ReadPly(path, report));
+  // A frame for the codec (DecodeObj / DecodePly stay faithful to any finite float).
+  EDMC_RETURN_IF_ERROR(CheckCoordinateRange(mesh, path));
+  return mesh;
 }
 
 Status WriteMesh(const std::string& path, const Mesh& mesh, bool overwrite) {

@@ -1,4 +1,4 @@
-// Reading and writing single mesh files: Wavefront OBJ (v/f lines, via tinyobjloader) and PLY
+// Reading and writing single mesh files: Wavefront OBJ (v/f lines, our own strict parser) and PLY
 // (ascii, binary little and big endian, our own reader). Every reader validates and then cleans
 // (codec/io/clean.h), so what comes out is a triangle mesh the codec can use as is.
 //
@@ -24,6 +24,8 @@ namespace edmc {
 // after cleaning), face index that is 0, negative (OBJ relative indices are not supported) or
 // out of range, NaN/Inf or unparsable coordinate, a PLY header that promises more data than
 // the file holds or absurd counts, or an unsupported PLY layout. Polygons are fan-triangulated.
+// ReadMesh also refuses a coordinate outside the codec's range (CheckCoordinateRange, +-1e6);
+// every reader refuses a file above kMaxMeshFileBytes before reading it.
 Expected<Mesh> ReadMesh(const std::string& path, MeshCleanReport* report = nullptr);
 Expected<Mesh> ReadObj(const std::string& path, MeshCleanReport* report = nullptr);
 Expected<Mesh> ReadPly(const std::string& path, MeshCleanReport* report = nullptr);

@@ -300,8 +300,8 @@ Expected<Mesh> DecodePly(const uint8_t* data, size_t size, const std::string& na
 }
 
 Expected<Mesh> ReadPly(const std::string& path, MeshCleanReport* report) {
-  EDMC_ASSIGN_OR_RETURN(const std::vector<uint8_t> bytes, ReadFileBytes(path));
-  return DecodePly(bytes.data(), bytes.size(), path, report);
+  EDMC_ASSIGN_OR_RETURN(const MappedFile file, MappedFile::Open(path, kMaxMeshFileBytes));
+  return DecodePly(file.data(), file.size(), path, report);
 }
 
 std::vector<uint8_t> EncodePly(const Mesh& mesh) {

@@ -104,16 +104,24 @@ std::string ApplyLine(const std::vector<std::string_view>& w, Header* header, bo
 
 }  // namespace
 
+constexpr size_t kMaxHeaderBytes = 1 << 16;
+
 Expected<Header> ParseHeader(const uint8_t* data, size_t size, const std::string& name) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const std::string prefix = mesh_io::Prefix(name);
   Header header;
   bool has_format = false;
   size_t pos = 0;
+  // A header is a few hundred bytes: garbage without a newline fails here, not after a scan of
+  // the whole file.
+  const std::string_view head = text.substr(0, kMaxHeaderBytes);
+  if (head.substr(0, 3) != "ply") return BadInput(prefix + "not a PLY file (first line is not 'ply')");
   for (size_t line_number = 1;; ++line_number) {
-    const size_t end = text.find('\n', pos);
+    const size_t end = head.find('\n', pos);
     if (end == std::string_view::npos)
-      return BadInput(prefix + (line_number == 1 ? "not a PLY file (no header)" : "PLY header has no end_header line"));
+      return BadInput(prefix + (line_number == 1 ? "not a PLY file (no header)"
+                                                 : "PLY header has no end_header line in its first " +
+                                                       std::to_string(kMaxHeaderBytes) + " bytes"));
     std::string_view line = text.substr(pos, end - pos);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     pos = end + 1;

@@ -1,6 +1,7 @@
 #include "codec/stream/chunks.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "codec/core/byte_io.h"
@@ -29,6 +30,52 @@ std::vector<uint8_t> EncodeHeader(const SequenceHeader& h) {
   w.U32(h.segment_frames);
   return w.take();
 }
+
+namespace {
+
+std::string Number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+// The bounding box every bbox-relative step derives from: finite, within the coordinate range,
+// not inverted and not a point.
+Status CheckBox(const Aabb& b) {
+  for (int i = 0; i < 3; ++i)
+    if (!(std::fabs(b.min[i]) <= kMaxAbsCoordinate && std::fabs(b.max[i]) <= kMaxAbsCoordinate && b.min[i] <= b.max[i]))
+      return CorruptStream("sequence header: bounding box [" + Number(b.min[i]) + ", " + Number(b.max[i]) + "] on axis " +
+                           std::to_string(i) + " is not finite, inverted or beyond +-1e6");
+  if (!(b.diagonal() > 0)) return CorruptStream("sequence header: the bounding box is a single point");
+  return Status::Ok();
+}
+
+// Values an encoder can write (docs/hardening.md, "Stream plausibility"): a stream past them is
+// implausible even with valid checksums, and is refused before any frame is decoded.
+Status CheckHeaderRanges(const SequenceHeader& h) {
+  if (h.gof_size < 1 || h.gof_size > kMaxFrames || h.segment_frames > kMaxFrames)
+    return CorruptStream("sequence header: GoF size " + std::to_string(h.gof_size) + " or segment length " +
+                         std::to_string(h.segment_frames) + " out of range");
+  if (h.qp < 1 || h.qp > 30 || h.level > 10)
+    return CorruptStream("sequence header: Draco qp " + std::to_string(h.qp) + " / level " + std::to_string(h.level) +
+                         " out of range (1..30 / 0..10)");
+  EDMC_RETURN_IF_ERROR(CheckBox(h.bbox));
+  if (h.rt_coding != RtCoding::kQuantizedAdaptive) {  // the steps are unused and written as 0
+    if (h.rotation_step != 0 || h.translation_step != 0)
+      return CorruptStream("sequence header: quantisation steps " + Number(h.rotation_step) + " / " +
+                           Number(h.translation_step) + " in the Huffman mode (must be 0)");
+    return Status::Ok();
+  }
+  // An encoder's steps: rotation in (0, 1) rad, translation in (0, 1) x the diagonal.
+  if (!(h.rotation_step > 0 && h.rotation_step <= 1))
+    return CorruptStream("sequence header: rotation step " + Number(h.rotation_step) + " rad out of range (0, 1]");
+  if (!(h.translation_step > 0 && h.translation_step <= h.bbox.diagonal()))
+    return CorruptStream("sequence header: translation step " + Number(h.translation_step) +
+                         " out of range (0, bbox diagonal " + Number(h.bbox.diagonal()) + "]");
+  return Status::Ok();
+}
+
+}  // namespace
 
 Expected<SequenceHeader> DecodeHeader(const ChunkView& c) {
   if (c.size != kHeaderBytesV10 && c.size != kHeaderBytes)
@@ -61,11 +108,8 @@ Expected<SequenceHeader> DecodeHeader(const ChunkView& c) {
   h.rt_coding = RtCoding(coding);
   if (h.binding_q < 1 || h.binding_q > 16)
     return CorruptStream("sequence header: binding q " + std::to_string(h.binding_q) + " out of range");
-  bool quantised = h.rt_coding == RtCoding::kQuantizedAdaptive;
-  if (quantised && !(h.rotation_step > 0 && h.translation_step > 0 && std::isfinite(h.rotation_step) &&
-                     std::isfinite(h.translation_step)))
-    return CorruptStream("sequence header: invalid quantisation steps");
   if (!r.at_end()) return CorruptStream("sequence header: unexpected trailing bytes");
+  EDMC_RETURN_IF_ERROR(CheckHeaderRanges(h));
   return h;
 }
 

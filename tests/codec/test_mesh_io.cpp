@@ -202,7 +202,7 @@ TEST(MeshIo, MalformedObjIsBadInputNamingFileAndElement) {
   ExpectBadInput(ObjStatus(tri + "f 1 2 3\nf 1 2 4\n"), {"t.obj", "face 1", "index 4 out of range", "3 vertices"});
   ExpectBadInput(ObjStatus(tri + "f -1 -2 -3\n"), {"t.obj", "face 0", "negative index -1"});
   ExpectBadInput(ObjStatus(tri + "f 0 1 2\n"), {"t.obj", "face 0", "index 0"});
-  ExpectBadInput(ObjStatus(tri + "f 1 2 3\nf 1 a 3\n"), {"t.obj", "face 1", "index 0"});
+  ExpectBadInput(ObjStatus(tri + "f 1 2 3\nf 1 a 3\n"), {"t.obj", "face 1", "index 'a' is not a number"});
   ExpectBadInput(ObjStatus("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"), {"t.obj", "line 2", "vertex 1", "'nan'"});
   ExpectBadInput(ObjStatus("v 0 0 0\n\nv 0 -inf 0\nf 1 2 2\n"), {"line 3", "vertex 1", "not finite"});
   ExpectBadInput(ObjStatus("v 0 0 1e39\n"), {"line 1", "vertex 0", "overflows"});

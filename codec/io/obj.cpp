@@ -8,6 +8,7 @@
 // byte or at the line-length guard, not after the whole file was read.
 #include <charconv>
 #include <cmath>
+#include <cstring>
 
 #include "codec/core/file_util.h"
 #include "codec/core/format.h"
@@ -61,17 +62,17 @@ class ObjParser {
  private:
   std::string Where() const { return Prefix(name_) + "line " + std::to_string(line_number_) + ": "; }
 
-  // Lines end at "\n", "\r\n" or a lone "\r" (as tinyobjloader split them).
+  // Lines end at "\n", "\r\n" or a lone "\r" (as tinyobjloader split them). memchr does the
+  // scanning: this loop is most of the parse time of a large frame.
   Expected<bool> NextLine(std::string_view* line) {
     if (pos_ >= text_.size()) return false;
     ++line_number_;
     const char* begin = text_.data() + pos_;
     const size_t left = text_.size() - pos_, limit = std::min(left, kMaxLineBytes + 1);
-    size_t n = 0;
-    while (n < limit && begin[n] != '\n' && begin[n] != '\r') {
-      if (begin[n] == '\0') return BadInput(Where() + "NUL byte: binary data, not an OBJ text file");
-      ++n;
-    }
+    const void* newline = std::memchr(begin, '\n', limit);
+    size_t n = newline ? size_t(static_cast<const char*>(newline) - begin) : limit;
+    if (const void* cr = std::memchr(begin, '\r', n)) n = size_t(static_cast<const char*>(cr) - begin);
+    if (std::memchr(begin, '\0', n)) return BadInput(Where() + "NUL byte: binary data, not an OBJ text file");
     if (n > kMaxLineBytes)
       return BadInput(Where() + "longer than " + std::to_string(kMaxLineBytes) + " bytes: not an OBJ text file");
     *line = std::string_view(begin, n);
@@ -114,8 +115,10 @@ class ObjParser {
     const size_t slash = token.find('/');
     const std::string_view v = token.substr(0, slash);
     int64_t index = 0;
-    const char* why = mesh_io::ParseIntegerToken(v, &index);
-    if (why) return "index '" + std::string(v.substr(0, 40)) + "' " + why;
+    if (!PlainIndex(v, &index)) {  // signs, overflow, junk: the careful parser names the fault
+      const char* why = mesh_io::ParseIntegerToken(v, &index);
+      if (why) return "index '" + std::string(v.substr(0, 40)) + "' " + why;
+    }
     if (index == 0) return "index 0 (OBJ indices start at 1)";
     if (index < 0) return "negative index " + std::to_string(index) + " (relative indices are not supported)";
     if (index > int64_t(format::kMaxVerticesPerFrame))
@@ -125,6 +128,18 @@ class ObjParser {
       return "corner '" + std::string(token.substr(0, 40)) + "' is not v, v/vt, v//vn or v/vt/vn";
     corners->push_back(uint32_t(index - 1));
     return "";
+  }
+
+  // 1 to 9 digits (below 2^31, cannot overflow): the common case, without from_chars.
+  static bool PlainIndex(std::string_view v, int64_t* out) {
+    if (v.empty() || v.size() > 9) return false;
+    int64_t x = 0;
+    for (char c : v) {
+      if (c < '0' || c > '9') return false;
+      x = x * 10 + (c - '0');
+    }
+    *out = x;
+    return true;
   }
 
   // "vt", "vt/vn" or "/vn" after the first slash: integers or empty.

@@ -36,7 +36,7 @@ Status ValidateSettings(const EncoderSettings& s) {
 }
 
 Status ValidateSettingsFor(const EncoderSettings& s, const SequenceExtent& extent) {
-  if (s.max_node_share <= 0) return Status::Ok();
+  if (s.max_node_share <= 0 || s.intra_only) return Status::Ok();
   const uint64_t most = uint64_t(s.max_node_share * double(extent.min_vertices));
   if (uint64_t(s.nodes) <= most) return Status::Ok();
   return UsageError("--nodes " + std::to_string(s.nodes) + " is more than a P-frame can use: the smallest frame has " +

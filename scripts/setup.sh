@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package edmc needs to build, test and run (idempotent).
-# Used by README.md's two commands and by .ci/run.
+# Used by README.md's two commands and by .ci/run. clang-14 and libclang-rt-14-dev (its
+# libFuzzer and sanitizer runtimes) build the fuzz harnesses (scripts/fuzz.sh).
 set -euo pipefail
 
 PACKAGES=(
@@ -10,6 +11,7 @@ PACKAGES=(
   libglfw3-dev libimgui-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev libopengl-dev libglx-dev libgl1-mesa-dri
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth fonts-dejavu-core parallel ffmpeg
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

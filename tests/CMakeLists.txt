@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # Shared helpers for tests: generated meshes and sequences, data locations.
 file(GLOB EDMC_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+list(APPEND EDMC_TEST_SUPPORT ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/stream_reseal.cpp)  # the fuzz mutator, tested
 add_library(edmc_test_support STATIC ${EDMC_TEST_SUPPORT})
 target_link_libraries(edmc_test_support PUBLIC edmc_codec GTest::gtest PRIVATE edmc_warnings)
 target_include_directories(edmc_test_support PUBLIC ${CMAKE_SOURCE_DIR})
@@ -10,6 +11,7 @@ target_compile_definitions(edmc_test_support PUBLIC
   EDMC_SHARED_DATA_DIR="${EDMC_SHARED_DATA_DIR}"
   EDMC_ASSETS_DIR="${EDMC_ASSETS_DIR}"
   EDMC_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+  EDMC_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus"
   EDMC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 

@@ -70,8 +70,10 @@ int RunEncode(int argc, char** argv) {
   EncoderSettings settings;
   settings.vertex_errors = false;  // the CLI never shows a per-vertex error map
   settings.keep_frames = false;    // nor the reconstruction: memory follows the GoF
-  settings.max_node_share = 0.25;  // --nodes past a quarter of the vertices is refused, not run for minutes
   if (Status s = ApplyEncoderFlags(*args, &settings); !s.ok()) return Fail(s);
+  // An explicit --nodes past a quarter of the vertices is refused, not run for minutes (the
+  // default 150 is left to the encoder, which clamps it on a small mesh as it always did).
+  if (args->has("--nodes")) settings.max_node_share = 0.25;
   Expected<FrameRange> range = ParseFrameRange(args->get("--frames", "::"));
   if (!range.ok()) return Fail(range.status());
   settings.first_frame = uint32_t(range->first);

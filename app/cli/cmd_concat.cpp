@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "app/cli/commands.h"
+#include "app/cli/output_folder.h"
 #include "app/common/args.h"
 #include "app/common/exit_codes.h"
 #include "codec/core/file_util.h"
@@ -35,7 +36,7 @@ int RunConcat(int argc, char** argv) {
   const std::string out = args->get("--output");
   if (out.empty()) return Fail(UsageError("edmc concat: -o OUT.edm is required"));
   const bool overwrite = args->has("--yes");
-  if (!overwrite && std::filesystem::exists(out)) return Fail(IoError(out + ": exists (use -y to overwrite)"));
+  if (Status s = CheckOutputFile(out, overwrite); !s.ok()) return Fail(s);
   std::vector<StreamContent> shards;
   for (const std::string& path : args->positionals()) {
     Expected<MappedFile> bytes = MappedFile::Open(path, format::kMaxStreamFileBytes);

@@ -90,7 +90,7 @@ int RunDecode(int argc, char** argv) {
         ++decoded;
         if (!folder) return Status::Ok();
         EDMC_ASSIGN_OR_RETURN(std::string path, folder->PathFor(FrameName(f.info.index, ext)));
-        return WriteMesh(path, f.mesh, true);
+        return WriteMesh(path, f.mesh, true, /*sync=*/false);  // the folder is synced once at Commit
       }, &progress);
     });
   }

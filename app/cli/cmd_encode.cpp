@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "app/cli/commands.h"
+#include "app/cli/output_folder.h"
 #include "app/cli/progress_printer.h"
 #include "app/common/encoder_flags.h"
 #include "app/common/exit_codes.h"
@@ -65,7 +66,7 @@ int RunEncode(int argc, char** argv) {
   std::string out = args->get("--output");
   if (out.empty()) return Fail(UsageError("edmc encode: -o OUT.edm is required"));
   bool overwrite = args->has("--yes"), quiet = args->has("--quiet");
-  if (!overwrite && std::filesystem::exists(out)) return Fail(IoError(out + ": exists (use -y to overwrite)"));
+  if (Status s = CheckOutputFile(out, overwrite); !s.ok()) return Fail(s);  // before minutes of work
 
   EncoderSettings settings;
   settings.vertex_errors = false;  // the CLI never shows a per-vertex error map

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "app/cli/commands.h"
+#include "app/cli/output_folder.h"
 #include "app/cli/eval_report.h"
 #include "app/cli/progress_printer.h"
 #include "app/common/args.h"
@@ -123,6 +124,9 @@ int RunEval(int argc, char** argv) {
 
   Expected<int> threads = args->GetInt("--threads", 0);
   if (!threads.ok() || *threads < 0) return Fail(UsageError("--threads expects a count >= 0"));
+  for (const char* flag : {"--json", "--csv"})  // report files follow the output rule, checked before the work
+    if (const std::string f = args->get(flag); !f.empty() && f != "-")
+      if (Status s = CheckOutputFile(f, overwrite); !s.ok()) return Fail(s);
 
   Progress progress;
   Expected<SequenceEvaluation> e = InternalError("not run");

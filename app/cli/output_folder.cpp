@@ -1,12 +1,26 @@
 #include "app/cli/output_folder.h"
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 namespace edmc::cli {
 
 namespace fs = std::filesystem;
+
+Status CheckOutputFile(const std::string& path, bool overwrite) {
+  std::error_code ec;
+  const fs::path target(path);
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, ec)) return IoError(path + ": folder " + parent.string() + " does not exist");
+  if (!overwrite && fs::exists(target, ec)) return IoError(path + ": exists (use -y to overwrite)");
+  return Status::Ok();
+}
 
 Expected<OutputFolder> OutputFolder::Open(const std::string& dir, bool overwrite) {
   std::error_code ec;
@@ -43,6 +57,12 @@ Expected<std::string> OutputFolder::PathFor(const std::string& name) {
 
 Status OutputFolder::Commit() {
   std::error_code ec;
+  // The files were written without a sync each: one syncfs flushes them all before they appear.
+  if (const int fd = ::open(temp_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); fd >= 0) {
+    const bool synced = ::syncfs(fd) == 0;
+    ::close(fd);
+    if (!synced) return IoError(dir_ + ": cannot flush the frames: " + std::strerror(errno));
+  }
   if (!fs::exists(dir_, ec)) {  // a new folder: one rename puts everything in place
     fs::rename(temp_, dir_, ec);
     if (ec) return IoError(dir_ + ": cannot move the output into place: " + ec.message());

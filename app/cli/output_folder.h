@@ -15,6 +15,11 @@
 
 namespace edmc::cli {
 
+// The output rule for a single file, checked before any work: kIoError "<path>: folder X does
+// not exist" when the folder that would hold `path` is missing, or "<path>: exists (use -y to
+// overwrite)" when it exists and overwriting is off.
+Status CheckOutputFile(const std::string& path, bool overwrite);
+
 class OutputFolder {
  public:
   // kIoError when the parent of `dir` does not exist or the temporary folder cannot be made.

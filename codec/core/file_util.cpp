@@ -68,7 +68,7 @@ MappedFile::~MappedFile() {
   if (data_) ::munmap(const_cast<uint8_t*>(data_), size_);
 }
 
-Expected<AtomicFile> AtomicFile::Open(const std::string& path, bool overwrite) {
+Expected<AtomicFile> AtomicFile::Open(const std::string& path, bool overwrite, bool sync) {
   std::error_code ec;
   if (!overwrite && fs::exists(path, ec)) return IoError(path + ": exists (use -y to overwrite)");
   fs::path target(path);
@@ -77,10 +77,11 @@ Expected<AtomicFile> AtomicFile::Open(const std::string& path, bool overwrite) {
   std::string tmp = path + ".tmp-XXXXXX";
   int fd = mkstemp(tmp.data());
   if (fd < 0) return IoError(path + ": cannot create temporary file: " + std::strerror(errno));
-  return AtomicFile(path, tmp, fd);
+  return AtomicFile(path, tmp, fd, sync);
 }
 
-AtomicFile::AtomicFile(AtomicFile&& o) noexcept : path_(std::move(o.path_)), tmp_(std::move(o.tmp_)), fd_(o.fd_) {
+AtomicFile::AtomicFile(AtomicFile&& o) noexcept
+    : path_(std::move(o.path_)), tmp_(std::move(o.tmp_)), fd_(o.fd_), sync_(o.sync_) {
   o.fd_ = -1;
 }
 
@@ -108,7 +109,7 @@ Status AtomicFile::Commit() {
   fchmod(fd_, 0644);
   const int fd = fd_;
   fd_ = -1;
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  if ((sync_ && ::fsync(fd) != 0) || ::close(fd) != 0) {
     ::unlink(tmp_.c_str());
     return IoError(path_ + ": cannot flush: " + std::strerror(errno));
   }
@@ -120,8 +121,8 @@ Status AtomicFile::Commit() {
   return Status::Ok();
 }
 
-Status WriteFileAtomic(const std::string& path, std::string_view bytes, bool overwrite) {
-  EDMC_ASSIGN_OR_RETURN(AtomicFile file, AtomicFile::Open(path, overwrite));
+Status WriteFileAtomic(const std::string& path, std::string_view bytes, bool overwrite, bool sync) {
+  EDMC_ASSIGN_OR_RETURN(AtomicFile file, AtomicFile::Open(path, overwrite, sync));
   EDMC_RETURN_IF_ERROR(file.Write(bytes.data(), bytes.size()));
   return file.Commit();
 }

@@ -43,7 +43,9 @@ inline constexpr uint64_t kMaxMeshFileBytes = 1ull << 30;
 // exists and !overwrite, or if its folder does not exist.
 class AtomicFile {
  public:
-  static Expected<AtomicFile> Open(const std::string& path, bool overwrite);
+  // sync = false skips the fsync at Commit: for files inside a folder that is itself put in
+  // place at the end and synced once (the decoder's OutputFolder; 4000 fsyncs cost 10 s).
+  static Expected<AtomicFile> Open(const std::string& path, bool overwrite, bool sync = true);
   AtomicFile(AtomicFile&& o) noexcept;
   AtomicFile& operator=(AtomicFile&&) = delete;
   ~AtomicFile();
@@ -51,18 +53,20 @@ class AtomicFile {
   Status Commit();
 
  private:
-  AtomicFile(std::string path, std::string tmp, int fd) : path_(std::move(path)), tmp_(std::move(tmp)), fd_(fd) {}
+  AtomicFile(std::string path, std::string tmp, int fd, bool sync)
+      : path_(std::move(path)), tmp_(std::move(tmp)), fd_(fd), sync_(sync) {}
   std::string path_, tmp_;
   int fd_ = -1;
+  bool sync_ = true;
 };
 
 // Writes `bytes` to `path` through "path.tmp-XXXX" + rename, so a crash never leaves a partial
 // file. With overwrite=false an existing `path` is an error (kIoError) and is left untouched.
-Status WriteFileAtomic(const std::string& path, std::string_view bytes, bool overwrite);
+Status WriteFileAtomic(const std::string& path, std::string_view bytes, bool overwrite, bool sync = true);
 inline Status WriteFileAtomic(const std::string& path, const std::vector<uint8_t>& bytes,
-                              bool overwrite) {
+                              bool overwrite, bool sync = true) {
   return WriteFileAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()),
-                                                bytes.size()), overwrite);
+                                                bytes.size()), overwrite, sync);
 }
 
 }  // namespace edmc

@@ -38,14 +38,14 @@ Expected<Mesh> ReadMesh(const std::string& path, MeshCleanReport* report) {
   return mesh;
 }
 
-Status WriteMesh(const std::string& path, const Mesh& mesh, bool overwrite) {
+Status WriteMesh(const std::string& path, const Mesh& mesh, bool overwrite, bool sync) {
   const std::string ext = LowerExtension(path);
   if (ext != ".obj" && ext != ".ply")
     return UsageError(path + ": cannot write mesh format '" + ext + "' (use .obj or .ply)");
   Status valid = ValidateMesh(mesh, path);
   if (!valid.ok()) return InternalError("refusing to write an invalid mesh: " + valid.message());
-  if (ext == ".obj") return WriteFileAtomic(path, EncodeObj(mesh), overwrite);
-  return WriteFileAtomic(path, EncodePly(mesh), overwrite);
+  if (ext == ".obj") return WriteFileAtomic(path, EncodeObj(mesh), overwrite, sync);
+  return WriteFileAtomic(path, EncodePly(mesh), overwrite, sync);
 }
 
 namespace mesh_io {

@@ -46,7 +46,8 @@ std::vector<uint8_t> EncodePly(const Mesh& mesh);
 // Encodes by extension (.obj, or .ply = binary little endian; else kUsage) and writes through
 // WriteFileAtomic (kIoError if `path` exists and !overwrite, or on a write failure).
 // An invalid mesh (ValidateMesh fails) is refused with kInternal: it is a caller's bug.
-Status WriteMesh(const std::string& path, const Mesh& mesh, bool overwrite);
+// sync = false: no fsync (AtomicFile::Open), for a folder the caller syncs once.
+Status WriteMesh(const std::string& path, const Mesh& mesh, bool overwrite, bool sync = true);
 
 // True if `path` ends in .obj or .ply (case-insensitive): the files a sequence folder holds.
 bool IsMeshFileName(const std::string& path);

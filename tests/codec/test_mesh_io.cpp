@@ -213,6 +213,22 @@ TEST(MeshIo, MalformedObjIsBadInputNamingFileAndElement) {
   EXPECT_TRUE(ObjStatus("v 1e-60 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").ok());
 }
 
+// The strict parser (issue 11): 64-bit indices, corner syntax, binary data and line length.
+TEST(MeshIo, ObjParserRefusesWhatTinyobjloaderBent) {
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  EXPECT_TRUE(ObjStatus(tri + "f 1/1/1 2//3 +3/7\n").ok());
+  ExpectBadInput(ObjStatus(tri + "f 1 2 4294967297\n"), {"face 0", "index 4294967297 out of range"});
+  ExpectBadInput(ObjStatus(tri + "f 1 2 99999999999999999999\n"), {"face 0", "is out of range"});
+  ExpectBadInput(ObjStatus(tri + "f 1 2 3a\n"), {"face 0", "index '3a' is not a number"});
+  ExpectBadInput(ObjStatus(tri + "f 1/x 2 3\n"), {"face 0", "corner '1/x'"});
+  ExpectBadInput(ObjStatus(tri + "f 1/2/3/4 2 3\n"), {"face 0", "corner '1/2/3/4'"});
+  ExpectBadInput(ObjStatus(tri + std::string("# \0\nf 1 2 3\n", 12)), {"line 4", "NUL byte"});
+  ExpectBadInput(ObjStatus(tri + "# " + std::string(70000, 'x') + "\nf 1 2 3\n"), {"line 4", "longer than 65536"});
+  // A face may name a vertex defined after it; the first wrong face is reported, in face order.
+  EXPECT_TRUE(ObjStatus("f 1 2 3\n" + tri).ok());
+  ExpectBadInput(ObjStatus(tri + "f 1 2 9\nf 0 1 2\n"), {"face 0", "index 9 out of range"});
+}
+
 TEST(MeshIo, ReadMeshFileErrorsNameThePath) {
   const std::string dir = test::TempDir("mesh_io_files");
   ExpectBadInput(ReadMesh(dir + "/absent.obj").status(), {dir + "/absent.obj"});

@@ -51,6 +51,8 @@ Expected<std::shared_ptr<const GofModel>> ModelFor(const ParsedStream& s, const 
 struct GofState {
   std::optional<ResidualTopology> topology;  // built at the GoF's first residual chunk
   const ReconstructedFrame* before = nullptr;  // the previous GoF's last frame (node-set reuse)
+  RtTablesPtr tables;            // the entropy tables its P-frames use, and their 1-based index
+  uint32_t tables_index = 0;
 };
 
 Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameChunk& chunk,
@@ -61,7 +63,11 @@ Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameC
   if (!f.model || previous.info.node_set != chunk.node_set) {  // the GoF's first P-frame
     EDMC_ASSIGN_OR_RETURN(f.model, ModelFor(s, chunk, iframe, gof.before));
   }
-  const RtTables* tables = chunk.tables > 0 ? s.tables[chunk.tables - 1].get() : nullptr;
+  if (chunk.tables > 0 && gof.tables_index != chunk.tables) {  // read once per GoF (ParseStream checked them)
+    EDMC_ASSIGN_OR_RETURN(gof.tables, ReadRtTables(s.content.tables[chunk.tables - 1], s.content.header.rt()));
+    gof.tables_index = chunk.tables;
+  }
+  const RtTables* tables = chunk.tables > 0 ? gof.tables.get() : nullptr;
   EDMC_ASSIGN_OR_RETURN(f.transforms, DecodeRt(chunk.payload, f.model->node_vertices.size(), previous_rt, tables,
                                                s.content.header.rt()));
   f.mesh = PredictFrame(previous.mesh, *f.model, f.transforms);
@@ -84,9 +90,8 @@ Expected<ParsedStream> ParseStream(const uint8_t* data, size_t size) {
   ParsedStream s;
   EDMC_ASSIGN_OR_RETURN(s.content, ReadStream(data, size));
   for (size_t i = 0; i < s.content.tables.size(); ++i) {
-    Expected<RtTablesPtr> tables = ReadRtTables(s.content.tables[i], s.content.header.rt());
-    if (!tables.ok()) return tables.status().WithContext("entropy tables " + std::to_string(i + 1));
-    s.tables.push_back(std::move(tables).value());
+    Status valid = ReadRtTables(s.content.tables[i], s.content.header.rt()).status();  // checked, then dropped
+    if (!valid.ok()) return valid.WithContext("entropy tables " + std::to_string(i + 1));
   }
   s.stream_bytes = size;
   return s;

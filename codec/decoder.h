@@ -16,7 +16,8 @@ namespace edmc {
 // A parsed, validated stream ready to decode from any GoF.
 struct ParsedStream {
   StreamContent content;
-  std::vector<RtTablesPtr> tables;  // one per TABL chunk (FrameChunk::tables is 1-based)
+  // The TABL chunks are checked by ParseStream but read again by the GoF that uses them: held
+  // all at once, a crafted stream of a million tiny tables would take tens of GB.
   uint64_t stream_bytes = 0;
 };
 Expected<ParsedStream> ParseStream(const uint8_t* data, size_t size);

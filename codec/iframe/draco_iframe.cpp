@@ -115,6 +115,11 @@ Status CheckDracoHeader(const uint8_t* data, size_t size, size_t max_vertices) {
     EDMC_ASSIGN_OR_RETURN(faces, r.VarU("Draco face count"));
     EDMC_ASSIGN_OR_RETURN(vertices, r.VarU("Draco vertex count"));
   }
+  // Draco spends bits on every vertex and face: 1/8 bit each is far below any real mesh (dancer
+  // at qp 8: 7.8 bits a vertex), so a count past 64 per payload byte is a lie Draco would allocate.
+  if (vertices > 64 * uint64_t(size) || faces > 128 * uint64_t(size))
+    return CorruptStream("I-frame declares " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+                         " faces in " + std::to_string(size) + " bytes");
   if (vertices > max_vertices || faces > 8 * max_vertices)
     return CorruptStream("I-frame declares " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
                          " faces, beyond what its source of " + std::to_string(max_vertices) + " vertices allows");

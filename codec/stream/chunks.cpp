@@ -56,9 +56,9 @@ Status CheckHeaderRanges(const SequenceHeader& h) {
   if (h.gof_size < 1 || h.gof_size > kMaxFrames || h.segment_frames > kMaxFrames)
     return CorruptStream("sequence header: GoF size " + std::to_string(h.gof_size) + " or segment length " +
                          std::to_string(h.segment_frames) + " out of range");
-  if (h.qp < 1 || h.qp > 30 || h.level > 10)
+  if (h.qp > 30 || h.level > 10)  // informative for the decoder (Draco carries its own), but Draco's range
     return CorruptStream("sequence header: Draco qp " + std::to_string(h.qp) + " / level " + std::to_string(h.level) +
-                         " out of range (1..30 / 0..10)");
+                         " out of range (0..30 / 0..10)");
   EDMC_RETURN_IF_ERROR(CheckBox(h.bbox));
   if (h.rt_coding != RtCoding::kQuantizedAdaptive) {  // the steps are unused and written as 0
     if (h.rotation_step != 0 || h.translation_step != 0)

@@ -85,7 +85,7 @@ TEST(FormatDoc, SequenceHeaderSizesMatchTheWriter) {
   EXPECT_EQ(v11, chunks::EncodeHeader(SequenceHeader{}).size());
   EXPECT_EQ(v10, chunks::kHeaderBytesV10);
   EXPECT_EQ(SumSizes(seqh, 0), v11) << "the field table does not add up to the stated size";
-  EXPECT_EQ(SumSizes(seqh, 0, "(1.1)"), v10) << "the 1.0 fields do not add up to the 1.0 size";
+  EXPECT_EQ(SumSizes(seqh, 0, "1.1)"), v10) << "the 1.0 fields do not add up to the 1.0 size";
 }
 
 TEST(FormatDoc, AWrittenStreamHasTheDocumentedLayout) {

@@ -38,10 +38,10 @@ TEST(FuzzReseal, MutatedPayloadsPassTheContainerChecks) {
       const std::vector<uint8_t> sealed = fuzz::Reseal(bad.data(), bad.size());
       ++total;
       const Expected<StreamContent> s = ReadStream(sealed);
-      // What may still fail is a chunk's meaning, never its framing.
+      // What may still fail is a chunk's meaning, never its framing (ParseContainer's messages).
       if (!s.ok()) {
-        EXPECT_EQ(s.status().message().find("checksum"), std::string::npos) << s.status().message();
-        EXPECT_EQ(s.status().message().find("truncated"), std::string::npos) << s.status().message();
+        for (const char* framing : {"checksum mismatch", "no END chunk", "trailing bytes after END", "bytes, ", "bad magic"})
+          EXPECT_EQ(s.status().message().find(framing), std::string::npos) << s.status().message();
       }
       reached += s.ok();
     }

@@ -4,7 +4,8 @@
 #   bash scripts/fuzz.sh [SECONDS] [TARGET...]     TARGET: stream, obj, ply (default all)
 # A crash stops the run with libFuzzer's report and leaves the input as build-fuzz/crash-*;
 # reproduce with ./build-fuzz/tests/fuzz/fuzz_<target> <file>. New inputs the fuzzer finds go to
-# build-fuzz/corpus/<target> (not committed), so later runs continue from them.
+# build-fuzz/corpus/<target> (not committed), so later runs continue from them. Inputs that once
+# crashed a harness live in tests/fuzz/regressions/<target> and start every run too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -23,7 +24,7 @@ failed=0
 for t in "${targets[@]}"; do
   corpus="build-fuzz/corpus/$t"
   mkdir -p "$corpus"
-  cp -n tests/fuzz/corpus/"$t"/* "$corpus"/ 2>/dev/null || true
+  cp -n tests/fuzz/corpus/"$t"/* tests/fuzz/regressions/"$t"/* "$corpus"/ 2>/dev/null || true
   log="build-fuzz/fuzz_$t.log"
   echo "== fuzz_$t: ${seconds} s (log: $log)"
   # -rss_limit_mb: a reader that allocates what a header claims fails here, not in the OOM killer.

@@ -172,6 +172,8 @@ Expected<std::vector<NodeTransform>> DecodeRt(const std::vector<uint8_t>& payloa
                                               const std::vector<NodeTransform>* previous, const RtTables* tables,
                                               const RtParams& h) {
   if (previous && previous->size() != node_count) previous = nullptr;  // node set changed: no prediction
+  if (h.rt_coding != RtCoding::kQuantizedAdaptive && !tables)  // found by fuzz_stream (tests/fuzz)
+    return CorruptStream("Huffman-coded P-frame without entropy tables");
   Expected<std::vector<NodeTransform>> t = h.rt_coding == RtCoding::kQuantizedAdaptive
                                                ? DecodeQuantizedPayload(payload, node_count, previous, h)
                                                : DecodeFloatPayload(payload, node_count, *tables);

@@ -135,6 +135,9 @@ Expected<StreamContent> ReadStream(const uint8_t* data, size_t size) {
       if (s.frames.size() >= s.header.frame_count) return CorruptStream("more frames than the header declares");
       EDMC_ASSIGN_OR_RETURN(FrameChunk f, chunks::DecodeFrame(c));
       if (f.type == FrameType::kPredicted) f.tables = uint32_t(s.tables.size());
+      if (f.type == FrameType::kPredicted && f.tables == 0 && s.header.rt_coding == RtCoding::kHuffmanFloat)
+        return CorruptStream("P-frame chunk at byte " + std::to_string(c.offset) +
+                             " is Huffman-coded, but no entropy tables come before it");
       f.chunk_bytes += pending_bytes;
       pending_bytes = 0;
       tables_open = false;

@@ -49,5 +49,17 @@ TEST(FuzzReseal, MutatedPayloadsPassTheContainerChecks) {
   EXPECT_GT(reached, total / 2) << "most flipped bytes should reach the payload decoders";
 }
 
+// Inputs the fuzzers found (tests/fuzz/regressions/<target>): each is refused as corrupt.
+TEST(FuzzReseal, FuzzFindingsAreCorruptStreams) {
+  size_t n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(EDMC_FUZZ_CORPUS_DIR) + "/../regressions/stream")) {
+    const std::vector<uint8_t> bytes = *ReadFileBytes(e.path().string());
+    const Expected<DecodeResult> d = DecodeSequence(bytes);
+    EXPECT_EQ(d.status().code(), ErrorCode::kCorruptStream) << e.path() << ": " << d.status().message();
+    ++n;
+  }
+  EXPECT_GE(n, 1u);
+}
+
 }  // namespace
 }  // namespace edmc

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "codec/iframe/draco_iframe.h"
+#include "codec/plausibility.h"
 #include "codec/residual/residual_coding.h"
 
 namespace edmc {
@@ -50,6 +51,8 @@ Expected<std::shared_ptr<const GofModel>> ModelFor(const ParsedStream& s, const 
 struct GofState {
   std::optional<ResidualTopology> topology;  // built at the GoF's first residual chunk
   const ReconstructedFrame* before = nullptr;  // the previous GoF's last frame (node-set reuse)
+  RtTablesPtr tables;            // the entropy tables its P-frames use, and their 1-based index
+  uint32_t tables_index = 0;
 };
 
 Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameChunk& chunk,
@@ -60,7 +63,11 @@ Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameC
   if (!f.model || previous.info.node_set != chunk.node_set) {  // the GoF's first P-frame
     EDMC_ASSIGN_OR_RETURN(f.model, ModelFor(s, chunk, iframe, gof.before));
   }
-  const RtTables* tables = chunk.tables > 0 ? s.tables[chunk.tables - 1].get() : nullptr;
+  if (chunk.tables > 0 && gof.tables_index != chunk.tables) {  // read once per GoF (ParseStream checked them)
+    EDMC_ASSIGN_OR_RETURN(gof.tables, ReadRtTables(s.content.tables[chunk.tables - 1], s.content.header.rt()));
+    gof.tables_index = chunk.tables;
+  }
+  const RtTables* tables = chunk.tables > 0 ? gof.tables.get() : nullptr;
   EDMC_ASSIGN_OR_RETURN(f.transforms, DecodeRt(chunk.payload, f.model->node_vertices.size(), previous_rt, tables,
                                                s.content.header.rt()));
   f.mesh = PredictFrame(previous.mesh, *f.model, f.transforms);
@@ -83,9 +90,8 @@ Expected<ParsedStream> ParseStream(const uint8_t* data, size_t size) {
   ParsedStream s;
   EDMC_ASSIGN_OR_RETURN(s.content, ReadStream(data, size));
   for (size_t i = 0; i < s.content.tables.size(); ++i) {
-    Expected<RtTablesPtr> tables = ReadRtTables(s.content.tables[i], s.content.header.rt());
-    if (!tables.ok()) return tables.status().WithContext("entropy tables " + std::to_string(i + 1));
-    s.tables.push_back(std::move(tables).value());
+    Status valid = ReadRtTables(s.content.tables[i], s.content.header.rt()).status();  // checked, then dropped
+    if (!valid.ok()) return valid.WithContext("entropy tables " + std::to_string(i + 1));
   }
   s.stream_bytes = size;
   return s;
@@ -115,36 +121,60 @@ bool Carried(const ParsedStream& s, size_t g) {
   return set && set->carried_from;
 }
 
-Expected<std::vector<ReconstructedFrame>> DecodeGofAfter(const ParsedStream& s, size_t gof,
-                                                         const ReconstructedFrame* before) {
+// Decodes GoF `gof` frame by frame: `sink` (may be null) gets a copy of each frame and *last
+// becomes the GoF's last frame. Only the I-frame and the previous frame are held, so a GoF of
+// thousands of P-frames decodes in the memory of two (hardening case 4).
+Status DecodeGofFrames(const ParsedStream& s, size_t gof, const ReconstructedFrame* before, const FrameSink& sink,
+                       std::optional<ReconstructedFrame>* last) {
   const GofEntry& g = s.content.gofs[gof];
-  std::vector<ReconstructedFrame> frames;
+  std::optional<ReconstructedFrame> iframe, previous;
   GofState state;
   state.before = before;
   for (uint32_t t = g.first_frame; t < g.first_frame + g.frame_count; ++t) {
     auto t0 = Clock::now();
     const FrameChunk& chunk = s.content.frames[t];
     const std::vector<NodeTransform>* previous_rt =
-        frames.size() > 1 ? &frames.back().transforms : nullptr;  // none before the first P-frame
+        t > g.first_frame + 1 ? &previous->transforms : nullptr;  // none before the first P-frame
     Expected<ReconstructedFrame> f = chunk.type == format::FrameType::kIntra
                                          ? DecodeIntra(chunk)
-                                         : DecodePredicted(s, chunk, frames.back(), frames.front(), previous_rt, state);
+                                         : DecodePredicted(s, chunk, *previous, *iframe, previous_rt, state);
     if (!f.ok()) return f.status().WithContext("frame " + std::to_string(t));
+    EDMC_RETURN_IF_ERROR(CheckDecodedFrame(f->mesh, s.content.header.bbox).WithContext("frame " + std::to_string(t)));
     f->info = DescribeFrame(chunk, uint32_t(gof));
     f->seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    frames.push_back(std::move(f).value());
+    if (t == g.first_frame) iframe = *f;
+    if (sink) EDMC_RETURN_IF_ERROR(sink(ReconstructedFrame(*f)));
+    previous = std::move(f).value();
   }
-  return frames;
+  if (last) *last = std::move(previous);
+  return Status::Ok();
+}
+
+// The last frame of the GoF before `gof`, if `gof` carries its node set from it: decoded along
+// the chain of carried GoFs, front to back (a loop, not a recursion: chains can be long).
+Expected<std::optional<ReconstructedFrame>> FrameBefore(const ParsedStream& s, size_t gof) {
+  std::optional<ReconstructedFrame> last;
+  if (gof == 0 || !Carried(s, gof)) return last;
+  size_t first = gof - 1;
+  while (first > 0 && Carried(s, first)) --first;
+  for (size_t g = first; g < gof; ++g) {
+    std::optional<ReconstructedFrame> before = std::move(last);
+    EDMC_RETURN_IF_ERROR(DecodeGofFrames(s, g, before ? &*before : nullptr, nullptr, &last));
+  }
+  return last;
 }
 
 }  // namespace
 
 Expected<std::vector<ReconstructedFrame>> DecodeGof(const ParsedStream& s, size_t gof) {
   if (gof >= s.content.gofs.size()) return UsageError("no GoF " + std::to_string(gof));
-  if (!Carried(s, gof) || gof == 0) return DecodeGofAfter(s, gof, nullptr);
-  // A reused node set needs the previous GoF's last frame: decode back along the chain.
-  EDMC_ASSIGN_OR_RETURN(std::vector<ReconstructedFrame> before, DecodeGof(s, gof - 1));
-  return DecodeGofAfter(s, gof, &before.back());
+  EDMC_ASSIGN_OR_RETURN(std::optional<ReconstructedFrame> before, FrameBefore(s, gof));
+  std::vector<ReconstructedFrame> frames;
+  EDMC_RETURN_IF_ERROR(DecodeGofFrames(s, gof, before ? &*before : nullptr, [&](ReconstructedFrame&& f) {
+    frames.push_back(std::move(f));
+    return Status::Ok();
+  }, nullptr));
+  return frames;
 }
 
 Status DecodeFrames(const ParsedStream& s, size_t first, size_t end, const FrameSink& sink, Progress* progress) {
@@ -156,6 +186,9 @@ Status DecodeFrames(const ParsedStream& s, size_t first, size_t end, const Frame
     needed[g] = holds || (g + 1 < needed.size() && needed[g + 1] && Carried(s, g + 1));
   }
   std::optional<ReconstructedFrame> last;  // of the GoF decoded just before
+  const FrameSink wanted = [&](ReconstructedFrame&& f) {
+    return f.info.index >= first && f.info.index < end ? sink(std::move(f)) : Status::Ok();
+  };
   for (size_t g = 0; g < s.content.gofs.size(); ++g) {
     if (!needed[g]) {
       last.reset();
@@ -163,10 +196,8 @@ Status DecodeFrames(const ParsedStream& s, size_t first, size_t end, const Frame
     }
     if (IsCancelled(progress)) return Cancelled();
     Report(progress, Stage::kDecoding, int(s.content.gofs[g].first_frame), int(s.content.frames.size()));
-    EDMC_ASSIGN_OR_RETURN(std::vector<ReconstructedFrame> frames, DecodeGofAfter(s, g, last ? &*last : nullptr));
-    last = frames.back();
-    for (ReconstructedFrame& f : frames)
-      if (f.info.index >= first && f.info.index < end) EDMC_RETURN_IF_ERROR(sink(std::move(f)));
+    std::optional<ReconstructedFrame> before = std::move(last);
+    EDMC_RETURN_IF_ERROR(DecodeGofFrames(s, g, before ? &*before : nullptr, wanted, &last));
   }
   Report(progress, Stage::kDone, int(end), int(s.content.frames.size()));
   return Status::Ok();

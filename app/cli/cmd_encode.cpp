@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "app/cli/commands.h"
+#include "app/cli/output_folder.h"
 #include "app/cli/progress_printer.h"
 #include "app/common/encoder_flags.h"
 #include "app/common/exit_codes.h"
@@ -65,12 +66,15 @@ int RunEncode(int argc, char** argv) {
   std::string out = args->get("--output");
   if (out.empty()) return Fail(UsageError("edmc encode: -o OUT.edm is required"));
   bool overwrite = args->has("--yes"), quiet = args->has("--quiet");
-  if (!overwrite && std::filesystem::exists(out)) return Fail(IoError(out + ": exists (use -y to overwrite)"));
+  if (Status s = CheckOutputFile(out, overwrite); !s.ok()) return Fail(s);  // before minutes of work
 
   EncoderSettings settings;
   settings.vertex_errors = false;  // the CLI never shows a per-vertex error map
   settings.keep_frames = false;    // nor the reconstruction: memory follows the GoF
   if (Status s = ApplyEncoderFlags(*args, &settings); !s.ok()) return Fail(s);
+  // An explicit --nodes past a quarter of the vertices is refused, not run for minutes (the
+  // default 150 is left to the encoder, which clamps it on a small mesh as it always did).
+  if (args->has("--nodes")) settings.max_node_share = 0.25;
   Expected<FrameRange> range = ParseFrameRange(args->get("--frames", "::"));
   if (!range.ok()) return Fail(range.status());
   settings.first_frame = uint32_t(range->first);

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "app/cli/commands.h"
+#include "app/cli/output_folder.h"
 #include "app/cli/eval_report.h"
 #include "app/cli/progress_printer.h"
 #include "app/common/args.h"
@@ -49,7 +50,7 @@ bool IsStream(const std::string& path) {
 Expected<SequenceEvaluation> EvaluateStream(const std::string& source_input, const std::string& path,
                                             const std::optional<FrameRange>& range, const MetricOptions& options,
                                             Progress* progress) {
-  EDMC_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, ReadFileBytes(path));
+  EDMC_ASSIGN_OR_RETURN(const MappedFile bytes, MappedFile::Open(path, format::kMaxStreamFileBytes));
   Expected<ParsedStream> stream = ParseStream(bytes.data(), bytes.size());
   if (!stream.ok()) return stream.status().WithContext(path);
   const size_t frames = stream->content.frames.size(), first = stream->content.header.first_frame;
@@ -123,6 +124,9 @@ int RunEval(int argc, char** argv) {
 
   Expected<int> threads = args->GetInt("--threads", 0);
   if (!threads.ok() || *threads < 0) return Fail(UsageError("--threads expects a count >= 0"));
+  for (const char* flag : {"--json", "--csv"})  // report files follow the output rule, checked before the work
+    if (const std::string f = args->get(flag); !f.empty() && f != "-")
+      if (Status s = CheckOutputFile(f, overwrite); !s.ok()) return Fail(s);
 
   Progress progress;
   Expected<SequenceEvaluation> e = InternalError("not run");

@@ -19,7 +19,8 @@ std::vector<FlagSpec> EncoderFlagSpecs() {
                                 "I-frame (no indices sent, no optimisation); admm keeps a carried set only while it predicts\n"
                                 "the key frame within --reuse-tolerance of the last fresh set (default 0 = never reuse)"},
       {"--reuse-tolerance", "", "X", "admm reuse: a carried set may be at most X times worse on the key frame (default 1.05)"},
-      {"--qp", "", "BITS", "I-frame position quantisation bits (default 11)"},
+      {"--qp", "", "BITS", "I-frame position quantisation bits, 1..20 (default 11); capped at 20: past it Draco's\n"
+                           "encoder grows ~4x in time and memory per 2 bits (qp 30: 151 s, 3.7 GB for 4 small frames)"},
       {"--level", "", "L", "Draco compression level 0..10 (default 7)"},
       {"--residual", "", "off|auto|STEP", "per-vertex residuals along the normal after each prediction: auto (default) takes the\n"
                                            "I-frames' quantisation step; STEP is a step relative to the bbox diagonal (e.g. 0.0005);\n"

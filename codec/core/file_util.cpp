@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -31,7 +32,43 @@ Expected<std::vector<uint8_t>> ReadFileBytes(const std::string& path) {
   return bytes;
 }
 
-Expected<AtomicFile> AtomicFile::Open(const std::string& path, bool overwrite) {
+Expected<MappedFile> MappedFile::Open(const std::string& path, uint64_t max_bytes) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return BadInput(path + (errno == ENOENT ? ": no such file" : ": cannot open: " + std::string(std::strerror(errno))));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return BadInput(path + ": not a regular file");
+  }
+  if (uint64_t(st.st_size) > max_bytes) {
+    ::close(fd);
+    return BadInput(path + ": " + std::to_string(st.st_size) + " bytes, more than the " + std::to_string(max_bytes) +
+                    " a file may have (docs/hardening.md)");
+  }
+  void* p = nullptr;
+  if (st.st_size > 0) {
+    p = ::mmap(nullptr, size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+    if (p == MAP_FAILED) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      return BadInput(path + ": cannot map: " + why);
+    }
+    ::madvise(p, size_t(st.st_size), MADV_SEQUENTIAL);  // readers go front to back
+  }
+  ::close(fd);  // the mapping keeps the file
+  return MappedFile(static_cast<const uint8_t*>(p), size_t(st.st_size));
+}
+
+MappedFile::MappedFile(MappedFile&& o) noexcept : data_(o.data_), size_(o.size_) {
+  o.data_ = nullptr;
+  o.size_ = 0;
+}
+
+MappedFile::~MappedFile() {
+  if (data_) ::munmap(const_cast<uint8_t*>(data_), size_);
+}
+
+Expected<AtomicFile> AtomicFile::Open(const std::string& path, bool overwrite, bool sync) {
   std::error_code ec;
   if (!overwrite && fs::exists(path, ec)) return IoError(path + ": exists (use -y to overwrite)");
   fs::path target(path);
@@ -40,10 +77,11 @@ Expected<AtomicFile> AtomicFile::Open(const std::string& path, bool overwrite) {
   std::string tmp = path + ".tmp-XXXXXX";
   int fd = mkstemp(tmp.data());
   if (fd < 0) return IoError(path + ": cannot create temporary file: " + std::strerror(errno));
-  return AtomicFile(path, tmp, fd);
+  return AtomicFile(path, tmp, fd, sync);
 }
 
-AtomicFile::AtomicFile(AtomicFile&& o) noexcept : path_(std::move(o.path_)), tmp_(std::move(o.tmp_)), fd_(o.fd_) {
+AtomicFile::AtomicFile(AtomicFile&& o) noexcept
+    : path_(std::move(o.path_)), tmp_(std::move(o.tmp_)), fd_(o.fd_), sync_(o.sync_) {
   o.fd_ = -1;
 }
 
@@ -71,7 +109,7 @@ Status AtomicFile::Commit() {
   fchmod(fd_, 0644);
   const int fd = fd_;
   fd_ = -1;
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  if ((sync_ && ::fsync(fd) != 0) || ::close(fd) != 0) {
     ::unlink(tmp_.c_str());
     return IoError(path_ + ": cannot flush: " + std::strerror(errno));
   }
@@ -83,8 +121,8 @@ Status AtomicFile::Commit() {
   return Status::Ok();
 }
 
-Status WriteFileAtomic(const std::string& path, std::string_view bytes, bool overwrite) {
-  EDMC_ASSIGN_OR_RETURN(AtomicFile file, AtomicFile::Open(path, overwrite));
+Status WriteFileAtomic(const std::string& path, std::string_view bytes, bool overwrite, bool sync) {
+  EDMC_ASSIGN_OR_RETURN(AtomicFile file, AtomicFile::Open(path, overwrite, sync));
   EDMC_RETURN_IF_ERROR(file.Write(bytes.data(), bytes.size()));
   return file.Commit();
 }

@@ -1,4 +1,4 @@
-// Reading and writing single mesh files: Wavefront OBJ (v/f lines, via tinyobjloader) and PLY
+// Reading and writing single mesh files: Wavefront OBJ (v/f lines, our own strict parser) and PLY
 // (ascii, binary little and big endian, our own reader). Every reader validates and then cleans
 // (codec/io/clean.h), so what comes out is a triangle mesh the codec can use as is.
 //
@@ -24,6 +24,8 @@ namespace edmc {
 // after cleaning), face index that is 0, negative (OBJ relative indices are not supported) or
 // out of range, NaN/Inf or unparsable coordinate, a PLY header that promises more data than
 // the file holds or absurd counts, or an unsupported PLY layout. Polygons are fan-triangulated.
+// ReadMesh also refuses a coordinate outside the codec's range (CheckCoordinateRange, +-1e6);
+// every reader refuses a file above kMaxMeshFileBytes before reading it.
 Expected<Mesh> ReadMesh(const std::string& path, MeshCleanReport* report = nullptr);
 Expected<Mesh> ReadObj(const std::string& path, MeshCleanReport* report = nullptr);
 Expected<Mesh> ReadPly(const std::string& path, MeshCleanReport* report = nullptr);
@@ -44,7 +46,8 @@ std::vector<uint8_t> EncodePly(const Mesh& mesh);
 // Encodes by extension (.obj, or .ply = binary little endian; else kUsage) and writes through
 // WriteFileAtomic (kIoError if `path` exists and !overwrite, or on a write failure).
 // An invalid mesh (ValidateMesh fails) is refused with kInternal: it is a caller's bug.
-Status WriteMesh(const std::string& path, const Mesh& mesh, bool overwrite);
+// sync = false: no fsync (AtomicFile::Open), for a folder the caller syncs once.
+Status WriteMesh(const std::string& path, const Mesh& mesh, bool overwrite, bool sync = true);
 
 // True if `path` ends in .obj or .ply (case-insensitive): the files a sequence folder holds.
 bool IsMeshFileName(const std::string& path);

@@ -202,7 +202,7 @@ TEST(MeshIo, MalformedObjIsBadInputNamingFileAndElement) {
   ExpectBadInput(ObjStatus(tri + "f 1 2 3\nf 1 2 4\n"), {"t.obj", "face 1", "index 4 out of range", "3 vertices"});
   ExpectBadInput(ObjStatus(tri + "f -1 -2 -3\n"), {"t.obj", "face 0", "negative index -1"});
   ExpectBadInput(ObjStatus(tri + "f 0 1 2\n"), {"t.obj", "face 0", "index 0"});
-  ExpectBadInput(ObjStatus(tri + "f 1 2 3\nf 1 a 3\n"), {"t.obj", "face 1", "index 0"});
+  ExpectBadInput(ObjStatus(tri + "f 1 2 3\nf 1 a 3\n"), {"t.obj", "face 1", "index 'a' is not a number"});
   ExpectBadInput(ObjStatus("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"), {"t.obj", "line 2", "vertex 1", "'nan'"});
   ExpectBadInput(ObjStatus("v 0 0 0\n\nv 0 -inf 0\nf 1 2 2\n"), {"line 3", "vertex 1", "not finite"});
   ExpectBadInput(ObjStatus("v 0 0 1e39\n"), {"line 1", "vertex 0", "overflows"});
@@ -211,6 +211,22 @@ TEST(MeshIo, MalformedObjIsBadInputNamingFileAndElement) {
   ExpectBadInput(ObjStatus("v 0 0 0\r\nv 1 1 1\r\nv 2 2 2\r\nf 1 2 3\r\n"), {"t.obj", "no faces left", "1 degenerate face"});
   // Underflow is a number (zero), not an error.
   EXPECT_TRUE(ObjStatus("v 1e-60 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").ok());
+}
+
+// The strict parser (issue 11): 64-bit indices, corner syntax, binary data and line length.
+TEST(MeshIo, ObjParserRefusesWhatTinyobjloaderBent) {
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  EXPECT_TRUE(ObjStatus(tri + "f 1/1/1 2//3 +3/7\n").ok());
+  ExpectBadInput(ObjStatus(tri + "f 1 2 4294967297\n"), {"face 0", "index 4294967297 out of range"});
+  ExpectBadInput(ObjStatus(tri + "f 1 2 99999999999999999999\n"), {"face 0", "is out of range"});
+  ExpectBadInput(ObjStatus(tri + "f 1 2 3a\n"), {"face 0", "index '3a' is not a number"});
+  ExpectBadInput(ObjStatus(tri + "f 1/x 2 3\n"), {"face 0", "corner '1/x'"});
+  ExpectBadInput(ObjStatus(tri + "f 1/2/3/4 2 3\n"), {"face 0", "corner '1/2/3/4'"});
+  ExpectBadInput(ObjStatus(tri + std::string("# \0\nf 1 2 3\n", 12)), {"line 4", "NUL byte"});
+  ExpectBadInput(ObjStatus(tri + "# " + std::string(70000, 'x') + "\nf 1 2 3\n"), {"line 4", "longer than 65536"});
+  // A face may name a vertex defined after it; the first wrong face is reported, in face order.
+  EXPECT_TRUE(ObjStatus("f 1 2 3\n" + tri).ok());
+  ExpectBadInput(ObjStatus(tri + "f 1 2 9\nf 0 1 2\n"), {"face 0", "index 9 out of range"});
 }
 
 TEST(MeshIo, ReadMeshFileErrorsNameThePath) {

@@ -44,16 +44,24 @@ std::string EncodeSpeed(Context& c, const std::string& seq, const std::vector<st
   std::vector<std::vector<std::string>> draco;
   for (size_t t = 0; t < frames.size(); ++t)
     draco.push_back({"draco_encoder", "-i", frames[t], "-o", c.tmp + "/f" + std::to_string(t) + ".drc", "-qp", "10", "-cl", "7"});
-  const std::vector<std::string> ed = {c.edmc, "encode", seq, "-o", c.tmp + "/s.edm", "-y", "--quiet",
-                                       "--gof", "10", "--nodes", "150", "--qp", "10"};
-  std::vector<std::string> ed1 = ed;
-  ed1.insert(ed1.end(), {"--threads", "1"});
+  const std::vector<std::string> base = {c.edmc, "encode", seq, "-o", c.tmp + "/s.edm", "-y", "--quiet",
+                                         "--gof", "10", "--nodes", "150", "--qp", "10"};
   const double t_draco = BestSequential(draco, c.o.repeats, &c.ok);
-  const double t_ed = BestSequential({ed}, c.o.repeats, &c.ok);
-  const double t_ed1 = BestSequential({ed1}, c.o.repeats, &c.ok);
-  std::string out = "| encode " + std::to_string(frames.size()) + " frames (GoF 10, 150 nodes, qp 10) | " +
-                    Fmt("%.3f s | %.3f s (1 thread: %.3f s) | ", t_draco, t_ed, t_ed1) +
-                    Fmt("**%.2fx** (1 thread %.2fx) |\n", t_ed / t_draco, t_ed1 / t_draco);
+  std::string out;
+  // The paper's P-frames (--residual off: issue 10's measure), then the default (residuals and
+  // the mode decision on); each with every core and with one. The last encode (the default) is
+  // the stream the decode rows read.
+  for (const char* residual : {"off", "auto"}) {
+    std::vector<std::string> ed = base;
+    ed.insert(ed.end(), {"--residual", residual});
+    std::vector<std::string> ed1 = ed;
+    ed1.insert(ed1.end(), {"--threads", "1"});
+    const double t_ed1 = BestSequential({ed1}, c.o.repeats, &c.ok);
+    const double t_ed = BestSequential({ed}, c.o.repeats, &c.ok);
+    out += "| encode " + std::to_string(frames.size()) + " frames (GoF 10, 150 nodes, qp 10, --residual " + residual +
+           ") | " + Fmt("%.3f s | %.3f s (1 thread: %.3f s) | ", t_draco, t_ed, t_ed1) +
+           Fmt("**%.2fx** (1 thread %.2fx) |\n", t_ed / t_draco, t_ed1 / t_draco);
+  }
   return out;
 }
 

@@ -202,7 +202,15 @@ class SequenceEncoder {
     f.info = {pending.chunk.type, uint32_t(t), gof_index_, pending.chunk.source_vertices, 0, 0, pending.chunk.node_set};
     f.seconds = SecondsSince(tf);
     previous_ = f;  // the next frame's reference (shares the mesh's model pointer)
-    if (!s_.keep_frames) f.mesh = Mesh{}, f.model = nullptr, f.transforms.clear();
+    if (!s_.keep_frames) {  // memory O(GoF): nothing per vertex outlives its frame
+      f.mesh = Mesh{};
+      f.model = nullptr;
+      f.transforms = {};
+      f.predicted = {};
+      f.residual = {};
+      f.vertex_error = {};
+      f.node_cost = {};
+    }
     if (!s_.vertex_errors) f.vertex_error.clear();
     result_.frames.push_back(std::move(f));
     pending_.push_back(std::move(pending));

@@ -29,6 +29,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Under AddressSanitizer (scripts/test.sh, build-asan) freed memory sits in ASan's quarantine
+// and every access is checked: the memory and time bounds hold for the Release build only.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
 struct CliRun {
   int code = -1;
   std::string output;  // stdout and stderr together
@@ -62,7 +70,9 @@ bool Has(const CliRun& r, const std::string& text) { return r.output.find(text) 
 void ExpectFails(const CliRun& r, int code, const std::string& message) {
   EXPECT_EQ(r.code, code) << r.output;
   EXPECT_TRUE(Has(r, message)) << "expected '" << message << "' in: " << r.output;
-  EXPECT_LT(r.seconds, 10.0) << r.output;
+  if (!kSanitized) {
+    EXPECT_LT(r.seconds, 10.0) << r.output;
+  }
 }
 
 std::string WriteFrames(const std::string& dir, const std::vector<Mesh>& frames) {
@@ -122,7 +132,9 @@ TEST(CliHardening, Case01HugeAndBinaryMeshFilesFailFast) {
   std::ofstream(dir + "/ply/frame.ply").close();
   fs::resize_file(dir + "/ply/frame.ply", 512ull << 20);
   ExpectFails(Edmc("encode " + dir + "/ply -o " + dir + "/x.edm -q"), 2, "not a PLY file");
-  EXPECT_LT(PeakChildMegabytes(), 500);
+  if (!kSanitized) {
+    EXPECT_LT(PeakChildMegabytes(), 500);
+  }
   EXPECT_FALSE(fs::exists(dir + "/x.edm"));
 }
 
@@ -133,7 +145,9 @@ TEST(CliHardening, Case02QpIsCapped) {
   EXPECT_TRUE(Has(Edmc("encode --help"), "capped at 20"));
   const CliRun ok = Edmc("encode " + dir + " -o " + dir + "/x.edm --qp 20 --intra -q");
   EXPECT_EQ(ok.code, 0) << ok.output;
-  EXPECT_LT(ok.seconds, 10.0);
+  if (!kSanitized) {
+    EXPECT_LT(ok.seconds, 10.0);
+  }
 }
 
 // Case 3: header steps no encoder writes, with valid checksums: refused before any frame, by
@@ -199,8 +213,9 @@ TEST(CliHardening, Case04LongGofDecodesInBoundedMemory) {
   const CliRun dec = Edmc("decode " + out + "/long.edm --null --threads 1");
   EXPECT_EQ(dec.code, 0) << dec.output;
   EXPECT_TRUE(Has(dec, "4000 frames decoded")) << dec.output;
+  if (kSanitized) return;
   EXPECT_LT(dec.seconds, 10.0);
-  // The frames of one GoF were all held before (~13 MB of a 1k-vertex figure per 100 frames).
+  // The frames of one GoF were all held before: 144 MB for these 4000 frames of ~1k vertices.
   EXPECT_LT(PeakChildMegabytes(), 100) << "decode holds the frames of the GoF";
 }
 

@@ -202,14 +202,14 @@ class SequenceEncoder {
     f.info = {pending.chunk.type, uint32_t(t), gof_index_, pending.chunk.source_vertices, 0, 0, pending.chunk.node_set};
     f.seconds = SecondsSince(tf);
     previous_ = f;  // the next frame's reference (shares the mesh's model pointer)
-    if (!s_.keep_frames) {  // memory O(GoF): nothing per vertex outlives its frame
-      f.mesh = Mesh{};
+    if (!s_.keep_frames) {  // memory O(GoF): nothing per vertex outlives its frame (`= T()`
+      f.mesh = Mesh();      // frees; `= {}` would keep the capacity)
       f.model = nullptr;
-      f.transforms = {};
-      f.predicted = {};
-      f.residual = {};
-      f.vertex_error = {};
-      f.node_cost = {};
+      f.transforms = std::vector<NodeTransform>();
+      f.predicted = std::vector<Vec3>();
+      f.residual = std::vector<int32_t>();
+      f.vertex_error = std::vector<float>();
+      f.node_cost = std::vector<double>();
     }
     if (!s_.vertex_errors) f.vertex_error.clear();
     result_.frames.push_back(std::move(f));

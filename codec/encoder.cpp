@@ -282,6 +282,7 @@ class SequenceEncoder {
     o.lambda = s_.lambda;
     o.binding_q = s_.binding_q;
     o.solver = s_.solver;
+    o.cancel = progress_ ? &progress_->cancel : nullptr;  // the first solve is the longest step
     Report(progress_, Stage::kKeyNodes, int(t), int(source_.size()));
     EDMC_ASSIGN_OR_RETURN(AdmmResult r, OptimiseKeyNodes(iframe, SurfaceIndex(*key_source), o, [&](int it, int nodes, double cost) {
       if (progress_) progress_->SetDetail(it, nodes, cost);

@@ -210,7 +210,7 @@ Expected<AdmmResult> OptimiseKeyNodes(const Mesh& reference, const SurfaceIndex&
     EDMC_ASSIGN_OR_RETURN(DeformationSolver solver,
                           DeformationSolver::Create(reference, s.model.node_vertices, s.model.binding, s.model.graph,
                                                     it == 0 ? o.solver : o.warm_solver));
-    EDMC_ASSIGN_OR_RETURN(SolveResult solved, solver.Solve(reference, key, warm, nullptr, &dual));  // 1. P-step
+    EDMC_ASSIGN_OR_RETURN(SolveResult solved, solver.Solve(reference, key, warm, o.cancel, &dual));  // 1. P-step
     s.p = std::move(solved.transforms);
     s.data = FindData(reference, ApplyDeformation(reference.positions, s.model.node_vertices, s.model.binding, s.p),
                       key, dual, max_distance);

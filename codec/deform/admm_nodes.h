@@ -41,6 +41,7 @@ struct AdmmOptions {
   int max_iterations = 60;
   double relocation_step = 0.1;    // the largest move, as a fraction of the mean node spacing
   int binding_q = 4;
+  const std::atomic<bool>* cancel = nullptr;  // checked inside every P-step's solve too (kCancelled)
   SolverOptions solver;            // the P-step's extractor (the first iteration's schedule)
   SolverOptions warm_solver;       // later iterations: a short, warm-started schedule
   AdmmOptions() {

@@ -153,8 +153,9 @@ TEST(Worker, CancelDuringTheAdmmStageStopsTheEncode) {
 }
 
 // The same on a real capture (dancer, 20k vertices, 600 nodes at the start): cancelled during
-// the first solve, and later during the removals, the encode ends within one optimiser
-// iteration (about a second here).
+// the first solve (which checks the flag between its steps), and later during the removals, the
+// encode ends within one solver step or optimiser iteration (about a second here; the 10 s bound
+// leaves room for ThreadSanitizer's slowdown).
 TEST(Worker, CancelDuringAdmmOnDancerIsPrompt) {
   EDMC_REQUIRE_SHARED_DATA("tvm/dancer");
   RunQueue queue;

@@ -22,15 +22,6 @@ namespace edmc::bench {
 
 namespace {
 
-const char* LayoutName(EncoderSettings::NodeLayout l) {
-  switch (l) {
-    case EncoderSettings::NodeLayout::kUniform: return "uniform";
-    case EncoderSettings::NodeLayout::kSimplify: return "simplify";
-    case EncoderSettings::NodeLayout::kAdmm: return "admm";
-  }
-  return "?";
-}
-
 struct Figures {
   double bpvf = 0, rmse = 0, mean_p = 0, seconds = 0, admm_seconds = 0;
   int optimised_sets = 0;  // GoFs whose nodes the optimiser laid (admm)
@@ -69,7 +60,7 @@ std::string Fig6(const std::string& name, const std::vector<Mesh>& frames) {
   for (int nodes : {50, 100, 150, 200, 300}) {
     Figures f[3];
     for (int l = 0; l < 3; ++l) {
-      std::fprintf(stderr, "bench layouts: %s %d nodes %s\n", name.c_str(), nodes, LayoutName(EncoderSettings::NodeLayout(l)));
+      std::fprintf(stderr, "bench layouts: %s %d nodes %s\n", name.c_str(), nodes, NodeLayoutName(EncoderSettings::NodeLayout(l)));
       Expected<Figures> r = Run(frames, Paper(nodes, EncoderSettings::NodeLayout(l)));
       if (r.ok()) f[l] = *r;
       else return out.str() + "| failed: " + r.status().message() + " |\n";
@@ -123,7 +114,7 @@ std::string Convergence(const std::vector<Mesh>& frames) {
     so.trace = true;
     Expected<SolveResult> r = SolveDeformation(*ref, m.node_vertices, m.binding, m.graph, key, so);
     if (!r.ok()) return out.str() + "failed: " + r.status().message() + "\n";
-    out << "| " << LayoutName(EncoderSettings::NodeLayout(l)) << " |";
+    out << "| " << NodeLayoutName(EncoderSettings::NodeLayout(l)) << " |";
     char num[32];
     for (double x : r->stats.residual_trace) std::snprintf(num, sizeof num, " %.3e", x / diag), out << num;
     out << " |\n";
@@ -141,12 +132,12 @@ std::string Reuse(const std::string& name, const std::vector<Mesh>& frames) {
     for (int reuse : {0, 5}) {
       EncoderSettings s = Paper(150, layout);
       s.node_reuse = reuse;
-      std::fprintf(stderr, "bench layouts: reuse %s %d\n", LayoutName(layout), reuse);
+      std::fprintf(stderr, "bench layouts: reuse %s %d\n", NodeLayoutName(layout), reuse);
       Expected<Figures> f = Run(frames, s);
       if (!f.ok()) return out.str() + "| failed: " + f.status().message() + " |\n";
       const int fresh = layout == EncoderSettings::NodeLayout::kAdmm ? f->optimised_sets : -1;
       char row[256];
-      std::snprintf(row, sizeof row, "| %s | %s | %.4f | %.4e | %s | %.1f |\n", LayoutName(layout),
+      std::snprintf(row, sizeof row, "| %s | %s | %.4f | %.4e | %s | %.1f |\n", NodeLayoutName(layout),
                     reuse ? "every 5 GoFs at most" : "none", f->bpvf, f->rmse,
                     fresh < 0 ? "-" : std::to_string(fresh).c_str(), f->seconds);
       out << row;

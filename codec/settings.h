@@ -85,6 +85,10 @@ struct EncoderSettings {
 };
 
 Status ValidateSettings(const EncoderSettings& s);
+
+// EncoderSettings::NodeLayout numbers its layouts as the stream does (the encoder writes
+// format::NodeLayout(s.node_layout)), so one name table serves both.
+inline const char* NodeLayoutName(EncoderSettings::NodeLayout l) { return format::NodeLayoutName(format::NodeLayout(l)); }
 // The settings against the measured sequence: kUsage when --nodes passes max_node_share of the
 // smallest frame's vertex count.
 Status ValidateSettingsFor(const EncoderSettings& s, const SequenceExtent& extent);

@@ -39,17 +39,6 @@ void PrintHeader(const StreamContent& s, uint64_t bytes) {
   if (h.segment_frames) std::printf("segments    every %u frames; first frame %u of the source\n", h.segment_frames, h.first_frame);
 }
 
-const char* LayoutName(format::NodeLayout l) {
-  switch (l) {
-    case format::NodeLayout::kUniform: return "uniform";
-    case format::NodeLayout::kSimplify: return "simplify";
-    case format::NodeLayout::kAdmm: return "admm";
-    case format::NodeLayout::kCarried: return "carried";
-    case format::NodeLayout::kUnknown: break;
-  }
-  return "-";  // 1.0 streams do not say
-}
-
 const NodeSet* FindSet(const StreamContent& s, uint32_t id) {
   for (const NodeSet& n : s.node_sets)
     if (n.id == id) return &n;
@@ -77,7 +66,7 @@ void PrintGofs(const StreamContent& s) {
     const bool carried = n->layout == format::NodeLayout::kCarried;
     std::string key = n->key_frame == UINT32_MAX ? "-" : std::to_string(n->key_frame);
     if (carried) key = "from set " + std::to_string(n->carried_from);
-    std::printf(" %4u  %-8s %s%5zu  %s\n", n->id, LayoutName(n->layout), carried ? "<=" : "  ", NodeCount(s, *n),
+    std::printf(" %4u  %-8s %s%5zu  %s\n", n->id, format::NodeLayoutName(n->layout), carried ? "<=" : "  ", NodeCount(s, *n),
                 key.c_str());
   }
 }

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <thread>
 
 #include "app/studio/region_colors.h"
+#include "codec/core/parallel.h"
 #include "codec/deform/deformation.h"
 #include "codec/geometry/bvh.h"
 
@@ -63,9 +63,9 @@ std::vector<float> RegionRms(const GofOverlay& o, const std::vector<float>& erro
 void ComputeSignedErrors(const std::vector<Mesh>& source, CodingResult* r) {
   r->signed_error.assign(r->frames.size(), {});
   if (source.size() != r->frames.size()) return;
-  // Frames are independent: two threads (the worker's machine has two cores shared with the UI).
-  auto run = [&](size_t from, size_t step) {
-    for (size_t t = from; t < r->frames.size(); t += step) {
+  // Frames are independent: one per task (core/parallel.h).
+  ForEachChunk(r->frames.size(), 1, [&](size_t, size_t begin, size_t end) {
+    for (size_t t = begin; t < end; ++t) {
       const EncodedFrame& f = r->frames[t];
       if (f.vertex_error.size() != f.mesh.vertex_count() || source[t].faces.empty()) continue;
       const TriangleBvh bvh(source[t]);
@@ -84,27 +84,21 @@ void ComputeSignedErrors(const std::vector<Mesh>& source, CodingResult* r) {
         out[v] = sign * f.vertex_error[v];
       }
     }
-  };
-  std::thread other(run, 1, 2);
-  run(0, 2);
-  other.join();
+  });
 }
 
 void ComputePredictedErrors(const std::vector<Mesh>& source, CodingResult* r) {
   r->predicted_error.assign(r->frames.size(), {});
   if (source.size() != r->frames.size()) return;
-  auto run = [&](size_t from, size_t step) {
-    for (size_t t = from; t < r->frames.size(); t += step) {
+  ForEachChunk(r->frames.size(), 1, [&](size_t, size_t begin, size_t end) {
+    for (size_t t = begin; t < end; ++t) {
       const EncodedFrame& f = r->frames[t];
       if (f.predicted.size() != f.mesh.vertex_count() || f.predicted.empty() || source[t].faces.empty()) continue;
       Mesh before = f.mesh;
       before.positions = f.predicted;
       r->predicted_error[t] = VertexDistances(before, TriangleBvh(source[t]));
     }
-  };
-  std::thread other(run, 1, 2);  // as ComputeSignedErrors: two cores
-  run(0, 2);
-  other.join();
+  });
 }
 
 void PrepareDerivedData(CodingResult* r) {

@@ -259,15 +259,6 @@ std::string Short(double v) {
 
 }  // namespace
 
-const char* NodeLayoutName(EncoderSettings::NodeLayout l) {
-  switch (l) {
-    case EncoderSettings::NodeLayout::kSimplify: return "simplify";
-    case EncoderSettings::NodeLayout::kAdmm: return "admm";
-    case EncoderSettings::NodeLayout::kUniform: break;
-  }
-  return "uniform";
-}
-
 std::string ResidualName(const EncoderSettings& s) {
   switch (s.residual) {
     case EncoderSettings::Residual::kOff: return "off";

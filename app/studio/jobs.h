@@ -58,8 +58,6 @@ int FileNumber(const std::string& path);
 // follow: "GoF 10, 150 ADMM nodes, qp 10, residual 5e-4, max error 5e-4", "ADMM lambda 0.02
 // (>= 50 nodes)", "no residual".
 std::string DescribeSettings(const EncoderSettings& s);
-// "uniform", "simplify", "admm" (the CLI's --node-layout values).
-const char* NodeLayoutName(EncoderSettings::NodeLayout layout);
 // "off", "auto" or the fixed step relative to the diagonal ("5e-4"): the CLI's --residual value.
 std::string ResidualName(const EncoderSettings& s);
 

@@ -34,6 +34,17 @@ enum class FrameType : uint8_t { kIntra = 0, kPredicted = 1 };
 
 // How a node set was chosen (NODE chunk, 1.1). kCarried: taken over from the previous GoF.
 enum class NodeLayout : uint8_t { kUniform = 0, kSimplify = 1, kAdmm = 2, kCarried = 3, kUnknown = 255 };
+// The CLI's --node-layout words ("uniform", "simplify", "admm"), "carried", or "-" (1.0 streams).
+inline const char* NodeLayoutName(NodeLayout l) {
+  switch (l) {
+    case NodeLayout::kUniform: return "uniform";
+    case NodeLayout::kSimplify: return "simplify";
+    case NodeLayout::kAdmm: return "admm";
+    case NodeLayout::kCarried: return "carried";
+    case NodeLayout::kUnknown: break;
+  }
+  return "-";
+}
 
 // How P-frame rotations and translations are entropy coded (sequence header field).
 enum class RtCoding : uint8_t {

@@ -147,9 +147,13 @@ class SequenceEncoder {
   std::string WhyIntra(const EncodedFrame& f, const PendingFrame& p) const {
     char why[200] = "";
     const double diag = header_.bbox.diagonal();
-    if (DriftControl() && f.estimate.rms_bwd > s_.max_drift_over_diag * diag)
-      std::snprintf(why, sizeof why, "prediction error %.3g%% of the diagonal passes the bound (%.3g%%)",
-                    100 * f.estimate.rms_bwd / diag, 100 * s_.max_drift_over_diag);
+    // Both directions: missing surface shows only in source_to_decoded (method.md 8).
+    if (DriftControl() && f.estimate.rms_sym() > s_.max_drift_over_diag * diag)
+      std::snprintf(why, sizeof why, "prediction error %.3g%% of the diagonal (%s) passes the bound (%.3g%%)",
+                    100 * f.estimate.rms_sym() / diag,
+                    f.estimate.rms_source_to_decoded > f.estimate.rms_decoded_to_source ? "source to decoded"
+                                                                                       : "decoded to source",
+                    100 * s_.max_drift_over_diag);
     else if (QualityTarget() && !f.target_met)
       std::snprintf(why, sizeof why, "no residual step meets --max-error");
     else if (QualityTarget() && p.motion_bytes + p.chunk.residual.size() > gof_->iframe_bytes)
@@ -263,7 +267,7 @@ class SequenceEncoder {
     double farthest = -1;
     for (size_t k = t + 1; k < end; ++k) {  // the source farthest from the decoded I-frame
       EDMC_ASSIGN_OR_RETURN(const Mesh* m, source_.Get(k));
-      const double d = EstimateRmsBackward(iframe, SurfaceIndex(*m));
+      const double d = EstimateFrameError(iframe, SurfaceIndex(*m)).rms_sym();
       if (d > farthest) farthest = d, best = k;
     }
     return best;
@@ -365,7 +369,7 @@ class SequenceEncoder {
     if (Residuals() && QualityTarget()) EDMC_RETURN_IF_ERROR(CodeResidualsForTarget(src, target, gof, &f, pending));
     else if (Residuals()) CodeResiduals(target, gof, ResidualStep(), &f, pending);
     if (Residuals()) f.estimate = EstimateFrameError(f.mesh, target);
-    else if (DriftControl()) f.estimate.rms_bwd = EstimateRmsBackward(f.mesh, target);
+    else if (DriftControl()) f.estimate = EstimateFrameError(f.mesh, target);
     if (s_.vertex_errors) f.vertex_error = VertexDistances(f.mesh, TriangleBvh(src));
     gof.last_residual = f.residual;
     pending->chunk.node_set = gof.set.id;
@@ -420,7 +424,6 @@ class SequenceEncoder {
         step /= 1.6f;
         err = attempt(step, &best, &best_pending);
       }
-      f->estimate.rms_bwd = err;  // reported as the measured error when it still fails
     }
     gof.target_step = step;
     best.target_met = CheckedError(best.mesh, source_bvh) <= TargetError();

@@ -94,7 +94,7 @@ def main():
         hi = vs.max(0) if hi is None else np.maximum(hi, vs.max(0))
         fwd.append(directed_rms(vs, fs, vd, fd, args.samples_per_frame, rng))
         bwd.append(directed_rms(vd, fd, vs, fs, args.samples_per_frame, rng))
-        print(f'{os.path.basename(s)}: rms_fwd {fwd[-1]:.6e} rms_bwd {bwd[-1]:.6e}')
+        print(f'{os.path.basename(s)}: rms_source_to_decoded {fwd[-1]:.6e} rms_decoded_to_source {bwd[-1]:.6e}')
     rmse = max(sum(fwd), sum(bwd)) / len(src)
     diag = np.linalg.norm(hi - lo)
     print(f'rmse_seq {rmse:.6e}  rmse_seq_over_diag {rmse / diag:.6e}  diag {diag:.6g}')

@@ -23,11 +23,14 @@ char TypeOf(const FrameEvaluation& f, const SequenceEvaluation& e) {
 }  // namespace
 
 std::string EvalTable(const SequenceEvaluation& e) {
-  std::string out = " frame type       bits  src_verts  dec_verts     rms_fwd     rms_bwd     rms_sym   hausdorff\n";
+  // The two directions by name (method.md 8): source_to_decoded shows missing surface,
+  // decoded_to_source surface that should not be there.
+  std::string out =
+      " frame type       bits  src_verts  dec_verts  source_to_decoded  decoded_to_source     rms_sym   hausdorff\n";
   for (const FrameEvaluation& f : e.frames)
-    out += Format("%6u    %c %10llu %10u %10u %11.4e %11.4e %11.4e %11.4e\n", f.info.index, TypeOf(f, e),
-                  (unsigned long long)f.info.bits, f.info.source_vertices, f.decoded_vertices, f.error.rms_fwd,
-                  f.error.rms_bwd, f.error.rms_sym, f.error.hausdorff);
+    out += Format("%6u    %c %10llu %10u %10u %18.4e %18.4e %11.4e %11.4e\n", f.info.index, TypeOf(f, e),
+                  (unsigned long long)f.info.bits, f.info.source_vertices, f.decoded_vertices, f.error.rms_source_to_decoded,
+                  f.error.rms_decoded_to_source, f.error.rms_sym, f.error.hausdorff);
   const SequenceError& s = e.summary;
   out += Format("\nframes %zu, source vertices %llu, bbox diagonal %.6g\n", e.frames.size(),
                 (unsigned long long)e.source_vertices, s.diag);
@@ -49,20 +52,20 @@ std::string EvalJson(const SequenceEvaluation& e) {
   for (size_t i = 0; i < e.frames.size(); ++i) {
     const FrameEvaluation& f = e.frames[i];
     out += Format("    {\"frame\": %u, \"type\": \"%c\", \"bits\": %llu, \"vertices\": %u, \"decoded_vertices\": %u, "
-                  "\"rms_fwd\": %.9g, \"rms_bwd\": %.9g, \"rms_sym\": %.9g, \"hausdorff\": %.9g}%s\n",
+                  "\"rms_source_to_decoded\": %.9g, \"rms_decoded_to_source\": %.9g, \"rms_sym\": %.9g, \"hausdorff\": %.9g}%s\n",
                   f.info.index, TypeOf(f, e), (unsigned long long)f.info.bits, f.info.source_vertices,
-                  f.decoded_vertices, f.error.rms_fwd, f.error.rms_bwd, f.error.rms_sym, f.error.hausdorff,
+                  f.decoded_vertices, f.error.rms_source_to_decoded, f.error.rms_decoded_to_source, f.error.rms_sym, f.error.hausdorff,
                   i + 1 < e.frames.size() ? "," : "");
   }
   return out + "  ]\n}\n";
 }
 
 std::string EvalCsv(const SequenceEvaluation& e) {
-  std::string out = "frame,type,bits,vertices,decoded_vertices,rms_fwd,rms_bwd,rms_sym,hausdorff\n";
+  std::string out = "frame,type,bits,vertices,decoded_vertices,rms_source_to_decoded,rms_decoded_to_source,rms_sym,hausdorff\n";
   for (const FrameEvaluation& f : e.frames)
     out += Format("%u,%c,%llu,%u,%u,%.9g,%.9g,%.9g,%.9g\n", f.info.index, TypeOf(f, e),
-                  (unsigned long long)f.info.bits, f.info.source_vertices, f.decoded_vertices, f.error.rms_fwd,
-                  f.error.rms_bwd, f.error.rms_sym, f.error.hausdorff);
+                  (unsigned long long)f.info.bits, f.info.source_vertices, f.decoded_vertices, f.error.rms_source_to_decoded,
+                  f.error.rms_decoded_to_source, f.error.rms_sym, f.error.hausdorff);
   return out;
 }
 

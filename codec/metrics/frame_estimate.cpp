@@ -39,17 +39,17 @@ double Rms(const Sums& s) { return s.n ? std::sqrt(s.sum2 / double(s.n)) : 0; }
 
 }  // namespace
 
-double EstimateRmsBackward(const Mesh& decoded, const SurfaceIndex& source) {
+double EstimateDecodedToSource(const Mesh& decoded, const SurfaceIndex& source) {
   return Rms(Distances(decoded.positions, source));
 }
 
 FrameEstimate EstimateFrameError(const Mesh& decoded, const SurfaceIndex& source) {
   FrameEstimate e;
-  e.rms_bwd = EstimateRmsBackward(decoded, source);
+  e.rms_decoded_to_source = EstimateDecodedToSource(decoded, source);
   const SurfaceIndex decoded_index(decoded);
-  const Sums fwd = Distances(source.mesh->positions, decoded_index);
-  e.rms_fwd = Rms(fwd);
-  e.max_fwd = fwd.max;
+  const Sums source_to_decoded = Distances(source.mesh->positions, decoded_index);
+  e.rms_source_to_decoded = Rms(source_to_decoded);
+  e.max_source_to_decoded = source_to_decoded.max;
   return e;
 }
 

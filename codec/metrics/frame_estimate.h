@@ -10,16 +10,20 @@
 
 namespace edmc {
 
+// Two directions (method.md 8): source_to_decoded shows missing surface, decoded_to_source
+// surface that should not be there; every decision uses both (rms_sym).
 struct FrameEstimate {
-  double rms_bwd = 0;  // decoded vertices -> source surface
-  double rms_fwd = 0;  // source vertices -> decoded surface
-  double max_fwd = 0;  // the farthest source vertex from the decoded surface (a Hausdorff proxy)
-  double rms_sym() const { return rms_bwd > rms_fwd ? rms_bwd : rms_fwd; }
+  double rms_decoded_to_source = 0;  // decoded vertices -> source surface
+  double rms_source_to_decoded = 0;  // source vertices -> decoded surface
+  double max_source_to_decoded = 0;  // the farthest source vertex from the decoded surface (a Hausdorff proxy)
+  double rms_sym() const {
+    return rms_decoded_to_source > rms_source_to_decoded ? rms_decoded_to_source : rms_source_to_decoded;
+  }
 };
 
 // Both directions between `decoded` and the source (indexed). Deterministic for any thread count.
 FrameEstimate EstimateFrameError(const Mesh& decoded, const SurfaceIndex& source);
 // Only decoded -> source (no index of the decoded frame needed).
-double EstimateRmsBackward(const Mesh& decoded, const SurfaceIndex& source);
+double EstimateDecodedToSource(const Mesh& decoded, const SurfaceIndex& source);
 
 }  // namespace edmc

@@ -64,13 +64,13 @@ DirectedError DirectedSurfaceError(const Mesh& from, const TriangleBvh& to,
 
 FrameError CompareFrames(const TriangleBvh& source, const TriangleBvh& decoded,
                          const MetricOptions& o) {
-  DirectedError fwd = DirectedSurfaceError(source.mesh(), decoded, o);
-  DirectedError bwd = DirectedSurfaceError(decoded.mesh(), source, o);
+  const DirectedError source_to_decoded = DirectedSurfaceError(source.mesh(), decoded, o);
+  const DirectedError decoded_to_source = DirectedSurfaceError(decoded.mesh(), source, o);
   FrameError e;
-  e.rms_fwd = fwd.rms;
-  e.rms_bwd = bwd.rms;
-  e.rms_sym = std::max(fwd.rms, bwd.rms);
-  e.hausdorff = std::max(fwd.max, bwd.max);
+  e.rms_source_to_decoded = source_to_decoded.rms;
+  e.rms_decoded_to_source = decoded_to_source.rms;
+  e.rms_sym = std::max(source_to_decoded.rms, decoded_to_source.rms);
+  e.hausdorff = std::max(source_to_decoded.max, decoded_to_source.max);
   return e;
 }
 
@@ -82,13 +82,13 @@ SequenceError SummarizeSequence(const std::vector<FrameError>& frames, double di
   SequenceError s;
   s.diag = diag;
   if (frames.empty()) return s;
-  double sum_fwd = 0, sum_bwd = 0;
+  double sum_source_to_decoded = 0, sum_decoded_to_source = 0;
   for (const FrameError& f : frames) {
-    sum_fwd += f.rms_fwd;
-    sum_bwd += f.rms_bwd;
+    sum_source_to_decoded += f.rms_source_to_decoded;
+    sum_decoded_to_source += f.rms_decoded_to_source;
     s.hausdorff = std::max(s.hausdorff, f.hausdorff);
   }
-  s.rmse_seq = std::max(sum_fwd, sum_bwd) / double(frames.size());
+  s.rmse_seq = std::max(sum_source_to_decoded, sum_decoded_to_source) / double(frames.size());
   if (diag > 0) {
     s.rmse_seq_over_diag = s.rmse_seq / diag;
     s.hausdorff_over_diag = s.hausdorff / diag;

@@ -35,8 +35,8 @@ DirectedError DirectedSurfaceError(const Mesh& from, const TriangleBvh& to,
                                    const MetricOptions& o = {});
 
 struct FrameError {
-  double rms_fwd = 0;    // source -> decoded  e(M_t, M'_t)
-  double rms_bwd = 0;    // decoded -> source  e(M'_t, M_t)
+  double rms_source_to_decoded = 0;    // source -> decoded  e(M_t, M'_t)
+  double rms_decoded_to_source = 0;    // decoded -> source  e(M'_t, M_t)
   double rms_sym = 0;    // max of the two
   double hausdorff = 0;  // max distance over both directions (over the samples)
 };

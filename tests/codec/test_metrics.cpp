@@ -170,9 +170,9 @@ TEST(Metrics, ConcentricSpheresAreAboutTheRadiusDifferenceApart) {
   o.samples_per_face = 2;
   FrameError e = CompareFrames(inner, outer, o);
   // The flat faces sit up to ~2e-4 inside the true spheres, so distances are 0.1 +- 3e-4.
-  EXPECT_NEAR(e.rms_fwd, 0.1, 1e-3);
-  EXPECT_NEAR(e.rms_bwd, 0.1, 1e-3);
-  EXPECT_EQ(e.rms_sym, std::max(e.rms_fwd, e.rms_bwd));
+  EXPECT_NEAR(e.rms_source_to_decoded, 0.1, 1e-3);
+  EXPECT_NEAR(e.rms_decoded_to_source, 0.1, 1e-3);
+  EXPECT_EQ(e.rms_sym, std::max(e.rms_source_to_decoded, e.rms_decoded_to_source));
   EXPECT_NEAR(e.hausdorff, 0.1, 1e-3);
   EXPECT_GE(e.hausdorff, e.rms_sym);
 }
@@ -192,11 +192,11 @@ TEST(Metrics, ForwardAndBackwardDifferWhenOneSurfaceCoversMore) {
   MetricOptions o;
   o.samples_per_face = 2000;
   FrameError e = CompareFrames(Square(0), half, o);
-  EXPECT_LT(e.rms_bwd, 1e-7);
+  EXPECT_LT(e.rms_decoded_to_source, 1e-7);
   // full -> half: half the samples at distance U(0, 1/2): rms = sqrt(1/2 * 1/12) = 0.2041.
-  EXPECT_NEAR(e.rms_fwd, std::sqrt(1.0 / 24), 0.01);
+  EXPECT_NEAR(e.rms_source_to_decoded, std::sqrt(1.0 / 24), 0.01);
   EXPECT_NEAR(e.hausdorff, 0.5, 0.01);
-  EXPECT_EQ(e.rms_sym, e.rms_fwd);
+  EXPECT_EQ(e.rms_sym, e.rms_source_to_decoded);
 }
 
 TEST(Metrics, ResultsDoNotDependOnTheThreadCount) {
@@ -215,8 +215,8 @@ TEST(Metrics, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(d1.rms, d3.rms);
   EXPECT_EQ(d1.mean, d3.mean);
   FrameError f1 = CompareFrames(a, b, o1), f2 = CompareFrames(a, b, o2);
-  EXPECT_EQ(f1.rms_fwd, f2.rms_fwd);
-  EXPECT_EQ(f1.rms_bwd, f2.rms_bwd);
+  EXPECT_EQ(f1.rms_source_to_decoded, f2.rms_source_to_decoded);
+  EXPECT_EQ(f1.rms_decoded_to_source, f2.rms_decoded_to_source);
   EXPECT_EQ(f1.hausdorff, f2.hausdorff);
   EXPECT_EQ(VertexDistances(a, tb, 1), VertexDistances(a, tb, 2));
 }
@@ -245,7 +245,7 @@ TEST(Metrics, SummarizeSequenceFollowsThePaperFormula) {
   EXPECT_DOUBLE_EQ(s.diag, 2.0);
   EXPECT_DOUBLE_EQ(s.rmse_seq_over_diag, 6.5 / 6);
   EXPECT_DOUBLE_EQ(s.hausdorff_over_diag, 3.5);
-  frames[2].rms_fwd = 10;  // now the forward sum, 13, dominates
+  frames[2].rms_source_to_decoded = 10;  // now the forward sum, 13, dominates
   EXPECT_DOUBLE_EQ(SummarizeSequence(frames, 2.0).rmse_seq, 13.0 / 3);
   SequenceError empty = SummarizeSequence({}, 3.0);
   EXPECT_EQ(empty.rmse_seq, 0);

@@ -104,7 +104,7 @@ inline std::shared_ptr<const CodingResult> SyntheticResult(const LoadedSequence&
       sq += d.squaredNorm(), worst = std::max(worst, double(d.norm()));
     }
     FrameError e;
-    e.rms_fwd = e.rms_bwd = e.rms_sym = std::sqrt(sq / double(f.mesh.vertex_count()));
+    e.rms_source_to_decoded = e.rms_decoded_to_source = e.rms_sym = std::sqrt(sq / double(f.mesh.vertex_count()));
     e.hausdorff = worst;
     rms_sum += e.rms_sym;
     r->summary.hausdorff = std::max(r->summary.hausdorff, worst);

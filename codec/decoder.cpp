@@ -4,6 +4,7 @@
 #include <chrono>
 #include <optional>
 
+#include "codec/frame_edits.h"
 #include "codec/iframe/draco_iframe.h"
 #include "codec/plausibility.h"
 #include "codec/residual/residual_coding.h"
@@ -49,11 +50,19 @@ Expected<std::shared_ptr<const GofModel>> ModelFor(const ParsedStream& s, const 
 
 // What the frames of one GoF share while it is decoded.
 struct GofState {
-  std::optional<ResidualTopology> topology;  // built at the GoF's first residual chunk
   const ReconstructedFrame* before = nullptr;  // the previous GoF's last frame (node-set reuse)
   RtTablesPtr tables;            // the entropy tables its P-frames use, and their 1-based index
   uint32_t tables_index = 0;
 };
+
+// The welds and coding order a P-frame's residuals and edits use: the previous frame's (it carries
+// the edits before it), or, in a GoF not edited so far, the I-frame's, built at first need.
+std::shared_ptr<const ResidualTopology> TopologyFor(const FrameChunk& chunk, const ReconstructedFrame& previous,
+                                                    const ReconstructedFrame& iframe) {
+  if (previous.topology) return previous.topology;
+  const bool needed = !chunk.residual.empty() || !chunk.refinement.empty() || !chunk.deletion.empty() || !chunk.patch.empty();
+  return needed ? std::make_shared<const ResidualTopology>(BuildResidualTopology(iframe.mesh)) : nullptr;
+}
 
 Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameChunk& chunk,
                                              const ReconstructedFrame& previous, const ReconstructedFrame& iframe,
@@ -71,16 +80,18 @@ Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameC
   EDMC_ASSIGN_OR_RETURN(f.transforms, DecodeRt(chunk.payload, f.model->node_vertices.size(), previous_rt, tables,
                                                s.content.header.rt()));
   f.mesh = PredictFrame(previous.mesh, *f.model, f.transforms);
-  if (chunk.residual.empty()) return f;
-  // Residuals (method.md 7): the decoder moves every vertex along the prediction's normal.
-  if (!gof.topology) gof.topology = BuildResidualTopology(iframe.mesh);
-  const std::vector<int32_t>* previous_q = previous.residual.empty() ? nullptr : &previous.residual;
-  EDMC_ASSIGN_OR_RETURN(ResidualFrame r, DecodeResidualPayload(chunk.residual, previous_q, *gof.topology));
-  const std::vector<Vec3> normals = WeldedNormals(f.mesh, *gof.topology);
-  f.predicted = f.mesh.positions;
-  ApplyResiduals(&f.mesh, normals, r.q, r.step, *gof.topology);
-  f.residual = std::move(r.q);
-  f.residual_step = r.step;
+  f.topology = TopologyFor(chunk, previous, iframe);
+  if (!chunk.residual.empty()) {
+    // Residuals (method.md 7): the decoder moves every vertex along the prediction's normal.
+    const std::vector<int32_t>* previous_q = previous.residual.empty() ? nullptr : &previous.residual;
+    EDMC_ASSIGN_OR_RETURN(ResidualFrame r, DecodeResidualPayload(chunk.residual, previous_q, *f.topology));
+    const std::vector<Vec3> normals = WeldedNormals(f.mesh, *f.topology);
+    f.predicted = f.mesh.positions;
+    ApplyResiduals(&f.mesh, normals, r.q, r.step, *f.topology);
+    f.residual = std::move(r.q);
+    f.residual_step = r.step;
+  }
+  EDMC_RETURN_IF_ERROR(ApplyFrameEdits(chunk, &f));  // refinement, deleted faces, patch (1.2)
   return f;
 }
 
@@ -99,8 +110,12 @@ Expected<ParsedStream> ParseStream(const uint8_t* data, size_t size) {
 
 // One frame's facts; `gof` is the index of the GoF that holds it.
 static FrameInfo DescribeFrame(const FrameChunk& c, uint32_t gof) {
-  return {c.type, c.index, gof, c.source_vertices, c.chunk_bytes * 8, c.residual_bytes * 8,
-          c.type == format::FrameType::kPredicted ? c.node_set : 0};
+  FrameInfo i{c.type, c.index, gof, c.source_vertices, c.chunk_bytes * 8, c.residual_bytes * 8,
+              c.type == format::FrameType::kPredicted ? c.node_set : 0};
+  i.refinement_bits = c.refinement_bytes * 8;
+  i.deletion_bits = c.deletion_bytes * 8;
+  i.patch_bits = c.patch_bytes * 8;
+  return i;
 }
 
 std::vector<FrameInfo> DescribeFrames(const StreamContent& content) {

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <optional>
 
 #include "codec/core/parallel.h"
@@ -13,6 +14,7 @@
 #include "codec/deform/simplify_nodes.h"
 #include "codec/deform/uniform_nodes.h"
 #include "codec/entropy/rt_coding.h"
+#include "codec/frame_edits.h"
 #include "codec/geometry/bvh.h"
 #include "codec/iframe/draco_iframe.h"
 #include "codec/metrics/frame_estimate.h"
@@ -56,7 +58,8 @@ struct GofCoder {
   NodeSet set;                      // as the NODE chunk describes it (id, layout, origin)
   DeformationSolver solver;
   std::vector<NodeTransform> last;  // the previous P-frame's R, T: warm start and R/T prediction
-  std::optional<ResidualTopology> topology;  // with residuals
+  bool solver_stale = false;        // the reference gained vertices or lost faces since Create
+  float level_length = 0;           // the decoded I-frame's mean edge (refinement levels)
   std::vector<int32_t> last_residual;        // the previous P-frame's residuals (coding context)
   float target_step = 0;                     // the quality target's last residual step
   FrameEstimate iframe_error;                // of the GoF's I-frame (mode decision)
@@ -81,6 +84,12 @@ struct PendingFrame {
   std::optional<NodeSet> node_set;              // written before this frame (first use)
   size_t frame;                                 // index into EncodeResult::frames
 };
+
+// What a P-frame's chunks will take (motion estimated in the Huffman mode, see MotionBytes).
+uint64_t PFrameBytes(const PendingFrame& p) {
+  return p.motion_bytes + p.chunk.residual.size() + p.chunk.refinement.size() + p.chunk.deletion.size() +
+         p.chunk.patch.size();
+}
 
 class SequenceEncoder {
  public:
@@ -156,15 +165,18 @@ class SequenceEncoder {
                     100 * s_.max_drift_over_diag);
     else if (QualityTarget() && !f.target_met)
       std::snprintf(why, sizeof why, "no residual step meets --max-error");
-    else if (QualityTarget() && p.motion_bytes + p.chunk.residual.size() > gof_->iframe_bytes)
+    else if (QualityTarget() && PFrameBytes(p) > gof_->iframe_bytes)
       std::snprintf(why, sizeof why, "P-frame (%llu bytes) at --max-error costs more than an I-frame (%llu)",
-                    (unsigned long long)(p.motion_bytes + p.chunk.residual.size()), (unsigned long long)gof_->iframe_bytes);
+                    (unsigned long long)PFrameBytes(p), (unsigned long long)gof_->iframe_bytes);
     else if (!QualityTarget() && Residuals() && s_.mode_decision) {
       // Rate-distortion decision against the GoF's I-frame (settings.h, mode_decision).
       const double d_i = gof_->iframe_error.rms_sym(), d_p = f.estimate.rms_sym();
       const double r_i = 8.0 * double(gof_->iframe_bytes) / double(gof_->iframe_vertices);
-      const double r_p = 8.0 * double(p.motion_bytes + p.chunk.residual.size()) / double(p.chunk.source_vertices);
+      const double r_p = 8.0 * double(PFrameBytes(p)) / double(p.chunk.source_vertices);
       const double lambda = s_.rd_slope * d_i;
+      if (std::getenv("EDMC_TRACE"))
+        std::fprintf(stderr, "mode: d_i %.4g r_i %.3f | d_p %.4g (s2d %.4g d2s %.4g) r_p %.3f | %.4g vs %.4g\n", d_i, r_i, d_p,
+                     f.estimate.rms_source_to_decoded, f.estimate.rms_decoded_to_source, r_p, d_p + lambda * r_p, d_i + lambda * r_i);
       if (d_p + lambda * r_p > d_i + lambda * r_i)
         std::snprintf(why, sizeof why, "P-frame: error %.3g x the I-frame's at %.2f bpvf, worse than an I-frame at %.2f bpvf",
                       d_p / std::max(d_i, 1e-30), r_p, r_i);
@@ -197,6 +209,11 @@ class SequenceEncoder {
       coded->decision = coded->decision.empty() ? why : why + "; " + coded->decision;
     }
     EncodedFrame& f = *coded;
+    if (!intra && gof_->set.id == 0) {  // the node set's first P-frame: now it has an id
+      gof_->set.id = ++node_set_id_;
+      pending.chunk.node_set = gof_->set.id;
+      pending.node_set->id = gof_->set.id;
+    }
     since_iframe_ = intra ? 1 : since_iframe_ + 1;
     if (intra && t > 0) ++gof_index_;
     pending.chunk.index = uint32_t(t);
@@ -243,9 +260,10 @@ class SequenceEncoder {
       f.model = gof_->model;
       gof_->iframe_bytes = pending->chunk.payload.size() + kChunkOverheadBytes;
       gof_->iframe_vertices = std::max<size_t>(src.vertex_count(), 1);
-      if (Residuals()) {
-        gof_->topology = BuildResidualTopology(f.mesh);
-        f.estimate = gof_->iframe_error = EstimateFrameError(f.mesh, SurfaceIndex(src));
+      if (Residuals() || s_.Edits()) {
+        f.topology = std::make_shared<const ResidualTopology>(BuildResidualTopology(f.mesh));
+        f.estimate = gof_->iframe_error = EstimateSurfaceError(TriangleBvh(f.mesh), TriangleBvh(src));
+        gof_->level_length = MeanEdgeLength(f.mesh);
       }
     }
     if (s_.vertex_errors) f.vertex_error = VertexDistances(f.mesh, TriangleBvh(src));
@@ -327,7 +345,8 @@ class SequenceEncoder {
   Expected<GofCoder> StartGof(const Mesh& iframe, size_t t, EncodedFrame* f) {
     // Key nodes laid on the decoded I-frame (method.md 3, 5), or carried from the previous GoF.
     NodeSet set;
-    set.id = ++node_set_id_;
+    // Its id comes with its first P-frame that stays one (CodeFrame): a GoF the mode decision cuts
+    // before any uses no id, so ids run without gaps and shards join to one encode's numbers.
     EDMC_ASSIGN_OR_RETURN(std::optional<GofModel> carried, TryCarry(iframe, t));
     std::shared_ptr<GofModel> model;
     if (carried) {
@@ -351,26 +370,41 @@ class SequenceEncoder {
     return GofCoder(std::move(model), std::move(set), std::move(solver));
   }
 
+  // The solver is built for one reference: a reconstruction that gained vertices or lost faces
+  // (method.md 7) needs it built again, on the previous frame as it is now.
+  Status RefreshSolver(GofCoder& gof) {
+    if (!gof.solver_stale) return Status::Ok();
+    const GofModel& m = *previous_.model;
+    EDMC_ASSIGN_OR_RETURN(gof.solver, DeformationSolver::Create(previous_.mesh, m.node_vertices, m.binding, m.graph, s_.solver));
+    gof.solver_stale = false;
+    return Status::Ok();
+  }
+
   // Closed loop: D fits GT(M'_{t-1}) to the source M_t; the reconstruction uses the values the
   // decoder will read (quantised in the quantised mode).
   Expected<EncodedFrame> CodePredicted(const Mesh& src, PendingFrame* pending) {
     GofCoder& gof = *gof_;
     const SurfaceIndex target(src);  // the solver's target, the residuals' surface, the estimate's
     const std::vector<NodeTransform> none;
+    EDMC_RETURN_IF_ERROR(RefreshSolver(gof));
     EDMC_ASSIGN_OR_RETURN(SolveResult solved,
                           gof.solver.Solve(previous_.mesh, target, s_.warm_start ? gof.last : none,
                                            progress_ ? &progress_->cancel : nullptr));
     EncodedFrame f;
-    f.model = gof.model;
+    f.model = previous_.model;  // the GoF's, with the bindings of vertices earlier frames added
+    f.topology = previous_.topology;
     f.solve = solved.stats;
     f.transforms = QuantizeTransforms(solved.transforms, header_.rt());
-    f.mesh = PredictFrame(previous_.mesh, *gof.model, f.transforms);
+    f.mesh = PredictFrame(previous_.mesh, *f.model, f.transforms);
     pending->motion_bytes = MotionBytes(f.transforms, gof.last.empty() ? nullptr : &gof.last, header_.rt());
     if (Residuals() && QualityTarget()) EDMC_RETURN_IF_ERROR(CodeResidualsForTarget(src, target, gof, &f, pending));
     else if (Residuals()) CodeResiduals(target, gof, ResidualStep(), &f, pending);
-    if (Residuals()) f.estimate = EstimateFrameError(f.mesh, target);
-    else if (DriftControl()) f.estimate = EstimateFrameError(f.mesh, target);
-    if (s_.vertex_errors) f.vertex_error = VertexDistances(f.mesh, TriangleBvh(src));
+    std::optional<TriangleBvh> source_bvh;  // exact closest points on the source, built once
+    auto exact_source = [&]() -> const TriangleBvh& { return source_bvh ? *source_bvh : source_bvh.emplace(src); };
+    if (s_.Edits()) EDMC_RETURN_IF_ERROR(CodeEdits(src, target, exact_source(), gof, &f, pending));
+    else if (Residuals() || DriftControl()) f.estimate = EstimateSurfaceError(TriangleBvh(f.mesh), exact_source());
+    if (QualityTarget() && f.edits.any()) f.target_met = CheckedError(f.mesh, exact_source()) <= TargetError();
+    if (s_.vertex_errors) f.vertex_error = VertexDistances(f.mesh, exact_source());
     gof.last_residual = f.residual;
     pending->chunk.node_set = gof.set.id;
     pending->transforms = f.transforms;
@@ -379,14 +413,82 @@ class SequenceEncoder {
     return f;
   }
 
+  // The reconstruction's edits (method.md 7): refined, then cleaned of faces off the source and
+  // patched where the source is not covered, each step kept when the frame's D + lambda R (the
+  // mode decision's lambda; both error directions on surface samples) is lower with it than
+  // without. Sets the frame's estimate.
+  Status CodeEdits(const Mesh& src, const SurfaceIndex& target, const TriangleBvh& source_bvh, GofCoder& gof,
+                   EncodedFrame* f, PendingFrame* pending) {
+    f->estimate = EstimateSurfaceError(TriangleBvh(f->mesh), source_bvh);
+    const EditOptions o = EditOptionsFor(gof, src);
+    const double lambda = s_.rd_slope * gof.iframe_error.rms_sym() / double(std::max<uint32_t>(pending->chunk.source_vertices, 1));
+    auto cost = [&](const EncodedFrame& e, const PendingFrame& p) { return e.estimate.rms_sym() + lambda * 8.0 * double(PFrameBytes(p)); };
+    for (int step = 0; step < 2; ++step) {
+      EncodedFrame trial = *f;
+      PendingFrame trial_pending = *pending;
+      EDMC_ASSIGN_OR_RETURN(const EditStats stats, step == 0 ? PlanRefinementEdit(target, o, &trial, &trial_pending.chunk)
+                                                             : PlanCoverageEdits(src, target, o, &trial, &trial_pending.chunk));
+      if (!stats.any()) continue;
+      trial.estimate = EstimateSurfaceError(TriangleBvh(trial.mesh), source_bvh);
+      if (std::getenv("EDMC_TRACE"))
+        std::fprintf(stderr, "step %d: split %zu deleted %zu patch %zu (%zu comps) | D %.4g -> %.4g (s2d %.4g -> %.4g, d2s %.4g -> %.4g) | cost %.4g -> %.4g\n",
+                     step, stats.split_edges, stats.deleted_faces, stats.patch_vertices, stats.patch_components,
+                     f->estimate.rms_sym(), trial.estimate.rms_sym(), f->estimate.rms_source_to_decoded, trial.estimate.rms_source_to_decoded,
+                     f->estimate.rms_decoded_to_source, trial.estimate.rms_decoded_to_source, cost(*f, *pending), cost(trial, trial_pending));
+      const bool always = step == 0 ? s_.refine_always : s_.patches_always;
+      if (!always && cost(trial, trial_pending) >= cost(*f, *pending)) continue;
+      const EditStats before = f->edits;
+      *f = std::move(trial);
+      *pending = std::move(trial_pending);
+      f->edits = before;
+      f->edits.split_edges += stats.split_edges;
+      f->edits.deleted_faces += stats.deleted_faces;
+      f->edits.patch_vertices += stats.patch_vertices;
+      f->edits.patch_components += stats.patch_components;
+      gof.solver_stale = true;
+    }
+    return Status::Ok();
+  }
+
+  EditOptions EditOptionsFor(const GofCoder& gof, const Mesh& src) const {
+    EditOptions o;
+    const double diag = header_.bbox.diagonal();
+    o.refine_levels = s_.refine_levels;
+    o.refine_step = ResidualStep();
+    o.rounding = s_.residual_rounding;
+    if (const char* x = std::getenv("EDMC_REF_ROUND")) o.rounding = float(std::atof(x));
+    o.split_threshold = (1 - o.rounding) * o.refine_step;
+    if (const char* x = std::getenv("EDMC_SPLIT_T")) o.split_threshold = float(std::atof(x)) * o.refine_step;
+    o.level_length = gof.level_length;
+    o.patches = s_.patches;
+    o.tau = float(s_.patch_threshold_over_diag * diag);
+    o.rule = s_.deletion_rule;
+    o.max_distance = float(0.05 * diag);
+    o.grid.qp = s_.iframe.qp;
+    o.grid.level = s_.iframe.level;
+    o.grid.origin = header_.bbox.min;
+    const Vec3 e = header_.bbox.extent();
+    o.grid.range = std::max({e.x(), e.y(), e.z()});
+    if (const char* x = std::getenv("EDMC_DEL_TAU")) o.delete_tau = float(std::atof(x) * diag); else o.delete_tau = o.tau;
+    if (const char* x = std::getenv("EDMC_DEL_RULE")) o.rule = OffSurfaceRule(std::atoi(x));
+    if (const char* x = std::getenv("EDMC_REF_STEP")) o.refine_step *= float(std::atof(x));
+    if (std::getenv("EDMC_NO_DEL")) o.delete_tau = 1e9f;
+    o.keep_beyond = std::max(o.delete_tau, o.tau);
+    if (const char* x = std::getenv("EDMC_KEEP")) o.keep_beyond = float(std::atof(x) * diag);
+    o.max_live_vertices = size_t(double(s_.max_vertex_growth) * double(src.vertex_count()));
+    o.max_vertices = (kMaxReconstructionGrowth - 1) * src.vertex_count();
+    return o;
+  }
+
   // Residuals (method.md 7): measured on the prediction, coded, and applied to it, so the
   // corrected frame is the reconstruction (and the next frame's reference).
   void CodeResiduals(const SurfaceIndex& source, GofCoder& gof, float step, EncodedFrame* f, PendingFrame* pending) {
-    const ResidualTopology& topo = *gof.topology;
+    const ResidualTopology& topo = *f->topology;
     const std::vector<Vec3> normals = WeldedNormals(f->mesh, topo);
     ResidualOptions o;
     o.step = step;
     o.rounding = s_.residual_rounding;
+    if (const char* x = std::getenv("EDMC_RES_ROUND")) o.rounding = float(std::atof(x));
     o.max_distance = 0.05f * header_.bbox.diagonal();
     ResidualFrame r{o.step, ComputeResiduals(f->mesh, normals, source, topo, o)};
     pending->chunk.residual =
@@ -452,7 +554,12 @@ class SequenceEncoder {
       }
       EDMC_ASSIGN_OR_RETURN(const uint64_t bytes, writer_->AddFrame(p.chunk));
       result_.frames[p.frame].info.bits = bytes * 8;
-      result_.frames[p.frame].info.residual_bits = p.chunk.residual.empty() ? 0 : (p.chunk.residual.size() + kChunkOverheadBytes) * 8;
+      auto bits = [](const std::vector<uint8_t>& c) { return c.empty() ? 0 : (c.size() + kChunkOverheadBytes) * 8; };
+      FrameInfo& info = result_.frames[p.frame].info;
+      info.residual_bits = bits(p.chunk.residual);
+      info.refinement_bits = bits(p.chunk.refinement);
+      info.deletion_bits = bits(p.chunk.deletion);
+      info.patch_bits = bits(p.chunk.patch);
     }
     pending_.clear();
     return Status::Ok();

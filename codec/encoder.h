@@ -12,6 +12,7 @@
 #include "codec/core/progress.h"
 #include "codec/core/status.h"
 #include "codec/deform/solver.h"
+#include "codec/frame_edits.h"
 #include "codec/io/frame_source.h"
 #include "codec/metrics/frame_estimate.h"
 #include "codec/reconstruction.h"
@@ -24,6 +25,7 @@ struct EncodedFrame : ReconstructedFrame {
   std::vector<float> vertex_error;  // distance of each vertex of M'_t to the source surface M_t
   SolveStats solve;                 // P-frames: the extractor's statistics
   FrameEstimate estimate;           // the encoder's estimate of its error (when it needed one)
+  EditStats edits;                  // P-frames: what refinement, deleted faces and patch did
   std::string decision;             // why a frame the GoF size made a P-frame is an I-frame ("" if not)
   bool target_met = true;           // P-frames under --max-error: a residual step met the target
   // I-frames starting a GoF with optimised nodes: the key frame they were fitted to, each node's

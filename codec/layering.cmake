@@ -9,7 +9,9 @@
 #   level 2  io, iframe, entropy     mesh files and sequences; Draco I-frames; entropy coders
 #   level 3  deform, stream, residual  key nodes, binding, GT, the solver D, ADMM; .edm chunks;
 #                                     per-vertex residuals
-#   level 4  metrics                 METRO distances, sequence evaluation
+#   level 4  metrics, refine, patch  METRO distances, sequence evaluation; refined references
+#                                     (subdivision + displacements); topology patches and
+#                                     deleted faces (method.md 7)
 #   level 5  (files in codec/ itself) the pipeline: settings, encoder, decoder
 
 if(NOT CODEC_DIR)
@@ -25,6 +27,8 @@ set(level_deform 3)
 set(level_stream 3)
 set(level_residual 3)
 set(level_metrics 4)
+set(level_refine 4)
+set(level_patch 4)
 set(level_top 5)
 
 # The block of a path relative to codec/: its first folder, or "top" for files in codec/ itself.

@@ -9,6 +9,7 @@
 #include "codec/iframe/draco_iframe.h"
 #include "codec/core/status.h"
 #include "codec/io/frame_source.h"
+#include "codec/patch/face_mask.h"
 
 namespace edmc {
 
@@ -82,6 +83,23 @@ struct EncoderSettings {
   // kMaxTargetQp) until it meets it. Needs residuals.
   float max_error_over_diag = 0;
   static constexpr int kMaxTargetQp = 16;
+
+  // Reconstructions that follow the capture (method.md 7, issue 16): after its residuals a
+  // P-frame's reconstruction may be refined (midpoint subdivision with displacements, RFIN),
+  // lose faces that lie off the source (DELF) and gain a patch of the source surface it does
+  // not cover (PTCH); the next frame is predicted from the result. Each is sent when the frame's
+  // D + lambda R says it pays (the mode decision's lambda), and the live vertices stay at most
+  // max_vertex_growth times the source frame's.
+  bool patches = true;           // --patches auto|off: deleted faces and topology patches
+  int refine_levels = 2;         // --refine auto|off|N: at most N levels of subdivision (0 = off)
+  // --patches always, --refine always: sent wherever found, without weighing D + lambda R.
+  bool patches_always = false, refine_always = false;
+  // A source vertex (a face's vertices, or samples, for deletion) farther than this fraction of
+  // the bbox diagonal from the reconstruction is uncovered (--patch-threshold).
+  float patch_threshold_over_diag = 4e-4f;
+  OffSurfaceRule deletion_rule = OffSurfaceRule::kAnyVertex;
+  float max_vertex_growth = 2.0f;
+  bool Edits() const { return patches || refine_levels > 0; }
 };
 
 Status ValidateSettings(const EncoderSettings& s);
@@ -94,10 +112,13 @@ inline const char* NodeLayoutName(EncoderSettings::NodeLayout l) { return format
 Status ValidateSettingsFor(const EncoderSettings& s, const SequenceExtent& extent);
 
 // The paper's codec: no residuals, fixed GoFs (no drift control, safety net or mode decision),
-// R/T as float32 under two Huffman codes.
+// the I-frame's connectivity for the whole GoF (no refinement, patches or deleted faces), R/T as
+// float32 under two Huffman codes.
 inline EncoderSettings PaperSettings() {
   EncoderSettings s;
   s.residual = EncoderSettings::Residual::kOff;
+  s.patches = false;
+  s.refine_levels = 0;
   s.max_drift_over_diag = 0;
   s.mode_decision = false;
   s.rt_coding = format::RtCoding::kHuffmanFloat;

@@ -11,6 +11,7 @@
 #include "codec/core/file_util.h"
 #include "codec/core/parallel.h"
 #include "codec/decoder.h"
+#include "codec/geometry/topology.h"
 #include "codec/io/mesh_io.h"
 #include "codec/io/sequence.h"
 
@@ -90,7 +91,8 @@ int RunDecode(int argc, char** argv) {
         ++decoded;
         if (!folder) return Status::Ok();
         EDMC_ASSIGN_OR_RETURN(std::string path, folder->PathFor(FrameName(f.info.index, ext)));
-        return WriteMesh(path, f.mesh, true, /*sync=*/false);  // the folder is synced once at Commit
+        // Ghost vertices (in no face since its faces were deleted, method.md 7) are not output.
+        return WriteMesh(path, WithoutUnreferencedVertices(f.mesh), true, /*sync=*/false);  // folder synced at Commit
       }, &progress);
     });
   }

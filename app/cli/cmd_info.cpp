@@ -6,6 +6,7 @@
 #include "app/common/bits_split.h"
 #include "app/common/exit_codes.h"
 #include "codec/decoder.h"
+#include "codec/frame_edits.h"
 #include "codec/core/file_util.h"
 
 namespace edmc::cli {
@@ -71,23 +72,32 @@ void PrintGofs(const StreamContent& s) {
   }
 }
 
-// Per frame: the bits of its chunks, split into motion (I-frame geometry, or R/T and node sets)
-// and residual, each also per source vertex.
-void PrintFrames(const StreamContent& s) {
-  std::printf("\nframe type  gof      bytes  src_verts    bpvf  motion_bpvf  residual_bpvf\n");
-  uint64_t motion = 0, residual = 0, vertices = 0;
-  for (const FrameInfo& f : DescribeFrames(s)) {
+// Per frame: the bits of its chunks, split into motion (I-frame geometry, or R/T and node sets),
+// displacement (residuals, refinement) and patch (patch, deleted faces), each also per source
+// vertex, and what the reconstruction's edits did (read from the chunks' headers).
+Status PrintFrames(const StreamContent& s) {
+  std::printf("\nframe type  gof      bytes  src_verts    bpvf  motion_bpvf  displacement_bpvf  patch_bpvf"
+              "  split_edges  deleted_faces  patch_vertices\n");
+  uint64_t motion = 0, residual = 0, patch = 0, vertices = 0;
+  const std::vector<FrameInfo> frames = DescribeFrames(s);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const FrameInfo& f = frames[i];
     const double v = f.source_vertices ? double(f.source_vertices) : 1.0;
     const BitsSplit split = SplitBits(f);
-    std::printf("%5u    %c %4u %10llu %10u %7.3f %12.3f %14.3f\n", f.index, FrameTypeLetter(f.type), f.gof,
-                (unsigned long long)(f.bits / 8), f.source_vertices, double(f.bits) / v, double(split.motion) / v,
-                double(split.residual) / v);
+    Expected<EditCounts> edits = CountFrameEdits(s.frames[i]);
+    if (!edits.ok()) return edits.status().WithContext("frame " + std::to_string(i));
+    std::printf("%5u    %c %4u %10llu %10u %7.3f %12.3f %18.3f %11.3f %12llu %14llu %15llu\n", f.index,
+                FrameTypeLetter(f.type), f.gof, (unsigned long long)(f.bits / 8), f.source_vertices, double(f.bits) / v,
+                double(split.motion) / v, double(split.residual) / v, double(split.patch) / v,
+                (unsigned long long)edits->split_edges, (unsigned long long)edits->deleted_faces,
+                (unsigned long long)edits->patch_vertices);
     if (f.type == format::FrameType::kPredicted)
-      motion += split.motion, residual += split.residual, vertices += f.source_vertices;
+      motion += split.motion, residual += split.residual, patch += split.patch, vertices += f.source_vertices;
   }
   if (vertices)
-    std::printf("\nP-frames    %.3f bpvf motion + %.3f bpvf residual\n", double(motion) / double(vertices),
-                double(residual) / double(vertices));
+    std::printf("\nP-frames    %.3f bpvf motion + %.3f bpvf displacement + %.3f bpvf patch\n",
+                double(motion) / double(vertices), double(residual) / double(vertices), double(patch) / double(vertices));
+  return Status::Ok();
 }
 
 }  // namespace
@@ -103,7 +113,7 @@ int RunInfo(int argc, char** argv) {
   if (!s.ok()) return Fail(s.status().WithContext(path));
   PrintHeader(s->content, bytes->size());
   PrintGofs(s->content);
-  PrintFrames(s->content);
+  if (Status st = PrintFrames(s->content); !st.ok()) return Fail(st.WithContext(path));
   return kExitOk;
 }
 

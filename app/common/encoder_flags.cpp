@@ -30,6 +30,12 @@ std::vector<FlagSpec> EncoderFlagSpecs() {
       {"--max-drift", "", "X", "safety net / drift control: a P-frame whose RMS error passes X * bbox diagonal becomes an\n"
                                "I-frame (default 0.01; 0 = off)"},
       {"--no-mode-decision", "", "", "keep every P-frame the GoF size gives (no rate-distortion I/P decision)"},
+      {"--patches", "", "auto|always|off", "P-frames may delete faces that lie off the source and add patches of the source\n"
+                                            "surface they do not cover: when that pays (auto, default), wherever found (always)"},
+      {"--refine", "", "auto|always|off|N", "P-frames may refine their reconstruction (midpoint subdivision with displacements)\n"
+                                              "where that pays, up to N levels (auto = 2; always: wherever found)"},
+      {"--patch-threshold", "", "X", "source surface farther than X * bbox diagonal from the reconstruction is uncovered,\n"
+                                     "reconstructed faces that far from the source are off it (default 0.0004)"},
       {"--rt", "", "MODE", "R/T coding: adaptive (quantised, temporally predicted; default) or huffman (the paper's float32)"},
       {"--segment", "", "N", "a segment (no state carried into it) starts every N frames; shards cut there join byte for byte (default 300, 0 = one)"},
       {"--threads", "", "N", "worker threads, 0 = every core (default 0); the output is the same for any N"},
@@ -83,6 +89,20 @@ Status ApplyEncoderFlags(const Args& args, EncoderSettings* s) {
     s->residual = EncoderSettings::Residual::kStep;
     EDMC_RETURN_IF_ERROR(GetFloat(args, "--residual", &s->residual_step_over_diag).WithContext("--residual off|auto|STEP"));
   }
+  const std::string patches = args.get("--patches", "");
+  if (patches == "off") s->patches = false;
+  else if (patches == "auto") s->patches = true;
+  else if (patches == "always") s->patches = s->patches_always = true;
+  else if (!patches.empty()) return UsageError("--patches must be auto, always or off (got '" + patches + "')");
+  const std::string refine = args.get("--refine", "");
+  if (refine == "off") s->refine_levels = 0;
+  else if (refine == "auto") s->refine_levels = EncoderSettings{}.refine_levels;
+  else if (refine == "always") s->refine_levels = EncoderSettings{}.refine_levels, s->refine_always = true;
+  else if (!refine.empty()) {
+    EDMC_ASSIGN_OR_RETURN(s->refine_levels, args.GetInt("--refine", s->refine_levels));
+    if (s->refine_levels < 1 || s->refine_levels > 4) return UsageError("--refine must be auto, off or a level count 1..4");
+  }
+  EDMC_RETURN_IF_ERROR(GetFloat(args, "--patch-threshold", &s->patch_threshold_over_diag));
   std::string rt = args.get("--rt", "");
   if (rt == "huffman") s->rt_coding = format::RtCoding::kHuffmanFloat;
   else if (rt == "adaptive") s->rt_coding = format::RtCoding::kQuantizedAdaptive;

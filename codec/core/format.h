@@ -11,7 +11,8 @@ inline constexpr uint8_t kMagic[8] = {'E', 'D', 'M', 'C', '\r', '\n', 0x1a, '\n'
 inline constexpr uint16_t kVersionMajor = 1;  // a reader rejects any other major version
 // Minors add fields and chunks; a reader decodes every older minor (tests/fixtures/streams).
 // 1.1: SEQH first frame and segment length, one TABL per segment, RSDL residual chunks.
-inline constexpr uint16_t kVersionMinor = 1;
+// 1.2: reconstructions that change inside a GoF: RFIN refinement, DELF deleted faces, PTCH patches.
+inline constexpr uint16_t kVersionMinor = 2;
 
 constexpr uint32_t FourCC(char a, char b, char c, char d) {
   return uint32_t(uint8_t(a)) | uint32_t(uint8_t(b)) << 8 | uint32_t(uint8_t(c)) << 16 |
@@ -26,6 +27,10 @@ inline constexpr uint32_t kChunkNodeSet = FourCC('N', 'O', 'D', 'E');
 inline constexpr uint32_t kChunkIFrame = FourCC('I', 'F', 'R', 'M');
 inline constexpr uint32_t kChunkPFrame = FourCC('P', 'F', 'R', 'M');
 inline constexpr uint32_t kChunkResidual = FourCC('R', 'S', 'D', 'L');  // 1.1: after its PFRM
+// 1.2, after a PFRM (and its RSDL), in this order: the edits of that P-frame's reconstruction.
+inline constexpr uint32_t kChunkRefinement = FourCC('R', 'F', 'I', 'N');
+inline constexpr uint32_t kChunkDeletedFaces = FourCC('D', 'E', 'L', 'F');
+inline constexpr uint32_t kChunkPatch = FourCC('P', 'T', 'C', 'H');
 inline constexpr uint32_t kChunkEnd = FourCC('E', 'N', 'D', ' ');
 
 inline bool IsOptionalChunk(uint32_t type) { return (type & 0x20) != 0; }

@@ -224,6 +224,37 @@ Binding ComputeBinding(const Mesh& reference, const std::vector<uint32_t>& node_
   return b;
 }
 
+void AppendCopiedBinding(Binding* b, uint32_t v) {
+  const size_t q = size_t(std::max(b->q, 0));
+  if (q == 0) return;
+  for (size_t k = 0; k < q; ++k) {  // by index: push_back may reallocate
+    b->node.push_back(b->node[v * q + k]);
+    b->weight.push_back(b->weight[v * q + k]);
+  }
+}
+
+void AppendMergedBinding(Binding* b, uint32_t a, uint32_t c) {
+  const size_t q = size_t(std::max(b->q, 0));
+  if (q == 0) return;
+  std::pair<uint32_t, float> pool[2 * 64];  // (node, weight); q <= 64 (ComputeBinding)
+  size_t n = 0;
+  for (uint32_t v : {a, c})
+    for (size_t k = v * q; k < (v + 1) * q; ++k) {
+      const float w = 0.5f * b->weight[k];
+      size_t i = 0;
+      while (i < n && pool[i].first != b->node[k]) ++i;
+      if (i == n) pool[n++] = {b->node[k], w}; else pool[i].second += w;
+    }
+  std::sort(pool, pool + n, [](const auto& x, const auto& y) { return x.second > y.second || (x.second == y.second && x.first < y.first); });
+  float sum = 0;
+  for (size_t k = 0; k < std::min(n, q); ++k) sum += pool[k].second;
+  for (size_t k = 0; k < q; ++k) {
+    const bool used = k < n;
+    b->node.push_back(pool[used ? k : 0].first);
+    b->weight.push_back(!used ? 0.0f : sum > 0 ? pool[k].second / sum : (k == 0 ? 1.0f : 0.0f));
+  }
+}
+
 Status ValidateDeformationInputs(size_t vertex_count, const std::vector<uint32_t>& node_vertices,
                                  const Binding& binding, size_t transform_count) {
   for (size_t j = 0; j < node_vertices.size(); ++j)

@@ -42,6 +42,16 @@ struct Binding {
 // skipped; an empty node list gives q = 0 (GT is then the identity).
 Binding ComputeBinding(const Mesh& reference, const std::vector<uint32_t>& node_vertices, int q = 4);
 
+// Bindings of vertices a reconstruction gains inside a GoF (method.md 7: refined and patched
+// vertices), appended after the existing ones so every earlier index keeps its meaning. Both
+// sides run them on the same data, so they agree bit for bit.
+// A vertex between vertices a and b (an edge's midpoint): the two vertices' (node, weight)
+// entries pooled at half weight each (a node both use adds up), the q heaviest kept (ties to the
+// lower node index), renormalised to sum 1.
+void AppendMergedBinding(Binding* binding, uint32_t a, uint32_t b);
+// A vertex that moves like vertex v (a patch vertex and its nearest reference vertex).
+void AppendCopiedBinding(Binding* binding, uint32_t v);
+
 // Checks that a binding, a node list and a transform list fit a mesh of `vertex_count` vertices;
 // the message names the first inconsistent element. Use on anything decoded from a stream.
 Status ValidateDeformationInputs(size_t vertex_count, const std::vector<uint32_t>& node_vertices,

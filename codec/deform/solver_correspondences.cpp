@@ -71,7 +71,7 @@ void SourceToTarget(const Problem& p, const std::vector<V3>& deformed, const std
     if (normals[v].squaredNorm() == 0) return;  // isolated vertex: no surface to compare
     const Vec3 query = p.centre + (p.scale * deformed[v]).cast<float>();
     float d2 = 0;
-    const uint32_t near = p.target->vertices.Nearest(query, &d2);
+    const uint32_t near = p.target->NearestVertex(query, &d2);
     if (near == UINT32_MAX || d2 > 4 * max_world * max_world) return;  // the surface is nearer than its vertices
     const ClosestHit hit = p.target->ClosestAround(near, query);
     if (!hit.found() || hit.distance > max_world || OnTargetBoundary(p, hit)) return;
@@ -85,8 +85,14 @@ void SourceToTarget(const Problem& p, const std::vector<V3>& deformed, const std
 void TargetToSource(const Problem& p, const std::vector<V3>& deformed, const std::vector<V3>& normals,
                     double max_distance, double min_cos, size_t stride, std::vector<Pair>& out) {
   if (p.target_samples.empty()) return;
-  std::vector<Vec3> cloud(deformed.size());
-  for (size_t v = 0; v < deformed.size(); ++v) cloud[v] = deformed[v].cast<float>();
+  // Over the vertices with a surface around them: a reconstruction's ghosts (in no face since its
+  // faces were deleted, method.md 7) have a zero normal and take no part in the data terms.
+  std::vector<Vec3> cloud;
+  std::vector<uint32_t> ids;
+  cloud.reserve(deformed.size());
+  ids.reserve(deformed.size());
+  for (uint32_t v = 0; v < deformed.size(); ++v)
+    if (normals[v].squaredNorm() > 0) ids.push_back(v), cloud.push_back(deformed[v].cast<float>());
   const PointIndex tree(std::move(cloud));  // floats find the nearest vertex; residuals use double
   const double max2 = max_distance * max_distance;
   CollectPairs(p.target_samples.size(), stride, out, [&](size_t i, std::vector<Pair>& part) {
@@ -94,8 +100,9 @@ void TargetToSource(const Problem& p, const std::vector<V3>& deformed, const std
     const V3& n = p.target_normals[s];
     if (n.squaredNorm() == 0) return;
     float d2 = 0;
-    const uint32_t v = tree.Nearest(p.target_x[s].cast<float>(), &d2);
-    if (v == UINT32_MAX || double(d2) > max2) return;
+    const uint32_t k = tree.Nearest(p.target_x[s].cast<float>(), &d2);
+    if (k == UINT32_MAX || double(d2) > max2) return;
+    const uint32_t v = ids[k];
     if (p.gof->boundary_vertex[v] || normals[v].dot(n) < min_cos) return;
     part.push_back({v, p.target_x[s], n});
   });

@@ -43,4 +43,11 @@ double SurfaceArea(const Mesh& mesh) {
   return area;
 }
 
+float MeanEdgeLength(const Mesh& mesh) {
+  double sum = 0;
+  for (const Face& f : mesh.faces)
+    for (int k = 0; k < 3; ++k) sum += double((mesh.positions[f[size_t(k)]] - mesh.positions[f[size_t((k + 1) % 3)]]).norm());
+  return mesh.faces.empty() ? 0.0f : float(sum / double(3 * mesh.faces.size()));
+}
+
 }  // namespace edmc

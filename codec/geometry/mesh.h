@@ -50,5 +50,7 @@ std::vector<Vec3> VertexNormals(const Mesh& mesh);
 // Unit face normals (zero for degenerate faces).
 std::vector<Vec3> FaceNormals(const Mesh& mesh);
 double SurfaceArea(const Mesh& mesh);
+// Mean length of the faces' edges (each face's three, so inner edges count twice); 0 without faces.
+float MeanEdgeLength(const Mesh& mesh);
 
 }  // namespace edmc

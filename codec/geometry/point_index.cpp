@@ -1,5 +1,7 @@
 #include "codec/geometry/point_index.h"
 
+#include <algorithm>
+
 #include <nanoflann.hpp>
 
 namespace edmc {
@@ -44,6 +46,21 @@ uint32_t PointIndex::Nearest(const Vec3& query, float* distance2) const {
   if (tree_->tree.knnSearch(query.data(), 1, &index, &d2) != 1) return UINT32_MAX;
   if (distance2) *distance2 = d2;
   return index;
+}
+
+std::vector<PointIndex::Neighbour> PointIndex::Nearest(const Vec3& query, size_t k) const {
+  std::vector<Neighbour> out;
+  if (!tree_ || !query.allFinite() || k == 0) return out;
+  k = std::min(k, points_.size());
+  std::vector<uint32_t> index(k);
+  std::vector<float> d2(k);
+  k = tree_->tree.knnSearch(query.data(), k, index.data(), d2.data());
+  for (size_t i = 0; i < k; ++i) out.push_back({index[i], d2[i]});
+  // Equal distances in the order of the index, whatever order the tree met them in.
+  std::sort(out.begin(), out.end(), [](const Neighbour& a, const Neighbour& b) {
+    return a.distance2 < b.distance2 || (a.distance2 == b.distance2 && a.index < b.index);
+  });
+  return out;
 }
 
 }  // namespace edmc

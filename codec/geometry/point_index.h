@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "codec/geometry/mesh.h"
@@ -23,6 +24,13 @@ class PointIndex {
   // The nearest point's index (ties: the one the tree meets first, deterministic) and its squared
   // distance; UINT32_MAX when there are no points or the query is not finite. Thread-safe.
   uint32_t Nearest(const Vec3& query, float* distance2 = nullptr) const;
+  // The k nearest points (fewer if there are fewer), nearest first, ties by index, as
+  // (index, squared distance). Empty when the query is not finite. Thread-safe.
+  struct Neighbour {
+    uint32_t index;
+    float distance2;
+  };
+  std::vector<Neighbour> Nearest(const Vec3& query, size_t k) const;
   size_t size() const { return points_.size(); }
   const std::vector<Vec3>& points() const { return points_; }
 

@@ -18,11 +18,32 @@ VertexFaces WeldedRings(const Mesh& m, const std::vector<uint32_t>& rep) {
   return out;
 }
 
+std::vector<uint32_t> UsedVertexIds(const Mesh& m) {
+  const std::vector<bool> used = ReferencedVertices(m);
+  std::vector<uint32_t> ids;
+  ids.reserve(m.vertex_count());
+  for (uint32_t v = 0; v < m.vertex_count(); ++v)
+    if (used[v]) ids.push_back(v);
+  return ids;
+}
+
+std::vector<Vec3> PointsOf(const Mesh& m, const std::vector<uint32_t>& ids) {
+  std::vector<Vec3> points;
+  points.reserve(ids.size());
+  for (uint32_t v : ids) points.push_back(m.positions[v]);
+  return points;
+}
+
 }  // namespace
 
 SurfaceIndex::SurfaceIndex(const Mesh& m)
     : mesh(&m), normals(VertexNormals(m)), rep(WeldCoincidentVertices(m)), boundary(FindOpenBoundary(m, rep)),
-      vertices(m.positions), rings(WeldedRings(m, rep)) {}
+      vertex_ids(UsedVertexIds(m)), vertices(PointsOf(m, vertex_ids)), rings(WeldedRings(m, rep)) {}
+
+uint32_t SurfaceIndex::NearestVertex(const Vec3& query, float* distance2) const {
+  const uint32_t k = vertices.Nearest(query, distance2);
+  return k == UINT32_MAX ? k : vertex_ids[k];
+}
 
 ClosestHit SurfaceIndex::ClosestAround(uint32_t vertex, const Vec3& query) const {
   ClosestHit best;
@@ -38,7 +59,7 @@ ClosestHit SurfaceIndex::ClosestAround(uint32_t vertex, const Vec3& query) const
 }
 
 ClosestHit SurfaceIndex::Closest(const Vec3& query) const {
-  const uint32_t near = vertices.Nearest(query);
+  const uint32_t near = NearestVertex(query);
   return near == UINT32_MAX ? ClosestHit{} : ClosestAround(near, query);
 }
 

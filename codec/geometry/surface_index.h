@@ -28,12 +28,16 @@ struct SurfaceIndex {
   ClosestHit Closest(const Vec3& query) const;
   // The same around a given vertex.
   ClosestHit ClosestAround(uint32_t vertex, const Vec3& query) const;
+  // The nearest vertex that a face uses (an unreferenced vertex, such as a reconstruction's
+  // ghost, is not on the surface) and its squared distance; UINT32_MAX if none.
+  uint32_t NearestVertex(const Vec3& query, float* distance2 = nullptr) const;
 
   const Mesh* mesh;
   std::vector<Vec3> normals;  // area-weighted vertex normals
   std::vector<uint32_t> rep;  // WeldCoincidentVertices(mesh)
   OpenBoundary boundary;      // over welded vertices
-  PointIndex vertices;
+  std::vector<uint32_t> vertex_ids;  // the referenced vertices, in index order
+  PointIndex vertices;               // over them: point k is vertex vertex_ids[k]
   VertexFaces rings;          // faces around each welded vertex (filled for representatives)
 };
 

@@ -83,10 +83,13 @@ Vec3 PointInFace(const Mesh& mesh, const Face& f, SplitMix64& rng) {
 }  // namespace
 
 std::vector<Vec3> SampleSurface(const Mesh& mesh, int samples_per_face, uint64_t seed) {
-  if (mesh.faces.empty()) return {};
+  return SampleSurfacePoints(mesh, std::max<size_t>(1, size_t(std::max(samples_per_face, 0)) * mesh.faces.size()), seed);
+}
+
+std::vector<Vec3> SampleSurfacePoints(const Mesh& mesh, size_t count, uint64_t seed) {
+  if (mesh.faces.empty() || count == 0) return {};
   std::vector<double> cumulative = CumulativeArea(mesh);
   if (!(cumulative.back() > 0) || !std::isfinite(cumulative.back())) return {};
-  size_t count = std::max<size_t>(1, size_t(std::max(samples_per_face, 0)) * mesh.faces.size());
   SplitMix64 rng(seed);
   std::vector<uint32_t> faces = DrawFaces(cumulative, count, rng);
   std::vector<Vec3> points;

@@ -18,5 +18,7 @@ namespace edmc {
 // and the arithmetic is plain IEEE double (no std:: distributions, which differ by library).
 // Faces with an out-of-range index or a non-finite corner count as zero area.
 std::vector<Vec3> SampleSurface(const Mesh& mesh, int samples_per_face, uint64_t seed);
+// The same with `count` points in all (none without area).
+std::vector<Vec3> SampleSurfacePoints(const Mesh& mesh, size_t count, uint64_t seed);
 
 }  // namespace edmc

@@ -14,6 +14,23 @@ std::vector<bool> ReferencedVertices(const Mesh& mesh) {
   return used;
 }
 
+size_t ReferencedVertexCount(const Mesh& m) {
+  const std::vector<bool> used = ReferencedVertices(m);
+  return size_t(std::count(used.begin(), used.end(), true));
+}
+
+Mesh WithoutUnreferencedVertices(const Mesh& m) {
+  const std::vector<bool> used = ReferencedVertices(m);
+  if (std::find(used.begin(), used.end(), false) == used.end()) return m;
+  Mesh out;
+  std::vector<uint32_t> remap(m.vertex_count(), UINT32_MAX);
+  for (uint32_t v = 0; v < m.vertex_count(); ++v)
+    if (used[v]) remap[v] = uint32_t(out.positions.size()), out.positions.push_back(m.positions[v]);
+  out.faces.reserve(m.faces.size());
+  for (const Face& f : m.faces) out.faces.push_back({remap[f[0]], remap[f[1]], remap[f[2]]});
+  return out;
+}
+
 std::vector<uint32_t> WeldCoincidentVertices(const Mesh& mesh) {
   const size_t n = mesh.vertex_count();
   std::vector<uint32_t> order(n);

@@ -12,6 +12,12 @@ namespace edmc {
 // Which vertices are in at least one (index-valid) face.
 std::vector<bool> ReferencedVertices(const Mesh& mesh);
 
+// Vertices in at least one face.
+size_t ReferencedVertexCount(const Mesh& mesh);
+// `mesh` without its unreferenced vertices (a reconstruction's ghosts, method.md 7); the others
+// keep their order. A copy of `mesh` when it has none.
+Mesh WithoutUnreferencedVertices(const Mesh& mesh);
+
 // For every vertex, the lowest index of a vertex at exactly the same position (itself if none).
 // Captured meshes are cut into patches along texture seams, with the seam vertices duplicated
 // (tvm/dancer: 17 patches); walking the surface or finding its boundary must cross those seams.

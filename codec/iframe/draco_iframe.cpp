@@ -136,19 +136,40 @@ Status ValidateIFrameSettings(const IFrameSettings& s) {
   return Status::Ok();
 }
 
-Expected<std::vector<uint8_t>> EncodeIFrame(const Mesh& mesh, const IFrameSettings& settings) {
-  EDMC_RETURN_IF_ERROR(ValidateIFrameSettings(settings));
-  if (mesh.empty()) return BadInput("cannot encode an empty mesh as an I-frame");
+namespace {
+
+// Welds, then codes with the encoder `configure` set up (quantisation, speed).
+template <typename Configure>
+Expected<std::vector<uint8_t>> EncodeWithDraco(const Mesh& mesh, int level, const Configure& configure) {
+  if (mesh.empty()) return BadInput("cannot encode an empty mesh with Draco");
   Mesh welded = WeldIdenticalPositions(mesh);
   if (welded.empty()) return BadInput("the mesh has no non-degenerate face");
   std::unique_ptr<draco::Mesh> dm = ToDraco(welded);
   draco::Encoder encoder;
-  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, settings.qp);
-  encoder.SetSpeedOptions(10 - settings.level, 10 - settings.level);
+  configure(encoder);
+  encoder.SetSpeedOptions(10 - level, 10 - level);
   draco::EncoderBuffer buffer;
   draco::Status st = encoder.EncodeMeshToBuffer(*dm, &buffer);
   if (!st.ok()) return BadInput(std::string("Draco cannot encode the mesh: ") + st.error_msg());
   return std::vector<uint8_t>(buffer.data(), buffer.data() + buffer.size());
+}
+
+}  // namespace
+
+Expected<std::vector<uint8_t>> EncodeIFrame(const Mesh& mesh, const IFrameSettings& settings) {
+  EDMC_RETURN_IF_ERROR(ValidateIFrameSettings(settings));
+  return EncodeWithDraco(mesh, settings.level, [&](draco::Encoder& e) {
+    e.SetAttributeQuantization(draco::GeometryAttribute::POSITION, settings.qp);
+  });
+}
+
+Expected<std::vector<uint8_t>> EncodeMeshOnGrid(const Mesh& mesh, const GridSettings& grid) {
+  EDMC_RETURN_IF_ERROR(ValidateIFrameSettings({grid.qp, grid.level}));
+  if (!(grid.range > 0) || !std::isfinite(grid.range) || !grid.origin.allFinite())
+    return UsageError("Draco grid: the range must be positive and finite");
+  return EncodeWithDraco(mesh, grid.level, [&](draco::Encoder& e) {
+    e.SetAttributeExplicitQuantization(draco::GeometryAttribute::POSITION, grid.qp, 3, grid.origin.data(), grid.range);
+  });
 }
 
 Expected<Mesh> DecodeIFrame(const uint8_t* data, size_t size, size_t max_vertices) {

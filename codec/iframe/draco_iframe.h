@@ -28,6 +28,18 @@ Status ValidateIFrameSettings(const IFrameSettings& s);
 // Encodes `mesh` with Draco. kBadInput if Draco refuses it.
 Expected<std::vector<uint8_t>> EncodeIFrame(const Mesh& mesh, const IFrameSettings& settings);
 
+// A small mesh (a topology patch, method.md 7) coded by Draco on a fixed quantisation grid:
+// positions snap to origin + k * range / (2^qp - 1), the grid of the sequence's bounding box,
+// instead of the patch's own box (finer than the I-frames' step for a small patch, and wasted
+// bits). Positions outside [origin, origin + range] are clamped by Draco. Decode with DecodeIFrame.
+struct GridSettings {
+  int qp = 11;
+  int level = 7;
+  Vec3 origin = Vec3::Zero();
+  float range = 1;  // > 0
+};
+Expected<std::vector<uint8_t>> EncodeMeshOnGrid(const Mesh& mesh, const GridSettings& grid);
+
 // Decodes Draco bytes. Safe on untrusted input: kCorruptStream on any failure (including an
 // allocation Draco cannot make); the result has only in-range indices and finite positions.
 // max_vertices bounds the decoded size (the frame chunk states the source vertex count).

@@ -1,5 +1,7 @@
 #include "codec/metrics/evaluation.h"
 
+#include "codec/geometry/topology.h"
+
 #include <string>
 
 namespace edmc {
@@ -11,7 +13,7 @@ Status SequenceEvaluator::Add(const Mesh& source, const Mesh& decoded, FrameInfo
   f.info = info;
   f.info.index = uint32_t(t);
   f.info.source_vertices = uint32_t(source.vertex_count());
-  f.decoded_vertices = uint32_t(decoded.vertex_count());
+  f.decoded_vertices = uint32_t(ReferencedVertexCount(decoded));  // a reconstruction's ghosts are not output
   f.error = CompareFrames(source, decoded, options_);
   box_.extend(BoundingBox(source));
   e_.source_vertices += source.vertex_count();

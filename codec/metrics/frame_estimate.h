@@ -6,6 +6,7 @@
 #pragma once
 
 #include "codec/geometry/mesh.h"
+#include "codec/geometry/bvh.h"
 #include "codec/geometry/surface_index.h"
 
 namespace edmc {
@@ -21,8 +22,15 @@ struct FrameEstimate {
   }
 };
 
-// Both directions between `decoded` and the source (indexed). Deterministic for any thread count.
+// Both directions between `decoded` and the source (indexed), on the vertices (those in a face).
+// Deterministic for any thread count.
 FrameEstimate EstimateFrameError(const Mesh& decoded, const SurfaceIndex& source);
+// Both directions on `samples` area-uniform points of each surface (SampleSurfacePoints, fixed
+// seeds) with exact closest points: what `edmc eval` measures (METRO) with fewer samples, for the
+// encoder's decisions once a reconstruction's vertices are no longer spread like the source's
+// (refined, patched). The vertex estimate above with one-ring closest points reads 1.3-3.6x
+// eval on dancer's decoded frames (its slivers). max_source_to_decoded: the largest sample distance.
+FrameEstimate EstimateSurfaceError(const TriangleBvh& decoded, const TriangleBvh& source, size_t samples = 12000);
 // Only decoded -> source (no index of the decoded frame needed).
 double EstimateDecodedToSource(const Mesh& decoded, const SurfaceIndex& source);
 

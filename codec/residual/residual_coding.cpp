@@ -38,7 +38,8 @@ Context ContextOf(size_t i, const std::vector<int32_t>& q, const std::vector<int
   c.nonzero = std::min(nonzero, 2);
   c.neighbour_sign = sign_sum < 0 ? 0 : sign_sum == 0 ? 1 : 2;
   c.largest = largest <= 1 ? 0 : largest == 2 ? 1 : 2;
-  const int32_t p = previous ? (*previous)[i] : 0;
+  // A reconstruction that gained vertices since (method.md 7) has new slots after the old ones.
+  const int32_t p = previous && i < previous->size() ? (*previous)[i] : 0;
   c.previous = std::min<int32_t>(std::abs(p), 2);
   c.previous_sign = p == 0 ? 0 : p > 0 ? 1 : 2;
   return c;
@@ -77,7 +78,7 @@ Expected<ResidualFrame> DecodeResidualPayload(const std::vector<uint8_t>& payloa
   if (count != topo.order.size())
     return CorruptStream("residuals: " + std::to_string(count) + " values for a GoF of " +
                          std::to_string(topo.order.size()) + " vertices");
-  if (previous && previous->size() != count) return InternalError("residuals: previous frame has another size");
+  if (previous && previous->size() > count) return InternalError("residuals: previous frame has more values");
   RangeDecoder dec(r.cursor(), r.remaining());
   Models m;
   out.q.assign(count, 0);

@@ -19,7 +19,8 @@ struct ResidualFrame {
   std::vector<int32_t> q;     // one per representative, in coding order
 };
 
-// `previous`: the previous P-frame's values in this GoF, or null (then all zero).
+// `previous`: the previous P-frame's values in this GoF, or null (then all zero); when the
+// reconstruction has gained vertices since, its missing last values count as zero.
 std::vector<uint8_t> EncodeResidualPayload(const ResidualFrame& r, const std::vector<int32_t>* previous,
                                            const ResidualTopology& topo);
 // kCorruptStream for a payload that does not fit this GoF (value count, step not finite and

@@ -17,7 +17,8 @@ uint32_t ChunkCrc(const uint8_t* type_and_length, const uint8_t* payload, size_t
 bool IsKnownChunk(uint32_t type) {
   using namespace format;
   for (uint32_t t : {kChunkSequenceHeader, kChunkGofIndex, kChunkEntropyTables, kChunkNodeSet,
-                     kChunkIFrame, kChunkPFrame, kChunkResidual, kChunkEnd})
+                     kChunkIFrame, kChunkPFrame, kChunkResidual, kChunkRefinement, kChunkDeletedFaces,
+                     kChunkPatch, kChunkEnd})
     if (t == type) return true;
   return false;
 }

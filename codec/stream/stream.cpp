@@ -55,6 +55,35 @@ bool NeedsTables(const StreamContent& s, const FrameChunk* iframe, uint32_t inde
   return false;
 }
 
+// The chunks that may follow a PFRM, in the order they must come (each at most once).
+constexpr uint32_t kFrameEdits[] = {kChunkResidual, kChunkRefinement, kChunkDeletedFaces, kChunkPatch};
+int EditRank(uint32_t type) {
+  for (int k = 0; k < 4; ++k)
+    if (kFrameEdits[k] == type) return k;
+  return -1;
+}
+bool IsFrameEdit(uint32_t type) { return EditRank(type) >= 0; }
+
+// Attaches chunk i (RSDL, RFIN, DELF or PTCH) to the P-frame it follows.
+Status AttachEdit(const std::vector<ChunkView>& chunks, size_t i, StreamContent& s) {
+  const ChunkView& c = chunks[i];
+  const uint32_t before = chunks[i - 1].type;
+  const bool follows = !s.frames.empty() && (before == kChunkPFrame || EditRank(before) >= 0) &&
+                       (before == kChunkPFrame || EditRank(before) < EditRank(c.type));
+  if (!follows)
+    return CorruptStream(ChunkTypeName(c.type) + " chunk at byte " + std::to_string(c.offset) +
+                         " does not follow a P-frame (or its edits in the order RSDL, RFIN, DELF, PTCH)");
+  FrameChunk& f = s.frames.back();
+  std::vector<uint8_t>* payload[] = {&f.residual, &f.refinement, &f.deletion, &f.patch};
+  uint64_t* bytes[] = {&f.residual_bytes, &f.refinement_bytes, &f.deletion_bytes, &f.patch_bytes};
+  const int k = EditRank(c.type);
+  if (c.size == 0) return CorruptStream(ChunkTypeName(c.type) + " chunk at byte " + std::to_string(c.offset) + " is empty");
+  payload[k]->assign(c.data, c.data + c.size);
+  *bytes[k] = c.total_bytes();
+  f.chunk_bytes += c.total_bytes();
+  return Status::Ok();
+}
+
 bool NextIsIFrame(const std::vector<ChunkView>& chunks, size_t i) {
   for (size_t k = i + 1; k < chunks.size(); ++k) {
     if (chunks[k].type == kChunkIFrame) return true;
@@ -91,7 +120,11 @@ std::vector<uint8_t> WriteStream(StreamContent& s) {
       pending_sets.erase(f.node_set);
     }
     f.chunk_bytes = *out.AddFrame(f);
-    f.residual_bytes = f.residual.empty() ? 0 : f.residual.size() + kChunkOverheadBytes;
+    auto on_disk = [](const std::vector<uint8_t>& p) { return p.empty() ? 0 : p.size() + kChunkOverheadBytes; };
+    f.residual_bytes = on_disk(f.residual);
+    f.refinement_bytes = on_disk(f.refinement);
+    f.deletion_bytes = on_disk(f.deletion);
+    f.patch_bytes = on_disk(f.patch);
   }
   s.gofs = out.gofs();
   std::vector<uint8_t> bytes = *out.FinishToMemory(s.header);
@@ -119,12 +152,8 @@ Expected<StreamContent> ReadStream(const uint8_t* data, size_t size) {
       s.tables.emplace_back(c.data, c.data + c.size);
       tables_open = true;
       pending_bytes += c.total_bytes();
-    } else if (c.type == kChunkResidual) {
-      if (s.frames.empty() || chunks[i - 1].type != kChunkPFrame)
-        return CorruptStream("residual chunk at byte " + std::to_string(c.offset) + " does not follow a P-frame");
-      s.frames.back().residual.assign(c.data, c.data + c.size);
-      s.frames.back().residual_bytes = c.total_bytes();
-      s.frames.back().chunk_bytes += c.total_bytes();
+    } else if (IsFrameEdit(c.type)) {
+      EDMC_RETURN_IF_ERROR(AttachEdit(chunks, i, s));
     } else if (c.type == kChunkNodeSet) {
       EDMC_ASSIGN_OR_RETURN(NodeSet n, chunks::DecodeNodeSet(c));
       for (const NodeSet& o : s.node_sets)

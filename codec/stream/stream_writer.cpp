@@ -56,6 +56,9 @@ Expected<uint64_t> StreamWriter::AddFrame(const FrameChunk& f) {
   const uint64_t before = body_bytes_;
   EDMC_RETURN_IF_ERROR(Append(intra ? kChunkIFrame : kChunkPFrame, chunks::EncodeFrame(f)));
   if (!intra && !f.residual.empty()) EDMC_RETURN_IF_ERROR(Append(kChunkResidual, f.residual));
+  if (!intra && !f.refinement.empty()) EDMC_RETURN_IF_ERROR(Append(kChunkRefinement, f.refinement));
+  if (!intra && !f.deletion.empty()) EDMC_RETURN_IF_ERROR(Append(kChunkDeletedFaces, f.deletion));
+  if (!intra && !f.patch.empty()) EDMC_RETURN_IF_ERROR(Append(kChunkPatch, f.patch));
   gofs_.back().frame_count++;
   ++frames_;
   const uint64_t bytes = body_bytes_ - before + pending_bytes_;  // node sets / tables charged here

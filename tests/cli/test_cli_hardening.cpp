@@ -191,7 +191,8 @@ TEST(CliHardening, Case03FarAwayDecodedVertexIsCorrupt) {
 // Case 4: a valid stream of 4000 tiny P-frames in one GoF decodes in the memory of a few frames.
 TEST(CliHardening, Case04LongGofDecodesInBoundedMemory) {
   const std::vector<uint8_t> good =
-      EncodeFigure("hard_long", 3, "--gof 3 --nodes 8 --rt adaptive --residual off --max-drift 0 --no-mode-decision");
+      EncodeFigure("hard_long", 3, "--gof 3 --nodes 8 --rt adaptive --residual off --max-drift 0 --no-mode-decision "
+                                       "--patches off --refine off");
   Expected<StreamContent> s = ReadStream(good);
   ASSERT_TRUE(s.ok()) << s.status().message();
   ASSERT_EQ(s->frames[2].type, format::FrameType::kPredicted);

@@ -224,6 +224,8 @@ EncoderSettings ReuseSettings() {
   s.vertex_errors = false;
   s.mode_decision = false;  // GoFs exactly where --gof puts them
   s.max_drift_over_diag = 0;
+  s.patches = false;        // the I-frame's connectivity in every GoF: only the node sets differ
+  s.refine_levels = 0;
   return s;
 }
 

@@ -96,12 +96,16 @@ TEST(ResidualCoding, RoundTripsAndRejectsGarbage) {
             ErrorCode::kCorruptStream);
 }
 
+// Residuals alone: the reconstruction keeps the I-frame's connectivity (test_frame_edits.cpp and
+// test_codec_roundtrip.cpp test the edits).
 EncoderSettings WithResiduals() {
   EncoderSettings s;
   s.gof_size = 5;
   s.nodes = 30;
   s.rt_coding = format::RtCoding::kQuantizedAdaptive;
   s.vertex_errors = false;
+  s.patches = false;
+  s.refine_levels = 0;
   return s;
 }
 
@@ -115,7 +119,11 @@ double SequenceRmse(const std::vector<Mesh>& source, const DecodeResult& d) {
 TEST(ResidualCodec, ClosedLoopIsBitExactAndBeatsPredictionAlone) {
   const std::vector<Mesh> seq = Cesium(10);
   ASSERT_EQ(seq.size(), 10u);
-  Expected<EncodeResult> with = EncodeSequence(seq, WithResiduals());
+  // Every frame the GoF size makes a P-frame stays one (the mode decision would cut this fast
+  // 15 fps walk into I-frames where prediction fails).
+  EncoderSettings s = WithResiduals();
+  s.mode_decision = false;
+  Expected<EncodeResult> with = EncodeSequence(seq, s);
   ASSERT_TRUE(with.ok()) << with.status().message();
   Expected<DecodeResult> dec = DecodeSequence(with->stream);
   ASSERT_TRUE(dec.ok()) << dec.status().message();
@@ -130,7 +138,7 @@ TEST(ResidualCodec, ClosedLoopIsBitExactAndBeatsPredictionAlone) {
     with_residuals += dec->frames[t].info.residual_bits > 0;
   }
   EXPECT_GT(with_residuals, 4u);
-  EncoderSettings off = WithResiduals();
+  EncoderSettings off = s;
   off.residual = EncoderSettings::Residual::kOff;
   Expected<EncodeResult> without = EncodeSequence(seq, off);
   ASSERT_TRUE(without.ok());
@@ -138,7 +146,7 @@ TEST(ResidualCodec, ClosedLoopIsBitExactAndBeatsPredictionAlone) {
   ASSERT_TRUE(dec_off.ok());
   EXPECT_LT(SequenceRmse(seq, *dec), 0.8 * SequenceRmse(seq, *dec_off));
   // Deterministic bytes.
-  EXPECT_EQ(EncodeSequence(seq, WithResiduals())->stream, with->stream);
+  EXPECT_EQ(EncodeSequence(seq, s)->stream, with->stream);
 }
 
 TEST(ResidualCodec, FinerStepsLowerTheError) {

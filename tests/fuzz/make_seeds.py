@@ -5,7 +5,8 @@
 
 A UV sphere of 98 vertices, stretched a little more each frame, is encoded in the stream's
 modes (Huffman and adaptive R/T, residuals, two GoFs with a simplification layout, all-intra),
-so the stream fuzzer starts from every chunk type. OBJ and PLY seeds are frames of it plus
+so the stream fuzzer starts from every chunk type; a second sequence, where a small sphere
+appears and goes, gives refinement, patch and deleted-face chunks. OBJ and PLY seeds are frames of it plus
 hand-written files with the syntax the readers accept (polygons, v/vt/vn, comments, CRLF).
 """
 import math
@@ -38,6 +39,18 @@ def sphere(frame, rings=8, segments=12):
     return verts, faces
 
 
+def with_satellite(frame):
+    """The sphere, and in frames 1 and 2 a small second sphere beside it: surface that appears
+    and goes inside a GoF, so the encoder sends a patch and deleted faces (format 1.2)."""
+    verts, faces = sphere(frame)
+    if frame in (1, 2):
+        small, small_faces = sphere(0, 5, 8)
+        base = len(verts)
+        verts = verts + [(0.3 * x + 1.8 + 0.1 * frame, 0.3 * y, 0.3 * z) for x, y, z in small]
+        faces = faces + [(a + base, b + base, c + base) for a, b, c in small_faces]
+    return verts, faces
+
+
 def write_obj(path, verts, faces):
     with open(path, "w") as f:
         f.writelines("v %.6f %.6f %.6f\n" % v for v in verts)
@@ -66,6 +79,13 @@ def main():
         for name, flags in modes.items():
             subprocess.run([edmc, "encode", seq, "-o", os.path.join(out["stream"], name + ".edm"), "-y", "-q"] + flags,
                            check=True)
+        edited = os.path.join(tmp, "edited")
+        os.makedirs(edited)
+        for t in range(4):
+            write_obj(os.path.join(edited, "f%d.obj" % t), *with_satellite(t))
+        subprocess.run([edmc, "encode", edited, "-o", os.path.join(out["stream"], "edits.edm"), "-y", "-q", "--gof", "4",
+                        "--rt", "adaptive", "--residual", "0.002", "--patches", "always", "--refine", "always",
+                        "--patch-threshold", "0.01"] + p_frames, check=True)
         subprocess.run([edmc, "decode", os.path.join(out["stream"], "intra.edm"), "-o", os.path.join(tmp, "ply"),
                         "--format", "ply", "-q"], check=True)
         os.replace(os.path.join(tmp, "ply", "frame_0000.ply"), os.path.join(out["ply"], "sphere_binary.ply"))

@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "codec/core/crc32.h"
 #include "codec/core/format.h"
 #include "codec/stream/chunks.h"
 #include "codec/stream/container.h"
@@ -95,6 +96,11 @@ std::vector<uint8_t> Reseal(const uint8_t* data, size_t size) {
   }
   if (indexed) chunks[1].payload = chunks::EncodeGofIndex(gofs);
   std::vector<uint8_t> out = FileHeaderBytes();
+  if (size >= kFileHeaderBytes) {  // the input's version (a seed of an older format stays one)
+    std::copy(data + 8, data + 12, out.begin() + 8);
+    const uint32_t crc = Crc32(out.data(), 12);
+    for (int k = 0; k < 4; ++k) out[size_t(12 + k)] = uint8_t(crc >> (8 * k));
+  }
   for (const RawChunk& c : chunks) {
     const std::vector<uint8_t> bytes = ChunkBytes(c.type, c.payload);
     out.insert(out.end(), bytes.begin(), bytes.end());

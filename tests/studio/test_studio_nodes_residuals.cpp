@@ -307,6 +307,8 @@ TEST(NodesResiduals, AdmmEncodeAndItsStreamCarryKeyFramesAndCosts) {
   s.node_layout = Layout::kAdmm;
   s.mode_decision = false;  // keep the P-frames of a figure that predicts poorly
   s.max_drift_over_diag = 0;
+  s.patches = false;        // the prediction before residuals has the frame's vertices
+  s.refine_levels = 0;
   Progress progress;
   Expected<CodingResult> r = EncodeJob(seq, s, StudioMetricOptions(), progress);
   ASSERT_TRUE(r.ok()) << r.status().message();

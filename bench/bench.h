@@ -14,6 +14,16 @@ struct Options {
   int repeats = 3;
   std::string edmc = EDMC_CLI_PATH;  // the CLI, for the subprocess measurements
   std::string out;
+  bool frames_set = false;  // --frames given (layouts: every frame otherwise)
+  // layouts only:
+  int seeds = 4;                     // --seeds: uniform's farthest-point seeds 0..N-1
+  std::vector<int> node_counts;      // --nodes A,B: the counts of the protocol (default 100,150,200)
+  std::string plots;                 // --plots DIR: Fig. 4/6 data files for scripts/plot_layouts.sh
+  // --sections: side sections after the protocol: time (optimiser vs uniform encode), ablation
+  // (the optimiser's choices one at a time), fig4 (node CSVs); "none" for the protocol alone.
+  std::vector<std::string> sections = {"time", "ablation", "fig4"};
+  std::vector<std::string> ablation = {"tvm/dancer", "tvm/basketball_player", "samba_tvm"};  // --ablation-seq
+  bool slow = false;                 // --slow: also time the single-removal schedule
 };
 
 // `rd`: rate-distortion and per-frame speed of the ED codec against Draco all-intra.

@@ -275,24 +275,38 @@ class SequenceEncoder {
 
   Expected<std::vector<uint32_t>> LayNodes(const Mesh& iframe, size_t t, EncodedFrame* f) {
     switch (s_.node_layout) {
-      case EncoderSettings::NodeLayout::kUniform: return SampleUniformNodes(iframe, s_.nodes);
+      case EncoderSettings::NodeLayout::kUniform: return SampleUniformNodes(iframe, s_.nodes, s_.node_seed);
       case EncoderSettings::NodeLayout::kSimplify: return SimplificationNodes(iframe, s_.nodes);
       case EncoderSettings::NodeLayout::kAdmm: break;
     }
     EDMC_ASSIGN_OR_RETURN(const size_t key, KeyFrameOf(iframe, t));
-    EDMC_ASSIGN_OR_RETURN(const Mesh* key_source, source_.Get(key));
+    // The key frame, then frames nearer the I-frame: the optimiser's guard against a failed fit.
+    std::vector<size_t> keys{key};
+    for (size_t k = t + (key - t) / 2; k > t && k < keys.back(); k = t + (k - t) / 2) keys.push_back(k);
+    std::vector<Mesh> frames(keys.size());  // copies: a file source may drop a frame on the next Get
+    for (size_t i = 0; i < keys.size(); ++i) {
+      EDMC_ASSIGN_OR_RETURN(const Mesh* m, source_.Get(keys[i]));
+      frames[i] = *m;
+    }
+    std::vector<SurfaceIndex> indices;
+    indices.reserve(keys.size());
+    for (const Mesh& m : frames) indices.emplace_back(m);
+    std::vector<const SurfaceIndex*> views;
+    for (const SurfaceIndex& i : indices) views.push_back(&i);
     AdmmOptions o;
     o.target_nodes = s_.nodes;
     o.lambda = s_.lambda;
+    o.seed = s_.node_seed;
+    o.settings = s_.admm;
     o.binding_q = s_.binding_q;
     o.solver = s_.solver;
     o.cancel = progress_ ? &progress_->cancel : nullptr;  // the first solve is the longest step
     Report(progress_, Stage::kKeyNodes, int(t), int(source_.size()));
-    EDMC_ASSIGN_OR_RETURN(AdmmResult r, OptimiseKeyNodes(iframe, SurfaceIndex(*key_source), o, [&](int it, int nodes, double cost) {
+    EDMC_ASSIGN_OR_RETURN(AdmmResult r, OptimiseKeyNodes(iframe, views, o, [&](int it, int nodes, double cost) {
       if (progress_) progress_->SetDetail(it, nodes, cost);
       return !IsCancelled(progress_);
     }));
-    f->key_frame = uint32_t(key);
+    f->key_frame = uint32_t(keys[r.key_used]);
     f->node_cost = std::move(r.removal_cost);
     f->admm_seconds = r.seconds;
     return r.nodes;

@@ -11,6 +11,7 @@ Status ValidateSettings(const EncoderSettings& s) {
   if (s.nodes < 4 || s.nodes > int(format::kMaxNodes))
     return UsageError("--nodes must be in 4.." + std::to_string(format::kMaxNodes) + " (got " + std::to_string(s.nodes) + ")");
   if (!(s.lambda >= 0 && std::isfinite(s.lambda))) return UsageError("--lambda must be a number >= 0");
+  if (s.node_seed < 0) return UsageError("--node-seed must be >= 0");
   if (s.node_reuse < 0 || s.node_reuse > 1000) return UsageError("--node-reuse must be in 0..1000");
   if (!(s.reuse_tolerance >= 1 && s.reuse_tolerance < 100)) return UsageError("--reuse-tolerance must be in [1, 100)");
   if (s.binding_q < 1 || s.binding_q > 8) return UsageError("binding q must be in 1..8");

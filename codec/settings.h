@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "codec/deform/admm_settings.h"
 #include "codec/deform/solver.h"
 #include "codec/core/format.h"
 #include "codec/geometry/mesh.h"
@@ -25,6 +26,11 @@ struct EncoderSettings {
   enum class NodeLayout : uint8_t { kUniform, kSimplify, kAdmm };
   NodeLayout node_layout = NodeLayout::kUniform;
   double lambda = 0;         // admm: the price of one node (stop when every removal costs more); 0 = none
+  AdmmSettings admm;         // admm: the removal schedule (--admm-schedule) and the cost's terms
+  // The first vertex of farthest-point sampling (uniform, and admm's dense start): 0 = the vertex
+  // nearest the bbox centre; other seeds give equally uniform layouts (edmc-bench layouts
+  // measures layouts over several). Nodes are sent as indices: the decoder does not need it.
+  int node_seed = 0;
   // The key frame the optimiser fits (paper Fig. 1): the GoF's middle frame, or the one whose
   // source lies farthest from the decoded I-frame.
   enum class KeyFrame : uint8_t { kMiddle, kFarthest };

@@ -12,8 +12,12 @@ std::vector<FlagSpec> EncoderFlagSpecs() {
       {"--nodes", "", "N", "key nodes per GoF (default 150; the optimiser's target count)"},
       {"--node-layout", "", "L", "where key nodes go: uniform (farthest points, default), simplify (a mesh simplification's\n"
                                  "vertices) or admm (the paper's optimiser against the GoF's key frame)"},
+      {"--node-seed", "", "N", "uniform and admm: the first vertex of farthest-point sampling (default 0 = the vertex nearest the\n"
+                               "bbox centre); other seeds give other, equally uniform layouts"},
       {"--lambda", "", "L", "admm: stop when every removal costs more than L (the price of one node, squared scene units);\n"
                             "the node count then follows from the content (default 0 = stop at --nodes)"},
+      {"--admm-schedule", "", "S", "admm: nodes removed per iteration: balanced (10% while more than twice --nodes are left,\n"
+                                   "then 2%; default), fine (2% throughout) or single (one at a time, the paper's; slowest)"},
       {"--key-frame", "", "RULE", "admm: the frame the nodes are fitted to: middle (default) or farthest (from the I-frame)"},
       {"--node-reuse", "", "K", "a fresh node set at most every K GoFs; the GoFs between carry the previous set onto their\n"
                                 "I-frame (no indices sent, no optimisation); admm keeps a carried set only while it predicts\n"
@@ -57,6 +61,7 @@ Status ApplyEncoderFlags(const Args& args, EncoderSettings* s) {
   EDMC_ASSIGN_OR_RETURN(s->iframe.qp, args.GetInt("--qp", s->iframe.qp));
   EDMC_ASSIGN_OR_RETURN(s->iframe.level, args.GetInt("--level", s->iframe.level));
   EDMC_ASSIGN_OR_RETURN(s->node_reuse, args.GetInt("--node-reuse", s->node_reuse));
+  EDMC_ASSIGN_OR_RETURN(s->node_seed, args.GetInt("--node-seed", s->node_seed));
   EDMC_RETURN_IF_ERROR(GetFloat(args, "--reuse-tolerance", &s->reuse_tolerance));
   EDMC_ASSIGN_OR_RETURN(s->threads, args.GetInt("--threads", s->threads));
   EDMC_ASSIGN_OR_RETURN(s->segment_frames, args.GetInt("--segment", s->segment_frames));
@@ -69,6 +74,11 @@ Status ApplyEncoderFlags(const Args& args, EncoderSettings* s) {
   else if (layout == "simplify") s->node_layout = EncoderSettings::NodeLayout::kSimplify;
   else if (layout == "admm") s->node_layout = EncoderSettings::NodeLayout::kAdmm;
   else if (!layout.empty()) return UsageError("--node-layout must be uniform, simplify or admm (got '" + layout + "')");
+  const std::string schedule = args.get("--admm-schedule", "");
+  if (schedule == "balanced") s->admm.schedule = AdmmSettings::Schedule::kBalanced;
+  else if (schedule == "fine") s->admm.schedule = AdmmSettings::Schedule::kFine;
+  else if (schedule == "single") s->admm.schedule = AdmmSettings::Schedule::kSingle;
+  else if (!schedule.empty()) return UsageError("--admm-schedule must be balanced, fine or single (got '" + schedule + "')");
   const std::string key = args.get("--key-frame", "");
   if (key == "middle") s->key_frame = EncoderSettings::KeyFrame::kMiddle;
   else if (key == "farthest") s->key_frame = EncoderSettings::KeyFrame::kFarthest;

@@ -1,165 +1,27 @@
-// The key-node optimiser (admm_nodes.h; method.md 5).
+// The key-node optimiser's loop (admm_nodes.h; method.md 5): P-steps, removals, stops, the
+// failed-fit guard.
 #include "codec/deform/admm_nodes.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
-#include <numeric>
+#include <cstdio>
+#include <cstdlib>
 
-#include "codec/core/parallel.h"
+#include "codec/deform/admm_internal.h"
 #include "codec/deform/gof_model.h"
 #include "codec/deform/uniform_nodes.h"
 #include "codec/geometry/point_index.h"
-#include "codec/geometry/rotation.h"
-#include "codec/geometry/topology.h"
 
 namespace edmc {
+
+using namespace admm_internal;
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kPointWeight = 0.1;  // as the extractor's point-to-point term, relative to plane
 
-// One iteration's view of the data term: per reference vertex, the target q = c - u (the
-// correspondence on the key frame shifted by the dual) and its surface normal.
-struct DataTerm {
-  std::vector<Vec3> deformed, target, normal;
-  std::vector<uint8_t> used;
-  double Energy(size_t v, const Vec3& x) const {
-    const Vec3 r = x - target[v];
-    const double plane = double(r.dot(normal[v]));
-    return plane * plane + kPointWeight * double(r.squaredNorm());
-  }
-  Vec3 Gradient(size_t v, const Vec3& x) const {
-    const Vec3 r = x - target[v];
-    return 2 * r.dot(normal[v]) * normal[v] + float(2 * kPointWeight) * r;
-  }
-};
-
-// Correspondences of the deformed reference on the key frame, rejected when far or facing away.
-DataTerm FindData(const Mesh& reference, const std::vector<Vec3>& deformed, const SurfaceIndex& key,
-                  const std::vector<Vec3>& dual, float max_distance) {
-  DataTerm d;
-  d.deformed = deformed;
-  d.target.resize(deformed.size());
-  d.normal.resize(deformed.size());
-  d.used.assign(deformed.size(), 0);
-  Mesh moved;
-  moved.faces = reference.faces;
-  moved.positions = deformed;
-  const std::vector<Vec3> own_normals = VertexNormals(moved);
-  ForEachChunk(deformed.size(), 2048, [&](size_t, size_t begin, size_t end) {
-    for (size_t v = begin; v < end; ++v) {
-      const ClosestHit hit = key.Closest(deformed[v]);
-      if (!hit.found() || hit.distance > max_distance) continue;
-      const Face& f = key.mesh->faces[hit.face];
-      Vec3 m = Vec3::Zero();
-      for (int k = 0; k < 3; ++k) m += hit.barycentric[k] * key.normals[f[size_t(k)]];
-      if (m.norm() == 0 || m.normalized().dot(own_normals[v]) < 0.5f) continue;
-      d.normal[v] = m.normalized();
-      d.target[v] = hit.point - dual[v];
-      d.used[v] = 1;
-    }
-  });
-  return d;
-}
-
-double DataRms(const DataTerm& d) {
-  double sum = 0;
-  size_t n = 0;
-  for (size_t v = 0; v < d.deformed.size(); ++v)
-    if (d.used[v]) sum += double((d.deformed[v] - d.target[v]).squaredNorm()), ++n;
-  return n ? std::sqrt(sum / double(n)) : 0;
-}
-
-// The reduced GT of Algorithm 2: what removing node j costs, from the cached deformation. A
-// vertex that only j moves would be left unbound: such a node cannot go (infinite cost).
-std::vector<double> RemovalCosts(const Mesh& reference, const GofModel& model, const std::vector<NodeTransform>& p,
-                                 const DataTerm& d) {
-  const std::vector<std::vector<uint32_t>> regions = ControlRegions(model.binding, model.node_vertices.size());
-  const std::vector<Eigen::Matrix3f> rotations = NodeRotations(p);
-  const size_t q = size_t(model.binding.q);
-  std::vector<double> cost(regions.size(), 0.0);
-  ForEachChunk(regions.size(), 16, [&](size_t, size_t begin, size_t end) {
-    for (size_t j = begin; j < end; ++j) {
-      const Vec3 g = reference.positions[model.node_vertices[j]];
-      double c = 0;
-      for (uint32_t v : regions[j]) {
-        float w = 0;
-        for (size_t k = 0; k < q; ++k)
-          if (model.binding.node[v * q + k] == j) w += model.binding.weight[v * q + k];
-        if (w >= 1.0f - 1e-4f) {
-          c = std::numeric_limits<double>::infinity();
-          break;
-        }
-        if (!d.used[v]) continue;
-        const Vec3 without = WithoutNode(d.deformed[v], reference.positions[v], w, g, rotations[j], p[j].translation);
-        c += d.Energy(v, without) - d.Energy(v, d.deformed[v]);
-      }
-      cost[j] = c;
-    }
-  });
-  return cost;
-}
-
-// The cheapest nodes with disjoint control regions, at most `count`, none above `lambda` (> 0).
-std::vector<uint32_t> ChooseRemovals(const GofModel& model, const std::vector<double>& cost, size_t count,
-                                     double lambda, size_t vertex_count) {
-  std::vector<uint32_t> order(cost.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return cost[a] < cost[b]; });
-  const std::vector<std::vector<uint32_t>> regions = ControlRegions(model.binding, model.node_vertices.size());
-  std::vector<uint8_t> taken(vertex_count, 0);
-  std::vector<uint32_t> out;
-  for (uint32_t j : order) {
-    if (out.size() == count || !std::isfinite(cost[j]) || (lambda > 0 && cost[j] > lambda)) break;
-    bool free = true;
-    for (uint32_t v : regions[j]) free = free && !taken[v];
-    if (!free) continue;  // its cost was measured with the neighbour present: not additive
-    for (uint32_t v : regions[j]) taken[v] = 1;
-    out.push_back(j);
-  }
-  return out;
-}
-
-// Relocation: each node moves down the gradient of the data cost over its region (d x'_v / d g_j
-// = w_vj (I - R_j)), the largest move `step` scene units, then snaps to the nearest reference
-// vertex that is not a node yet.
-std::vector<uint32_t> Relocate(const Mesh& reference, const GofModel& model, const std::vector<NodeTransform>& p,
-                               const DataTerm& d, float step, const PointIndex& vertices) {
-  const std::vector<std::vector<uint32_t>> regions = ControlRegions(model.binding, model.node_vertices.size());
-  const std::vector<Eigen::Matrix3f> rotations = NodeRotations(p);
-  const size_t n = model.node_vertices.size(), q = size_t(model.binding.q);
-  std::vector<Vec3> grad(n, Vec3::Zero());
-  ForEachChunk(n, 16, [&](size_t, size_t begin, size_t end) {
-    for (size_t j = begin; j < end; ++j) {
-      const Eigen::Matrix3f a = Eigen::Matrix3f::Identity() - rotations[j];
-      for (uint32_t v : regions[j]) {
-        if (!d.used[v]) continue;
-        float w = 0;
-        for (size_t k = 0; k < q; ++k)
-          if (model.binding.node[v * q + k] == j) w += model.binding.weight[v * q + k];
-        grad[j] += w * (a.transpose() * d.Gradient(v, d.deformed[v]));
-      }
-    }
-  });
-  float largest = 0;
-  for (const Vec3& g : grad) largest = std::max(largest, g.norm());
-  std::vector<uint32_t> nodes = model.node_vertices;
-  if (!(largest > 0)) return nodes;
-  std::vector<uint8_t> is_node(reference.vertex_count(), 0);
-  for (uint32_t v : nodes) is_node[v] = 1;
-  for (size_t j = 0; j < n; ++j) {  // in node order: a snap never lands on another node
-    const Vec3 moved = reference.positions[nodes[j]] - (step / largest) * grad[j];
-    const uint32_t v = vertices.Nearest(moved);
-    if (v == UINT32_MAX || is_node[v]) continue;
-    is_node[nodes[j]] = 0;
-    is_node[v] = 1;
-    nodes[j] = v;
-  }
-  return nodes;
-}
+double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 struct Step {  // a P-step and what follows from it
   GofModel model;
@@ -168,6 +30,170 @@ struct Step {  // a P-step and what follows from it
   std::vector<double> cost;
 };
 
+// What every iteration shares.
+struct Context {
+  const Mesh& reference;
+  const SurfaceIndex& key;
+  const AdmmOptions& o;
+  std::vector<float> weight;
+  float max_distance = 0;
+  double reverse_weight = 0;
+  std::vector<Vec3> dual;
+};
+
+// 1. the P-step on `nodes` (warm-started from `warm` when given), then the data term on its fit.
+Expected<Step> PStep(Context& c, const std::vector<uint32_t>& nodes, const std::vector<NodeTransform>& warm) {
+  Step s;
+  auto T = Clock::now();
+  double tt[5];
+  s.model = BuildGofModel(c.reference, nodes, c.o.binding_q, /*with_graph=*/true);
+  tt[0] = Since(T); T = Clock::now();
+  EDMC_ASSIGN_OR_RETURN(DeformationSolver solver,
+                        DeformationSolver::Create(c.reference, s.model.node_vertices, s.model.binding, s.model.graph,
+                                                  warm.empty() ? c.o.solver : c.o.warm_solver));
+  tt[1] = Since(T); T = Clock::now();
+  EDMC_ASSIGN_OR_RETURN(SolveResult solved,
+                        solver.Solve(c.reference, c.key, warm, c.o.cancel, c.o.settings.dual ? &c.dual : nullptr));
+  tt[2] = Since(T); T = Clock::now();
+  s.p = std::move(solved.transforms);
+  s.data = FindData(c.reference, ApplyDeformation(c.reference.positions, s.model.node_vertices, s.model.binding, s.p),
+                    c.key, c.weight, c.max_distance, c.reverse_weight);
+  tt[3] = Since(T); T = Clock::now();
+  s.cost = RemovalCosts(c.reference, s.model, s.p, s.data);  // 2. every candidate, in parallel
+  tt[4] = Since(T);
+  if (getenv("EDMC_ADMM_PROFILE")) fprintf(stderr, "pstep %zu: bind %.3f create %.3f solve %.3f data %.3f cost %.3f\n", nodes.size(), tt[0], tt[1], tt[2], tt[3], tt[4]);
+  return s;
+}
+
+// The scaled dual's update, u += (M'_t - C_t) / 2 on the matched vertices, bounded where the
+// constraint cannot be met (the target has other vertices: M'_t = M_t is infeasible).
+void UpdateDual(Context& c, const DataTerm& d) {
+  const float bound = float(3 * std::sqrt(SurfaceArea(c.reference) / double(std::max<size_t>(c.dual.size(), 1))));
+  for (size_t v = 0; v < c.dual.size(); ++v) {
+    if (!d.used[v]) continue;
+    Vec3 u = c.dual[v] + 0.5f * (d.deformed[v] - d.target[v]);
+    if (u.norm() > bound) u *= bound / u.norm();
+    c.dual[v] = u;
+  }
+}
+
+// The dense start's fit of the key frame: the larger of the two directions' RMS vertex-to-surface
+// distance (as metrics/frame_estimate's), over the reference's diagonal.
+double FitError(const Mesh& reference, const Step& s, const SurfaceIndex& key) {
+  Mesh fitted;
+  fitted.faces = reference.faces;
+  fitted.positions = s.data.deformed;
+  const SurfaceIndex index(fitted);
+  const double forward = RmsToSurface(fitted, key), backward = RmsToSurface(*key.mesh, index);
+  return std::max(forward, backward) / std::max(double(BoundingBox(reference).diagonal()), 1e-30);
+}
+
+// The nodes and warm start that remain once `removed` (indices into the step's nodes) go.
+void Remove(const Step& s, const std::vector<uint32_t>& removed, std::vector<uint32_t>* nodes,
+            std::vector<NodeTransform>* warm) {
+  std::vector<uint8_t> drop(s.model.node_vertices.size(), 0);
+  for (uint32_t j : removed) drop[j] = 1;
+  nodes->clear();
+  warm->clear();
+  for (size_t j = 0; j < drop.size(); ++j)
+    if (!drop[j]) nodes->push_back(s.model.node_vertices[j]), warm->push_back(s.p[j]);  // stays sorted
+}
+
+// EXPERIMENT (issue 17: is relocation a no-op?): each kept node moves down the gradient of the
+// data cost over its region (d x'_v / d g_j = w_vj (I - R_j)), the largest move a tenth of the
+// node spacing, then snaps to the nearest referenced vertex that is not a node.
+int relocated_total = 0;
+void RelocateAfter(const Context& c, const Step& s, const std::vector<uint32_t>& removed, std::vector<uint32_t>* nodes,
+                   std::vector<NodeTransform>* warm) {
+  const Mesh& ref = c.reference;
+  const std::vector<std::vector<uint32_t>> regions = ControlRegions(s.model.binding, s.model.node_vertices.size());
+  const std::vector<Eigen::Matrix3f> rot = NodeRotations(s.p);
+  const size_t n = s.model.node_vertices.size(), q = size_t(s.model.binding.q);
+  std::vector<Vec3> grad(n, Vec3::Zero());
+  for (size_t j = 0; j < n; ++j) {
+    const Eigen::Matrix3f a = Eigen::Matrix3f::Identity() - rot[j];
+    for (uint32_t v : regions[j]) {
+      if (!s.data.used[v]) continue;
+      float w = 0;
+      for (size_t k = 0; k < q; ++k)
+        if (s.model.binding.node[v * q + k] == j) w += s.model.binding.weight[v * q + k];
+      const Vec3 r = s.data.deformed[v] - s.data.target[v];
+      const Vec3 g = 2 * r.dot(s.data.normal[v]) * s.data.normal[v] + float(2 * kPointWeight) * r;
+      grad[j] += s.data.weight[v] * w * (a.transpose() * g);
+    }
+  }
+  float largest = 0;
+  for (const Vec3& g : grad) largest = std::max(largest, g.norm());
+  if (!(largest > 0)) return;
+  const float step = float(0.1 * std::sqrt(SurfaceArea(ref) / double(nodes->size())));
+  std::vector<uint32_t> ids;
+  std::vector<Vec3> points;
+  std::vector<uint8_t> used(ref.vertex_count(), 0);
+  for (const Face& f : ref.faces) for (uint32_t v : f) used[v] = 1;
+  for (uint32_t v = 0; v < ref.vertex_count(); ++v) if (used[v]) ids.push_back(v), points.push_back(ref.positions[v]);
+  const PointIndex snap(std::move(points));
+  std::vector<uint8_t> is_node(ref.vertex_count(), 0), drop(n, 0);
+  for (uint32_t j : removed) drop[j] = 1;
+  for (uint32_t v : *nodes) is_node[v] = 1;
+  std::vector<std::pair<uint32_t, NodeTransform>> kept;
+  for (size_t j = 0; j < n; ++j) {
+    if (drop[j]) continue;
+    uint32_t at = s.model.node_vertices[j];
+    const uint32_t k = snap.Nearest(ref.positions[at] - (step / largest) * grad[j]);
+    if (k != UINT32_MAX && !is_node[ids[k]]) is_node[at] = 0, at = ids[k], is_node[at] = 1, ++relocated_total;
+    kept.emplace_back(at, s.p[j]);
+  }
+  std::sort(kept.begin(), kept.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  nodes->clear();
+  warm->clear();
+  for (const auto& [v, t] : kept) nodes->push_back(v), warm->push_back(t);
+}
+
+// The remaining nodes' removal costs once `removed` went (the sweep re-priced them).
+std::vector<double> KeptCosts(const std::vector<double>& cost, const std::vector<uint32_t>& removed) {
+  std::vector<uint8_t> drop(cost.size(), 0);
+  for (uint32_t j : removed) drop[j] = 1;
+  std::vector<double> out;
+  for (size_t j = 0; j < cost.size(); ++j)
+    if (!drop[j]) out.push_back(cost[j]);
+  return out;
+}
+
+Expected<AdmmResult> Optimise(Context& c, const std::vector<uint32_t>& start, const AdmmProgress& progress,
+                              Step first) {
+  const AdmmOptions& o = c.o;
+  AdmmResult result;
+  std::vector<uint32_t> nodes = start;
+  std::vector<NodeTransform> warm;
+  for (int it = 0;; ++it) {
+    const auto ti = Clock::now();
+    Step s;
+    if (it == 0) {
+      s = std::move(first);
+    } else {
+      EDMC_ASSIGN_OR_RETURN(s, PStep(c, nodes, warm));
+    }
+    AdmmIteration trace{int(nodes.size()), DataRms(s.data), *std::min_element(s.cost.begin(), s.cost.end()), 0, 0};
+    const size_t batch = RemovalBatch(o.settings.schedule, nodes.size(), size_t(o.target_nodes));
+    const Sweep sweep = SweepRemovals(c.reference, s.model, s.p, s.data, s.cost, batch, o.lambda, o.max_distortion);
+    trace.removed = int(sweep.removed.size());
+    Remove(s, sweep.removed, &nodes, &warm);
+    if (o.settings.relocation) RelocateAfter(c, s, sweep.removed, &nodes, &warm);  // EXPERIMENT
+    if (o.settings.dual) UpdateDual(c, s.data);  // 3.
+    trace.seconds = Since(ti);
+    result.trace.push_back(trace);
+    const bool at_target = nodes.size() <= size_t(o.target_nodes);
+    if (at_target || sweep.stop != Sweep::kCount || it + 1 >= o.max_iterations) {
+      result.nodes = nodes;
+      result.removal_cost = KeptCosts(s.cost, sweep.removed);
+      result.stopped_by = at_target ? "target count" : sweep.stop == Sweep::kDistortion ? "distortion"
+                                                     : sweep.stop == Sweep::kCount ? "iterations" : "lambda";
+      return result;
+    }
+    if (progress && !progress(it, int(nodes.size()), trace.data_rms)) return Cancelled();
+  }
+}
+
 }  // namespace
 
 Vec3 WithoutNode(const Vec3& deformed, const Vec3& rest, float w, const Vec3& node, const Eigen::Matrix3f& rotation,
@@ -175,13 +201,32 @@ Vec3 WithoutNode(const Vec3& deformed, const Vec3& rest, float w, const Vec3& no
   return (deformed - w * (rotation * (rest - node) + node + translation)) / (1 - w);
 }
 
-Expected<AdmmResult> OptimiseKeyNodes(const Mesh& reference, const SurfaceIndex& key, const AdmmOptions& o,
-                                      const AdmmProgress& progress) {
+size_t RemovalBatch(AdmmSettings::Schedule schedule, size_t nodes, size_t target) {
+  if (nodes <= target) return 0;
+  double fraction = 0;
+  switch (schedule) {
+    case AdmmSettings::Schedule::kBalanced: fraction = nodes > 2 * target ? (getenv("EDMC_ADMM_COARSE") ? atof(getenv("EDMC_ADMM_COARSE")) : 0.25) : (getenv("EDMC_ADMM_FINE") ? atof(getenv("EDMC_ADMM_FINE")) : 0.10); break;
+    case AdmmSettings::Schedule::kFine: fraction = 0.02; break;
+    case AdmmSettings::Schedule::kSingle: fraction = 0; break;
+  }
+  return std::min(nodes - target, std::max<size_t>(1, size_t(fraction * double(nodes))));
+}
+
+Expected<AdmmResult> OptimiseKeyNodes(const Mesh& reference, const std::vector<const SurfaceIndex*>& keys,
+                                      const AdmmOptions& o_in, const AdmmProgress& progress) {
+  AdmmOptions o = o_in;  // EXPERIMENT switches
+  if (getenv("EDMC_ADMM_RELOCATE")) o.settings.relocation = true;
+  if (getenv("EDMC_ADMM_DUAL")) o.settings.dual = true;
+  if (getenv("EDMC_ADMM_VERTEX")) o.settings.area_weighted = false;
+  if (getenv("EDMC_ADMM_T2S")) o.settings.target_to_source = true;
+  if (getenv("EDMC_ADMM_SCHEDULE")) o.settings.schedule = AdmmSettings::Schedule(atoi(getenv("EDMC_ADMM_SCHEDULE")));
   const auto t0 = Clock::now();
   if (o.target_nodes < 4) return UsageError("key-node optimiser: target below 4 nodes");
+  if (keys.empty()) return UsageError("key-node optimiser: no key frame");
   const size_t vertices = reference.vertex_count();
   const int start = o.start_nodes > 0 ? o.start_nodes : std::max(4 * o.target_nodes, 600);
-  std::vector<uint32_t> nodes = SampleUniformNodes(reference, std::min<int>(start, int(std::max<size_t>(vertices / 8, 4))));
+  const std::vector<uint32_t> nodes =
+      SampleUniformNodes(reference, std::min<int>(start, int(std::max<size_t>(vertices / 8, 4))), o.seed);
   if (nodes.size() <= size_t(o.target_nodes)) {  // nothing to remove: the uniform layout is the answer
     AdmmResult r;
     r.nodes = nodes;
@@ -189,78 +234,29 @@ Expected<AdmmResult> OptimiseKeyNodes(const Mesh& reference, const SurfaceIndex&
     r.stopped_by = "target count";
     return r;
   }
-  const float max_distance = 0.05f * BoundingBox(reference).diagonal();
-  double spacing = std::sqrt(SurfaceArea(reference) / double(nodes.size()));
-  std::vector<Vec3> dual(vertices, Vec3::Zero());
-  const float dual_bound = float(3 * std::sqrt(SurfaceArea(reference) / double(std::max<size_t>(vertices, 1))));
-  std::vector<uint32_t> referenced;
-  const std::vector<bool> used = ReferencedVertices(reference);
-  std::vector<Vec3> candidates;  // vertices a node may snap to, and their ids
-  for (uint32_t v = 0; v < vertices; ++v)
-    if (used[v]) referenced.push_back(v), candidates.push_back(reference.positions[v]);
-  const PointIndex snap(candidates);
-  std::vector<NodeTransform> warm;
-  AdmmResult result;
   // Before the first (longest) solve: the dense start's size, and a chance to cancel.
   if (progress && !progress(-1, int(nodes.size()), 0.0)) return Cancelled();
-  for (int it = 0;; ++it) {
-    const auto ti = Clock::now();
-    Step s;
-    s.model = BuildGofModel(reference, nodes, o.binding_q, /*with_graph=*/true);
-    EDMC_ASSIGN_OR_RETURN(DeformationSolver solver,
-                          DeformationSolver::Create(reference, s.model.node_vertices, s.model.binding, s.model.graph,
-                                                    it == 0 ? o.solver : o.warm_solver));
-    EDMC_ASSIGN_OR_RETURN(SolveResult solved, solver.Solve(reference, key, warm, o.cancel, &dual));  // 1. P-step
-    s.p = std::move(solved.transforms);
-    s.data = FindData(reference, ApplyDeformation(reference.positions, s.model.node_vertices, s.model.binding, s.p),
-                      key, dual, max_distance);
-    s.cost = RemovalCosts(reference, s.model, s.p, s.data);  // 2. candidates, in parallel
-    AdmmIteration trace{int(nodes.size()), DataRms(s.data), *std::min_element(s.cost.begin(), s.cost.end()), 0, 0};
-    const bool at_target = nodes.size() <= size_t(o.target_nodes);
-    const bool priced_out = o.lambda > 0 && trace.cheapest > o.lambda;
-    const bool distorted = o.max_distortion > 0 && trace.data_rms > o.max_distortion;
-    if (at_target || priced_out || distorted || it + 1 >= o.max_iterations) {
-      result.nodes = s.model.node_vertices;
-      result.removal_cost = s.cost;
-      result.stopped_by = at_target ? "target count" : priced_out ? "lambda" : distorted ? "distortion" : "iterations";
-      trace.seconds = std::chrono::duration<double>(Clock::now() - ti).count();
-      result.trace.push_back(trace);
-      break;
-    }
-    const size_t room = nodes.size() - size_t(o.target_nodes);
-    const size_t batch = std::min(room, std::max<size_t>(1, size_t(o.removal_fraction * double(nodes.size()))));
-    const std::vector<uint32_t> removed = ChooseRemovals(s.model, s.cost, batch, o.lambda, vertices);
-    trace.removed = int(removed.size());
-    // 3. relocation of every node (the removed ones are dropped after), 4. dual update.
-    std::vector<uint32_t> moved = Relocate(reference, s.model, s.p, s.data, float(o.relocation_step * spacing), snap);
-    std::vector<uint8_t> drop(nodes.size(), 0);
-    for (uint32_t j : removed) drop[j] = 1;
-    std::vector<std::pair<uint32_t, NodeTransform>> kept;  // (vertex, warm start), sorted by vertex
-    for (size_t j = 0; j < nodes.size(); ++j)
-      if (!drop[j]) kept.emplace_back(moved[j], s.p[j]);
-    std::sort(kept.begin(), kept.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    nodes.clear();
-    warm.clear();
-    for (const auto& [v, t] : kept) nodes.push_back(v), warm.push_back(t);
-    for (size_t v = 0; v < vertices; ++v) {
-      if (!s.data.used[v]) continue;
-      Vec3 u = dual[v] + 0.5f * (s.data.deformed[v] - (s.data.target[v] + dual[v]));
-      if (u.norm() > dual_bound) u *= dual_bound / u.norm();  // the constraint is infeasible: keep u bounded
-      dual[v] = u;
-    }
-    spacing = std::sqrt(SurfaceArea(reference) / double(nodes.size()));
-    trace.seconds = std::chrono::duration<double>(Clock::now() - ti).count();
-    result.trace.push_back(trace);
-    if (progress && !progress(it, int(nodes.size()), trace.data_rms)) return Cancelled();
-    if (removed.empty()) {  // every candidate is priced out or unbound
-      result.nodes = nodes;
-      result.removal_cost.assign(nodes.size(), 0.0);
-      result.stopped_by = "lambda";
-      break;
-    }
+  const std::vector<float> weight = VertexWeights(reference, o.settings.area_weighted);
+  const float max_distance = 0.05f * BoundingBox(reference).diagonal();
+  const double reverse = o.settings.target_to_source ? o.solver.target_to_source_weight : 0.0;
+  for (size_t k = 0; k < keys.size(); ++k) {  // the failed-fit guard: the first key that fits
+    Context c{reference, *keys[k], o, weight, max_distance, reverse, std::vector<Vec3>(vertices, Vec3::Zero())};
+    EDMC_ASSIGN_OR_RETURN(Step first, PStep(c, nodes, {}));
+    const double fit = FitError(reference, first, *keys[k]);
+    if (fit > o.failed_fit_over_diag && k + 1 < keys.size()) continue;
+    EDMC_ASSIGN_OR_RETURN(AdmmResult r, Optimise(c, nodes, progress, std::move(first)));
+    if (getenv("EDMC_ADMM_PROFILE")) fprintf(stderr, "relocated %d\n", relocated_total);
+    r.key_used = k;
+    r.key_fit_over_diag = fit;
+    r.seconds = Since(t0);
+    return r;
   }
-  result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  return result;
+  return InternalError("key-node optimiser: no key frame tried");  // unreachable: the last key always runs
+}
+
+Expected<AdmmResult> OptimiseKeyNodes(const Mesh& reference, const SurfaceIndex& key, const AdmmOptions& o,
+                                      const AdmmProgress& progress) {
+  return OptimiseKeyNodes(reference, std::vector<const SurfaceIndex*>{&key}, o, progress);
 }
 
 }  // namespace edmc

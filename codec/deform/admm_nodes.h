@@ -4,19 +4,23 @@
 //
 //   argmin_{n, P}  L_data + a_reg L_reg + a_rot L_rot + lambda ||n||_0,  M'_t = GT(M'_{t-1}) = M_t
 //
-// with the scaled augmented Lagrangian (one 3-vector of dual u per reference vertex). Each
-// iteration:
-//   1. P-step: P = D(M'_{t-1}, n), the extractor with its data term shifted by u.
+// Each iteration:
+//   1. P-step: P = D(M'_{t-1}, n), warm-started from the previous iteration's R, T (with the
+//      dual on, its source-to-target points shifted by u).
 //   2. n-step, removal (coordinate descent, Algorithm 1): the cost of removing each node is the
 //      data cost its control region gains when that node's weight is taken out and the others
 //      renormalised ("reduced GT", Algorithm 2: the cached deformation, only that region
-//      re-deformed), all candidates evaluated in parallel. The cheapest nodes go, several per
-//      iteration when their regions do not overlap (their costs then add up exactly).
-//   3. n-step, relocation: the remaining nodes move a small step down the gradient of the data
-//      cost and snap to the nearest reference vertex (nodes are sent as vertex indices).
-//   4. dual update: u += M'_t - C_t.
+//      re-deformed), priced against the undisplaced correspondences on the key frame, each
+//      vertex weighted by its share of the surface area; all candidates in parallel. The
+//      schedule (AdmmSettings) removes one node, or a small batch of the cheapest nodes whose
+//      regions do not overlap (their costs then add up exactly), before the next P-step.
+//   3. (dual on) dual update: u += (M'_t - C_t) / 2, bounded.
+// Relocation (method.md 5 step 3) is not done: with a fixed binding, moving node j by d is the
+// same motion as changing t_j by (I - R_j) d, which the next P-step re-optimises anyway; measured
+// as a no-op on dancer (docs/results_issue17.md).
 // Stops: the target count, lambda (the cheapest removal costs more than the price of one node),
-// or the distortion bound. Deterministic: the same nodes for any thread count.
+// or the distortion bound (the last set within it is returned). Deterministic: the same nodes for
+// any thread count.
 #pragma once
 
 #include <atomic>
@@ -26,6 +30,7 @@
 #include <vector>
 
 #include "codec/core/status.h"
+#include "codec/deform/admm_settings.h"
 #include "codec/deform/solver.h"
 #include "codec/geometry/mesh.h"
 #include "codec/geometry/surface_index.h"
@@ -35,11 +40,16 @@ namespace edmc {
 struct AdmmOptions {
   int target_nodes = 150;          // stop at this many (>= 4)
   double lambda = 0;               // price of one node, in the cost's units (see AdmmResult); 0 = none
-  double max_distortion = 0;       // stop before the data RMS (scene units) passes this; 0 = none
+  double max_distortion = 0;       // return the last set whose data RMS (scene units) is within this; 0 = none
   int start_nodes = 0;             // the dense uniform start; 0 = max(4 * target, 600), at most V / 8
-  double removal_fraction = 0.15;  // of the nodes left, removed per iteration at most
-  int max_iterations = 60;
-  double relocation_step = 0.1;    // the largest move, as a fraction of the mean node spacing
+  int seed = 0;                    // the dense start's farthest-point seed (SampleUniformNodes)
+  AdmmSettings settings;           // schedule, dual, area weighting, target-to-source
+  int max_iterations = 1000;
+  // Guard against a failed key-frame fit (issue 17: samba's GoF 4, I-frame to frame 45, ends at
+  // 1.4-1.9e-2 of the diagonal for every layout, and removals priced on it are noise): when the
+  // dense start's fit leaves the key frame farther than this (symmetric RMS over the reference's
+  // bbox diagonal), the next key of the list (nearer the I-frame) is fitted instead.
+  double failed_fit_over_diag = 4e-3;
   int binding_q = 4;
   const std::atomic<bool>* cancel = nullptr;  // checked inside every P-step's solve too (kCancelled)
   SolverOptions solver;            // the P-step's extractor (the first iteration's schedule)
@@ -61,11 +71,14 @@ struct AdmmIteration {
 struct AdmmResult {
   std::vector<uint32_t> nodes;       // sorted vertex ids into the reference
   // Per final node (same order): what removing it would have cost in the last iteration, in
-  // squared scene units summed over its control region: how much its region needs it (the
-  // paper's "insight into regions undergoing prominent changes").
+  // squared scene units summed over its control region (area-weighted: a vertex of mean area
+  // counts 1): how much its region needs it (the paper's "insight into regions undergoing
+  // prominent changes").
   std::vector<double> removal_cost;
   std::vector<AdmmIteration> trace;
   std::string stopped_by;            // "target count", "lambda", "distortion" or "iterations"
+  size_t key_used = 0;               // which of the keys the nodes were fitted to
+  double key_fit_over_diag = 0;      // the dense start's fit of that key (symmetric RMS / diag)
   double seconds = 0;
 };
 
@@ -80,8 +93,15 @@ using AdmmProgress = std::function<bool(int iteration, int nodes, double data_rm
 Vec3 WithoutNode(const Vec3& deformed, const Vec3& rest, float w, const Vec3& node, const Eigen::Matrix3f& rotation,
                  const Vec3& translation);
 
-// `reference`: the decoded I-frame (M'_{t-1}); `key`: the key frame's source, indexed. kCancelled
-// when progress says so; the solver's errors otherwise.
+// The number of nodes one iteration removes with `nodes` left and `target` wanted (>= 1 while
+// nodes > target, never past the target).
+size_t RemovalBatch(AdmmSettings::Schedule schedule, size_t nodes, size_t target);
+
+// `reference`: the decoded I-frame (M'_{t-1}); `keys`: the key frame's source, indexed, then
+// fallbacks nearer the I-frame for the failed-fit guard (at least one). kCancelled when progress
+// or the cancel flag says so; the solver's errors otherwise.
+Expected<AdmmResult> OptimiseKeyNodes(const Mesh& reference, const std::vector<const SurfaceIndex*>& keys,
+                                      const AdmmOptions& options, const AdmmProgress& progress = {});
 Expected<AdmmResult> OptimiseKeyNodes(const Mesh& reference, const SurfaceIndex& key, const AdmmOptions& options,
                                       const AdmmProgress& progress = {});
 

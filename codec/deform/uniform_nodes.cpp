@@ -4,6 +4,7 @@
 #include "codec/deform/uniform_nodes.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "codec/geometry/topology.h"
@@ -12,8 +13,17 @@ namespace edmc {
 
 namespace {
 
-// The referenced vertex nearest the bbox centre: a stable, pose-independent start.
-uint32_t SeedVertex(const Mesh& mesh, const std::vector<bool>& used) {
+// Seed 0: the referenced vertex nearest the bbox centre, a stable, pose-independent start.
+// Seed k > 0: the allowed vertex at a golden-ratio fraction of the way through them.
+uint32_t SeedVertex(const Mesh& mesh, const std::vector<bool>& used, int seed) {
+  if (seed > 0) {
+    std::vector<uint32_t> allowed;
+    for (uint32_t v = 0; v < mesh.vertex_count(); ++v)
+      if (used[v]) allowed.push_back(v);
+    if (allowed.empty()) return 0;
+    const double walk = double(seed) * 0.6180339887498949;
+    return allowed[std::min(allowed.size() - 1, size_t((walk - std::floor(walk)) * double(allowed.size())))];
+  }
   const Vec3 centre = BoundingBox(mesh).center();
   uint32_t best = 0;
   float best_d = std::numeric_limits<float>::infinity();
@@ -28,7 +38,7 @@ uint32_t SeedVertex(const Mesh& mesh, const std::vector<bool>& used) {
 }  // namespace
 
 std::vector<uint32_t> FarthestPointNodes(const Mesh& reference, const std::vector<bool>& allowed,
-                                         std::vector<uint32_t> chosen, size_t count) {
+                                         std::vector<uint32_t> chosen, size_t count, int seed) {
   const size_t n = reference.vertex_count();
   size_t available = 0;
   for (size_t v = 0; v < n; ++v) available += allowed[v];
@@ -50,7 +60,7 @@ std::vector<uint32_t> FarthestPointNodes(const Mesh& reference, const std::vecto
     return far_d < 0 ? UINT32_MAX : far;
   };
   uint32_t next = UINT32_MAX;
-  if (chosen.empty() && target > 0) chosen.push_back(SeedVertex(reference, allowed));
+  if (chosen.empty() && target > 0) chosen.push_back(SeedVertex(reference, allowed, seed));
   for (uint32_t c : chosen) next = add(c);
   while (chosen.size() < target && next != UINT32_MAX) {
     chosen.push_back(next);
@@ -60,8 +70,8 @@ std::vector<uint32_t> FarthestPointNodes(const Mesh& reference, const std::vecto
   return chosen;
 }
 
-std::vector<uint32_t> SampleUniformNodes(const Mesh& reference, int count) {
-  return FarthestPointNodes(reference, ReferencedVertices(reference), {}, size_t(std::max(count, 0)));
+std::vector<uint32_t> SampleUniformNodes(const Mesh& reference, int count, int seed) {
+  return FarthestPointNodes(reference, ReferencedVertices(reference), {}, size_t(std::max(count, 0)), seed);
 }
 
 }  // namespace edmc

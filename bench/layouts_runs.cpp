@@ -2,6 +2,8 @@
 #include "bench/layouts_runs.h"
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -103,6 +105,8 @@ double Seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+std::string CancelLatency(const std::vector<Mesh>& frames);
+
 }  // namespace
 
 std::string OptimiserTime(const Options& o) {
@@ -134,8 +138,49 @@ std::string OptimiserTime(const Options& o) {
                   admm / uniform, rmse);
     out << row;
   }
-  return out.str();
+  return out.str() + CancelLatency(seq->frames);
 }
+
+namespace {
+
+// How long the optimiser takes to return once cancelled (the studio's Cancel), over cancels at
+// several points of a run: dancer's decoded I-frame to its key frame, 600 -> 150.
+std::string CancelLatency(const std::vector<Mesh>& frames) {
+  IFrameSettings is;
+  is.qp = 10;
+  Expected<std::vector<uint8_t>> bytes = EncodeIFrame(frames[0], is);
+  if (!bytes.ok()) return "cancel: " + bytes.status().message() + "\n";
+  Expected<Mesh> ref = DecodeIFrame(bytes->data(), bytes->size(), MaxIFrameVertices(frames[0].vertex_count()));
+  if (!ref.ok()) return "cancel: " + ref.status().message() + "\n";
+  const SurfaceIndex key(frames[5]);
+  double worst = 0;
+  int cancelled = 0, trials = 0;
+  for (double delay = 0.05; delay < 6; delay *= 1.6, ++trials) {
+    std::atomic<bool> cancel{false};
+    AdmmOptions ao;
+    ao.cancel = &cancel;
+    std::chrono::steady_clock::time_point asked;
+    double latency = 0;
+    bool was_cancelled = false;
+    std::thread worker([&] {
+      Expected<AdmmResult> r = OptimiseKeyNodes(*ref, key, ao, [&](int, int, double) { return !cancel.load(); });
+      latency = Seconds(asked);
+      was_cancelled = !r.ok() && r.status().code() == ErrorCode::kCancelled;
+    });
+    std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+    asked = std::chrono::steady_clock::now();
+    cancel = true;
+    worker.join();
+    if (was_cancelled) worst = std::max(worst, latency), ++cancelled;
+  }
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "\nCancel: %d of %d runs cancelled at 0.05..5 s after their start returned within %.3f s at most "
+                "(the others had finished).\n", cancelled, trials, worst);
+  return line;
+}
+
+}  // namespace
 
 std::string Ablation(const Options& o) {
   struct Variant {

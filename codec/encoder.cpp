@@ -196,6 +196,9 @@ class SequenceEncoder {
       if (!coded.ok()) return coded.status().WithContext("frame " + std::to_string(t));
       coded->decision = coded->decision.empty() ? why : why + "; " + coded->decision;
     }
+    if (intra) {  // laying the GoF's nodes may have read later frames: a file source may have dropped t
+      EDMC_ASSIGN_OR_RETURN(src, source_.Get(t));
+    }
     EncodedFrame& f = *coded;
     since_iframe_ = intra ? 1 : since_iframe_ + 1;
     if (intra && t > 0) ++gof_index_;
@@ -237,18 +240,21 @@ class SequenceEncoder {
     }
     gof_.reset();
     const bool pframes_follow = !s_.intra_only && s_.gof_size > 1 && t + 1 < source_.size() && !SegmentStarts(t + 1);
+    const Mesh* source = &src;
     if (pframes_follow) {
       EDMC_ASSIGN_OR_RETURN(GofCoder gof, StartGof(f.mesh, t, &f));
+      // Laying nodes reads later frames (the key frame): a file source may have dropped frame t.
+      EDMC_ASSIGN_OR_RETURN(source, source_.Get(t));
       gof_ = std::move(gof);
       f.model = gof_->model;
       gof_->iframe_bytes = pending->chunk.payload.size() + kChunkOverheadBytes;
-      gof_->iframe_vertices = std::max<size_t>(src.vertex_count(), 1);
+      gof_->iframe_vertices = std::max<size_t>(source->vertex_count(), 1);
       if (Residuals()) {
         gof_->topology = BuildResidualTopology(f.mesh);
-        f.estimate = gof_->iframe_error = EstimateFrameError(f.mesh, SurfaceIndex(src));
+        f.estimate = gof_->iframe_error = EstimateFrameError(f.mesh, SurfaceIndex(*source));
       }
     }
-    if (s_.vertex_errors) f.vertex_error = VertexDistances(f.mesh, TriangleBvh(src));
+    if (s_.vertex_errors) f.vertex_error = VertexDistances(f.mesh, TriangleBvh(*source));
     return f;
   }
 

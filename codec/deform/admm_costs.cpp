@@ -74,6 +74,7 @@ DataTerm FindData(const Mesh& reference, std::vector<Vec3> deformed, const Surfa
   d.target.resize(n);
   d.normal.resize(n);
   d.used.assign(n, 0);
+  d.unmatched2.assign(n, 0.0f);
   d.weight = std::move(weight);
   Mesh moved;
   moved.faces = reference.faces;
@@ -83,6 +84,7 @@ DataTerm FindData(const Mesh& reference, std::vector<Vec3> deformed, const Surfa
     for (size_t v = begin; v < end; ++v) {
       if (d.weight[v] == 0) continue;
       const ClosestHit hit = key.Closest(deformed[v]);
+      d.unmatched2[v] = hit.found() ? hit.distance * hit.distance : max_distance * max_distance;
       if (!hit.found() || hit.distance > max_distance) continue;
       const Face& f = key.mesh->faces[hit.face];
       Vec3 m = Vec3::Zero();
@@ -117,10 +119,15 @@ double RmsToSurface(const Mesh& mesh, const SurfaceIndex& to) {
   return n ? std::sqrt(sum / double(n)) : 0;
 }
 
+namespace {
+double SquaredDistance(const DataTerm& d, size_t v) {
+  return d.used[v] ? double((d.deformed[v] - d.target[v]).squaredNorm()) : double(d.unmatched2[v]);
+}
+}  // namespace
+
 double DataRms(const DataTerm& d) {
   double sum = 0, weight = 0;
-  for (size_t v = 0; v < d.deformed.size(); ++v)
-    if (d.used[v]) sum += double(d.weight[v]) * double((d.deformed[v] - d.target[v]).squaredNorm()), weight += d.weight[v];
+  for (size_t v = 0; v < d.deformed.size(); ++v) sum += double(d.weight[v]) * SquaredDistance(d, v), weight += d.weight[v];
   return weight > 0 ? std::sqrt(sum / weight) : 0;
 }
 
@@ -211,8 +218,7 @@ Sweep SweepRemovals(const Mesh& reference, GofModel& model, const std::vector<No
   const std::vector<std::vector<uint32_t>> regions = ControlRegions(model.binding, model.node_vertices.size());
   const std::vector<Eigen::Matrix3f> rotations = NodeRotations(p);
   double sum = 0, weight = 0;  // DataRms's parts, kept current
-  for (size_t v = 0; v < d.deformed.size(); ++v)
-    if (d.used[v]) sum += double(d.weight[v]) * double((d.deformed[v] - d.target[v]).squaredNorm()), weight += d.weight[v];
+  for (size_t v = 0; v < d.deformed.size(); ++v) sum += double(d.weight[v]) * SquaredDistance(d, v), weight += d.weight[v];
   std::vector<uint8_t> gone(cost.size(), 0), touched(cost.size(), 0);
   Sweep out;
   while (out.removed.size() < count) {
@@ -232,11 +238,9 @@ Sweep SweepRemovals(const Mesh& reference, GofModel& model, const std::vector<No
     }
     gone[best] = 1;
     out.removed.push_back(best);
-    for (uint32_t v : regions[best])
-      if (d.used[v]) sum -= double(d.weight[v]) * double((d.deformed[v] - d.target[v]).squaredNorm());
+    for (uint32_t v : regions[best]) sum -= double(d.weight[v]) * SquaredDistance(d, v);
     const std::vector<uint32_t> neighbours = TakeOut(reference, model, p, rotations, regions[best], best, d, touched);
-    for (uint32_t v : regions[best])
-      if (d.used[v]) sum += double(d.weight[v]) * double((d.deformed[v] - d.target[v]).squaredNorm());
+    for (uint32_t v : regions[best]) sum += double(d.weight[v]) * SquaredDistance(d, v);
     for (uint32_t k : neighbours) cost[k] = RemovalCost(reference, model, p, rotations, d, k, regions[k]);  // re-priced
   }
   for (uint32_t j : out.removed) cost[j] = std::numeric_limits<double>::infinity();

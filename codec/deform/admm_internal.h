@@ -30,6 +30,7 @@ struct Quadratic {
 struct DataTerm {
   std::vector<Vec3> deformed, target, normal;
   std::vector<uint8_t> used;
+  std::vector<float> unmatched2;   // a vertex without a pair: its squared distance to the key surface
   std::vector<float> weight;       // area share, mean 1 over referenced vertices (or 1)
   std::vector<Quadratic> reverse;  // empty, or one per vertex
   double Energy(size_t v, const Vec3& x) const {
@@ -58,7 +59,8 @@ DataTerm FindData(const Mesh& reference, std::vector<Vec3> deformed, const Surfa
 // RMS distance of the referenced vertices of `mesh` to the surface `to`, scene units.
 double RmsToSurface(const Mesh& mesh, const SurfaceIndex& to);
 
-// Weighted RMS distance of the deformed vertices to their correspondences, scene units.
+// Weighted RMS distance of the deformed vertices to their correspondences (a vertex without one:
+// its distance to the key surface, held fixed), scene units: the distortion the bound applies to.
 double DataRms(const DataTerm& d);
 
 // The reduced GT of Algorithm 2: what removing each node costs, from the cached deformation. A

@@ -186,6 +186,7 @@ Expected<AdmmResult> Optimise(Context& c, const std::vector<uint32_t>& start, co
     if (at_target || sweep.stop != Sweep::kCount || it + 1 >= o.max_iterations) {
       result.nodes = nodes;
       result.removal_cost = KeptCosts(s.cost, sweep.removed);
+      result.data_rms = DataRms(s.data);
       result.stopped_by = at_target ? "target count" : sweep.stop == Sweep::kDistortion ? "distortion"
                                                      : sweep.stop == Sweep::kCount ? "iterations" : "lambda";
       return result;
@@ -243,6 +244,7 @@ Expected<AdmmResult> OptimiseKeyNodes(const Mesh& reference, const std::vector<c
     Context c{reference, *keys[k], o, weight, max_distance, reverse, std::vector<Vec3>(vertices, Vec3::Zero())};
     EDMC_ASSIGN_OR_RETURN(Step first, PStep(c, nodes, {}));
     const double fit = FitError(reference, first, *keys[k]);
+    if (getenv("EDMC_ADMM_PROFILE")) fprintf(stderr, "fit key %zu of %zu: %g\n", k, keys.size(), fit);
     if (fit > o.failed_fit_over_diag && k + 1 < keys.size()) continue;
     EDMC_ASSIGN_OR_RETURN(AdmmResult r, Optimise(c, nodes, progress, std::move(first)));
     if (getenv("EDMC_ADMM_PROFILE")) fprintf(stderr, "relocated %d\n", relocated_total);

@@ -76,6 +76,7 @@ struct AdmmResult {
   // prominent changes").
   std::vector<double> removal_cost;
   std::vector<AdmmIteration> trace;
+  double data_rms = 0;               // the returned set's weighted data RMS on the fit it was priced on
   std::string stopped_by;            // "target count", "lambda", "distortion" or "iterations"
   size_t key_used = 0;               // which of the keys the nodes were fitted to
   double key_fit_over_diag = 0;      // the dense start's fit of that key (symmetric RMS / diag)

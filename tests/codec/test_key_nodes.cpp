@@ -1,6 +1,7 @@
-// Key-node layouts (method.md 5, issue 8): the ADMM optimiser's reduced GT, its stops, its
-// determinism and its guard against unbound vertices; the simplification layout; node-set reuse
-// across GoFs, bit-exact and seekable.
+// Key-node layouts (method.md 5, issues 8 and 17): the ADMM optimiser's reduced GT, its one-at-a-
+// time sweep (re-pricing on the cached fit), its schedule, its stops, its failed-fit guard, its
+// determinism and its guard against unbound vertices; the uniform layout's seeds; the
+// simplification layout; node-set reuse across GoFs, bit-exact and seekable.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 
 #include "codec/core/parallel.h"
 #include "codec/decoder.h"
+#include "codec/deform/admm_internal.h"
 #include "codec/deform/admm_nodes.h"
 #include "codec/deform/deformation.h"
 #include "codec/deform/gof_model.h"
@@ -16,8 +18,11 @@
 #include "codec/deform/uniform_nodes.h"
 #include "codec/encoder.h"
 #include "codec/geometry/topology.h"
+#include "codec/io/frame_source.h"
+#include "codec/io/mesh_io.h"
 #include "codec/metrics/frame_estimate.h"
 #include "tests/support/mesh_generators.h"
+#include "tests/support/test_data.h"
 
 namespace edmc {
 namespace {
@@ -128,7 +133,7 @@ TEST(AdmmNodes, LambdaStopsWhenEveryRemovalCostsMore) {
   EXPECT_GT(*std::min_element(priced->removal_cost.begin(), priced->removal_cost.end()), lambda);
 }
 
-TEST(AdmmNodes, DistortionBoundStopsBeforeTheErrorPassesIt) {
+TEST(AdmmNodes, DistortionBoundKeepsTheStartWhenItIsAlreadyPassed) {
   const FramePair f;
   Expected<AdmmResult> free_run = Optimise(f, SmallOptions(8));
   ASSERT_TRUE(free_run.ok());
@@ -138,6 +143,127 @@ TEST(AdmmNodes, DistortionBoundStopsBeforeTheErrorPassesIt) {
   ASSERT_TRUE(bounded.ok());
   EXPECT_EQ(bounded->stopped_by, "distortion");
   EXPECT_EQ(bounded->nodes.size(), 120u);
+}
+
+TEST(AdmmNodes, ScheduleRemovesFewNodesPerRefitAndNeverPassesTheTarget) {
+  using S = AdmmSettings::Schedule;
+  EXPECT_EQ(RemovalBatch(S::kBalanced, 600, 150), 150u);  // 25% while more than twice the target
+  EXPECT_EQ(RemovalBatch(S::kBalanced, 300, 150), 30u);   // then 10%
+  EXPECT_EQ(RemovalBatch(S::kBalanced, 155, 150), 5u);    // never past the target
+  EXPECT_EQ(RemovalBatch(S::kFine, 600, 150), 12u);       // 2%
+  EXPECT_EQ(RemovalBatch(S::kFine, 160, 150), 3u);
+  EXPECT_EQ(RemovalBatch(S::kFine, 151, 150), 1u);        // at least one
+  EXPECT_EQ(RemovalBatch(S::kSingle, 600, 150), 1u);
+  EXPECT_EQ(RemovalBatch(S::kSingle, 150, 150), 0u);
+}
+
+TEST(AdmmSweep, RemovesOneAtATimeAndRepricesOnTheUpdatedFit) {
+  // After the sweep, its cached deformation must equal GT with the updated binding, and the
+  // costs it kept must equal a fresh pricing of that state: every removal saw the current fit.
+  const FramePair f;
+  const std::vector<uint32_t> nodes = SampleUniformNodes(f.reference, 60);
+  GofModel model = BuildGofModel(f.reference, nodes, 4, /*with_graph=*/true);
+  const std::vector<NodeTransform> p = SomeTransforms(nodes.size());
+  const SurfaceIndex key(f.key);
+  const std::vector<float> weight = admm_internal::VertexWeights(f.reference, true);
+  admm_internal::DataTerm d = admm_internal::FindData(
+      f.reference, ApplyDeformation(f.reference.positions, model.node_vertices, model.binding, p), key, weight, 1.0f, 0.0);
+  std::vector<double> cost = admm_internal::RemovalCosts(f.reference, model, p, d);
+  const size_t cheapest = size_t(std::min_element(cost.begin(), cost.end()) - cost.begin());
+  const admm_internal::Sweep sweep = admm_internal::SweepRemovals(f.reference, model, p, d, cost, 10, 0, 0);
+  ASSERT_EQ(sweep.removed.size(), 10u);
+  EXPECT_EQ(sweep.removed.front(), cheapest);
+  EXPECT_EQ(sweep.stop, admm_internal::Sweep::kCount);
+  const std::vector<Vec3> full = ApplyDeformation(f.reference.positions, model.node_vertices, model.binding, p);
+  for (size_t v = 0; v < full.size(); ++v) ASSERT_LT((full[v] - d.deformed[v]).norm(), 1e-5f) << v;
+  const std::vector<double> fresh = admm_internal::RemovalCosts(f.reference, model, p, d);
+  for (size_t j = 0; j < cost.size(); ++j) {
+    if (std::find(sweep.removed.begin(), sweep.removed.end(), j) != sweep.removed.end()) continue;
+    if (std::isinf(fresh[j])) EXPECT_TRUE(std::isinf(cost[j])) << "node " << j;
+    else EXPECT_NEAR(cost[j], fresh[j], 1e-6 * std::max(1.0, std::abs(fresh[j]))) << "node " << j;
+  }
+}
+
+// A sweep's starting state: 60 uniform nodes fitted by the solver from the reference to the key.
+struct SweepState {
+  GofModel model;
+  std::vector<NodeTransform> p;
+  admm_internal::DataTerm d;
+  std::vector<double> cost;
+};
+
+SweepState FittedState(const FramePair& f, const SurfaceIndex& key) {
+  SweepState s;
+  s.model = BuildGofModel(f.reference, SampleUniformNodes(f.reference, 60), 4, /*with_graph=*/true);
+  Expected<SolveResult> r = SolveDeformation(f.reference, s.model.node_vertices, s.model.binding, s.model.graph, f.key, {});
+  EXPECT_TRUE(r.ok());
+  s.p = r->transforms;
+  s.d = admm_internal::FindData(f.reference,
+                                ApplyDeformation(f.reference.positions, s.model.node_vertices, s.model.binding, s.p), key,
+                                admm_internal::VertexWeights(f.reference, true), 1.0f, 0.0);
+  s.cost = admm_internal::RemovalCosts(f.reference, s.model, s.p, s.d);
+  return s;
+}
+
+TEST(AdmmSweep, DistortionBoundStopsAtTheLastSetWithinIt) {
+  // One removal at a time without a bound gives the error after each; a bound between the
+  // largest error up to removal k-1 and the error after k must stop the bounded sweep after
+  // exactly k-1 removals, within the bound: the last set within it, not the first one past it.
+  const FramePair f;
+  const SurfaceIndex key(f.key);
+  SweepState free_run = FittedState(f, key);
+  std::vector<double> rms{admm_internal::DataRms(free_run.d)};
+  for (int k = 0; k < 40; ++k) {
+    admm_internal::SweepRemovals(f.reference, free_run.model, free_run.p, free_run.d, free_run.cost, 1, 0, 0);
+    rms.push_back(admm_internal::DataRms(free_run.d));
+  }
+  size_t k = 1;
+  double before = rms[0];
+  while (k < rms.size() && rms[k] <= 1.0001 * before) before = std::max(before, rms[k]), ++k;
+  ASSERT_LT(k, rms.size()) << "no removal raised the error";
+  ASSERT_GT(k, 1u);
+  const double bound = 0.5 * (before + rms[k]);
+  SweepState bounded = FittedState(f, key);
+  const admm_internal::Sweep sweep =
+      admm_internal::SweepRemovals(f.reference, bounded.model, bounded.p, bounded.d, bounded.cost, 40, 0, bound);
+  EXPECT_EQ(sweep.stop, admm_internal::Sweep::kDistortion);
+  EXPECT_EQ(sweep.removed.size(), k - 1);
+  EXPECT_LE(admm_internal::DataRms(bounded.d), bound);
+  EXPECT_NEAR(admm_internal::DataRms(bounded.d), rms[k - 1], 1e-9);
+}
+
+TEST(AdmmSweep, AreaWeightsAverageOneAndFollowTheArea) {
+  // Two spheres of one radius, one meshed 4x as densely: their vertices share the same area,
+  // so a vertex of the coarse one weighs about 4x a vertex of the fine one.
+  const Mesh fine = test::MakeIcosphere(3, 1.0f), coarse = test::MakeIcosphere(2, 1.0f, Vec3(3, 0, 0));
+  const Mesh both = test::MergeMeshes({fine, coarse});
+  const std::vector<float> w = admm_internal::VertexWeights(both, true);
+  double sum = 0, fine_sum = 0, coarse_sum = 0;
+  for (size_t v = 0; v < w.size(); ++v) sum += w[v], (v < fine.vertex_count() ? fine_sum : coarse_sum) += w[v];
+  EXPECT_NEAR(sum / double(w.size()), 1.0, 1e-4);
+  const double ratio = (coarse_sum / double(coarse.vertex_count())) / (fine_sum / double(fine.vertex_count()));
+  EXPECT_NEAR(ratio, 4.0, 0.4);
+  for (float x : admm_internal::VertexWeights(both, false)) EXPECT_EQ(x, 1.0f);
+}
+
+TEST(AdmmNodes, AFailedKeyFrameFitFallsBackToANearerFrame) {
+  // The first key is the figure moved far beyond the solver's pair distances: no fit can follow
+  // it. The guard fits the second, nearer key instead, and says so.
+  const FramePair f;
+  Mesh far = f.key;
+  for (Vec3& p : far.positions) p += Vec3(1.5f, 0, 0);
+  const SurfaceIndex far_index(far), near_index(f.key);
+  Expected<AdmmResult> r = OptimiseKeyNodes(f.reference, {&far_index, &near_index}, SmallOptions(30));
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(r->key_used, 1u);
+  EXPECT_LT(r->key_fit_over_diag, AdmmOptions().failed_fit_over_diag);
+  Expected<AdmmResult> direct = Optimise(f, SmallOptions(30));
+  ASSERT_TRUE(direct.ok());
+  EXPECT_EQ(r->nodes, direct->nodes);  // the same as fitting the near key alone
+  Expected<AdmmResult> only_far = OptimiseKeyNodes(f.reference, {&far_index}, SmallOptions(30));
+  ASSERT_TRUE(only_far.ok());  // with no nearer frame the failed fit is still used
+  EXPECT_EQ(only_far->key_used, 0u);
+  EXPECT_GT(only_far->key_fit_over_diag, AdmmOptions().failed_fit_over_diag);
 }
 
 TEST(AdmmNodes, SameNodesForAnyThreadCount) {
@@ -182,13 +308,49 @@ double KeyFrameRms(const FramePair& f, const std::vector<uint32_t>& nodes) {
 }
 
 TEST(AdmmNodes, PredictTheKeyFrameBetterThanUniformAtTheSameCount) {
-  // The paper's claim (its Fig. 6) on a frame pair where the limbs move and the torso does not.
-  const FramePair f;
+  // The paper's claim (its Fig. 6) on a frame pair where the limbs move and the torso does not,
+  // and that the solver can follow (at phase 0.12 every layout's fit fails, 3-4% of the height:
+  // removals priced on a failed fit are noise, which is what the failed-fit guard is for).
+  FramePair f;
+  f.key = test::MakeFigure(0.06f, 2);
   Expected<AdmmResult> r = Optimise(f, SmallOptions(24));
   ASSERT_TRUE(r.ok());
   const double admm = KeyFrameRms(f, r->nodes);
   const double uniform = KeyFrameRms(f, SampleUniformNodes(f.reference, 24));
   EXPECT_LT(admm, uniform);
+}
+
+TEST(UniformNodes, SeedZeroIsTheCentreSeedAndOtherSeedsAreOtherEvenLayouts) {
+  const Mesh figure = test::MakeFigure(0.0f, 2);
+  const std::vector<uint32_t> seed0 = SampleUniformNodes(figure, 40);
+  EXPECT_EQ(SampleUniformNodes(figure, 40, 0), seed0);
+  // Seed 0 starts at the referenced vertex nearest the bbox centre, as before seeds existed.
+  const Vec3 centre = BoundingBox(figure).center();
+  const std::vector<bool> used = ReferencedVertices(figure);
+  uint32_t nearest = 0;
+  for (uint32_t v = 0; v < figure.vertex_count(); ++v)
+    if (used[v] && (figure.positions[v] - centre).squaredNorm() < (figure.positions[nearest] - centre).squaredNorm())
+      nearest = v;
+  EXPECT_TRUE(std::binary_search(seed0.begin(), seed0.end(), nearest));
+  // Other seeds: other layouts, each as evenly spread (the largest gap within 1.5x seed 0's).
+  auto largest_gap = [&](const std::vector<uint32_t>& nodes) {
+    float worst = 0;
+    for (uint32_t v = 0; v < figure.vertex_count(); ++v) {
+      if (!used[v]) continue;
+      float d = 1e9f;
+      for (uint32_t n : nodes) d = std::min(d, (figure.positions[v] - figure.positions[n]).norm());
+      worst = std::max(worst, d);
+    }
+    return worst;
+  };
+  const float gap0 = largest_gap(seed0);
+  for (int seed = 1; seed <= 3; ++seed) {
+    const std::vector<uint32_t> other = SampleUniformNodes(figure, 40, seed);
+    EXPECT_EQ(other.size(), 40u);
+    EXPECT_NE(other, seed0) << seed;
+    EXPECT_EQ(SampleUniformNodes(figure, 40, seed), other);  // deterministic
+    EXPECT_LT(largest_gap(other), 1.5f * gap0) << seed;
+  }
 }
 
 TEST(SimplifyNodes, ExactCountOfSpreadReferenceVerticesDeterministically) {
@@ -292,6 +454,35 @@ TEST(NodeReuse, AdmmKeysTheFreshSetToItsKeyFrameAndDecodes) {
                           e->frames[t].mesh.positions.size() * sizeof(Vec3)),
               0)
         << t;
+}
+
+TEST(NodeReuse, AdmmFromFilesKeepsTheIFrameSourceWhileItReadsItsKeyFrames) {
+  // A file source holds a window of frames and drops the ones before a miss: laying admm nodes
+  // reads the key frame (and the guard's nearer frames) ahead of the I-frame, which must not
+  // leave the encoder reading a dropped I-frame source (found as a header whose vertex total did
+  // not add up; a use after free under ASan). Files must give the stream that memory gives.
+  const std::vector<Mesh> seq = test::MakeFigureSequence(9, /*changing_topology=*/true);
+  const std::string dir = test::TempDir("admm_files");
+  std::vector<std::string> paths;
+  for (size_t t = 0; t < seq.size(); ++t) {
+    paths.push_back(dir + "/f" + std::to_string(t) + ".obj");
+    ASSERT_TRUE(WriteMesh(paths.back(), seq[t], true).ok());
+  }
+  EncoderSettings s = ReuseSettings();
+  s.node_layout = EncoderSettings::NodeLayout::kAdmm;
+  s.node_reuse = 0;
+  s.nodes = 20;
+  s.gof_size = 4;  // GoFs at 0, 4, 8; the window as the CLI's (gof + 1) ends before the next key
+  std::vector<Mesh> read;  // the frames as the file source reads them (OBJ rounding)
+  for (const std::string& p : paths) read.push_back(*ReadMesh(p));
+  Expected<EncodeResult> from_memory = EncodeSequence(read, s);
+  ASSERT_TRUE(from_memory.ok()) << from_memory.status().message();
+  FileFrames files(paths, size_t(s.gof_size) + 1);
+  Expected<EncodeResult> from_files = EncodeSequence(files, s);
+  ASSERT_TRUE(from_files.ok()) << from_files.status().message();
+  EXPECT_EQ(from_files->stream, from_memory->stream);
+  Expected<DecodeResult> d = DecodeSequence(from_files->stream);
+  ASSERT_TRUE(d.ok()) << d.status().message();
 }
 
 }  // namespace

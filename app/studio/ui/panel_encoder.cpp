@@ -38,6 +38,13 @@ void NodeLayoutFields(EncoderSettings& s) {
   s.lambda = std::max(0.0, s.lambda);
   Hint("The price of one node (squared scene units over its region): the optimiser stops when every\n"
        "removal costs more, so the node count follows the content. 0 = stop at Key nodes.");
+  int schedule = int(s.admm.schedule);
+  const char* schedules[] = {"Balanced", "Fine", "Single (paper)"};
+  if (ImGui::Combo("Refit schedule", &schedule, schedules, 3)) s.admm.schedule = AdmmSettings::Schedule(schedule);
+  Hint("Nodes go one at a time, each priced on the current fit; the fit itself is redone (a P-step)\n"
+       "after every 25% of the nodes while more than twice the target are left, then every 10% (Balanced),\n"
+       "every 2% (Fine), or after every node (Single, the paper's; slowest). Balanced measured as good as\n"
+       "the others at a fraction of the time (docs/results_issue17.md).");
   int key = int(s.key_frame);
   const char* keys[] = {"Middle of the GoF", "Farthest from the I-frame"};
   if (ImGui::Combo("Key frame", &key, keys, 2)) s.key_frame = EncoderSettings::KeyFrame(key);

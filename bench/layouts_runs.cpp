@@ -193,7 +193,6 @@ std::string Ablation(const Options& o) {
       {"dual on", [](AdmmSettings& a) { a.dual = true; }},
       {"vertex-weighted (area off)", [](AdmmSettings& a) { a.area_weighted = false; }},
       {"target-to-source term on", [](AdmmSettings& a) { a.target_to_source = true; }},
-      {"relocation on", [](AdmmSettings& a) { a.relocation = true; }},
   };
   std::ostringstream out;
   out << "\n### The optimiser's choices, one at a time (150 nodes, sequence RMSE / diag, change against the default)\n\n"

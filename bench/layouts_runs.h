@@ -43,7 +43,7 @@ Expected<LayoutRun> RunLayout(const std::string& name, const std::vector<Mesh>& 
 // Optimiser time on dancer's first GoF (600 -> 150), --threads 1, against the uniform encode of
 // the same GoF timed back to back, for each schedule.
 std::string OptimiserTime(const Options& o);
-// Each choice of the optimiser (schedule, dual, area weighting, target-to-source, relocation)
+// Each choice of the optimiser (schedule, dual, area weighting, target-to-source)
 // switched on or off alone, sequence RMSE on the ablation sequences at 150 nodes.
 std::string Ablation(const Options& o);
 // The paper's Fig. 4: the share of nodes on head/torso against limbs for admm and uniform on

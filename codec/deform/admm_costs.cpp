@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 #include "codec/core/parallel.h"
 #include "codec/deform/admm_internal.h"
@@ -244,25 +243,6 @@ Sweep SweepRemovals(const Mesh& reference, GofModel& model, const std::vector<No
     for (uint32_t k : neighbours) cost[k] = RemovalCost(reference, model, p, rotations, d, k, regions[k]);  // re-priced
   }
   for (uint32_t j : out.removed) cost[j] = std::numeric_limits<double>::infinity();
-  return out;
-}
-
-std::vector<uint32_t> ChooseRemovals(const GofModel& model, const std::vector<double>& cost, size_t count,
-                                     double lambda, size_t vertex_count) {
-  std::vector<uint32_t> order(cost.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return cost[a] < cost[b]; });
-  const std::vector<std::vector<uint32_t>> regions = ControlRegions(model.binding, model.node_vertices.size());
-  std::vector<uint8_t> taken(vertex_count, 0);
-  std::vector<uint32_t> out;
-  for (uint32_t j : order) {
-    if (out.size() == count || !std::isfinite(cost[j]) || (lambda > 0 && cost[j] > lambda)) break;
-    bool free = true;
-    for (uint32_t v : regions[j]) free = free && !taken[v];
-    if (!free) continue;  // its cost was measured with the neighbour present: not additive
-    for (uint32_t v : regions[j]) taken[v] = 1;
-    out.push_back(j);
-  }
   return out;
 }
 

@@ -68,10 +68,6 @@ double DataRms(const DataTerm& d);
 std::vector<double> RemovalCosts(const Mesh& reference, const GofModel& model, const std::vector<NodeTransform>& p,
                                  const DataTerm& d);
 
-// The cheapest nodes with disjoint control regions, at most `count`, none above `lambda` (> 0).
-std::vector<uint32_t> ChooseRemovals(const GofModel& model, const std::vector<double>& cost, size_t count,
-                                     double lambda, size_t vertex_count);
-
 // Algorithm 1 with the reduced GT of Algorithm 2, one node at a time on the cached fit: removes
 // the cheapest node (ties: the lowest index), takes it out of the binding of its region (the
 // other weights renormalised), re-deforms that region and re-prices the nodes that share a vertex

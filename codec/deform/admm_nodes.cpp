@@ -5,13 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "codec/deform/admm_internal.h"
 #include "codec/deform/gof_model.h"
 #include "codec/deform/uniform_nodes.h"
-#include "codec/geometry/point_index.h"
 
 namespace edmc {
 
@@ -44,24 +41,16 @@ struct Context {
 // 1. the P-step on `nodes` (warm-started from `warm` when given), then the data term on its fit.
 Expected<Step> PStep(Context& c, const std::vector<uint32_t>& nodes, const std::vector<NodeTransform>& warm) {
   Step s;
-  auto T = Clock::now();
-  double tt[5];
   s.model = BuildGofModel(c.reference, nodes, c.o.binding_q, /*with_graph=*/true);
-  tt[0] = Since(T); T = Clock::now();
   EDMC_ASSIGN_OR_RETURN(DeformationSolver solver,
                         DeformationSolver::Create(c.reference, s.model.node_vertices, s.model.binding, s.model.graph,
                                                   warm.empty() ? c.o.solver : c.o.warm_solver));
-  tt[1] = Since(T); T = Clock::now();
   EDMC_ASSIGN_OR_RETURN(SolveResult solved,
                         solver.Solve(c.reference, c.key, warm, c.o.cancel, c.o.settings.dual ? &c.dual : nullptr));
-  tt[2] = Since(T); T = Clock::now();
   s.p = std::move(solved.transforms);
   s.data = FindData(c.reference, ApplyDeformation(c.reference.positions, s.model.node_vertices, s.model.binding, s.p),
                     c.key, c.weight, c.max_distance, c.reverse_weight);
-  tt[3] = Since(T); T = Clock::now();
   s.cost = RemovalCosts(c.reference, s.model, s.p, s.data);  // 2. every candidate, in parallel
-  tt[4] = Since(T);
-  if (getenv("EDMC_ADMM_PROFILE")) fprintf(stderr, "pstep %zu: bind %.3f create %.3f solve %.3f data %.3f cost %.3f\n", nodes.size(), tt[0], tt[1], tt[2], tt[3], tt[4]);
   return s;
 }
 
@@ -99,56 +88,6 @@ void Remove(const Step& s, const std::vector<uint32_t>& removed, std::vector<uin
     if (!drop[j]) nodes->push_back(s.model.node_vertices[j]), warm->push_back(s.p[j]);  // stays sorted
 }
 
-// EXPERIMENT (issue 17: is relocation a no-op?): each kept node moves down the gradient of the
-// data cost over its region (d x'_v / d g_j = w_vj (I - R_j)), the largest move a tenth of the
-// node spacing, then snaps to the nearest referenced vertex that is not a node.
-int relocated_total = 0;
-void RelocateAfter(const Context& c, const Step& s, const std::vector<uint32_t>& removed, std::vector<uint32_t>* nodes,
-                   std::vector<NodeTransform>* warm) {
-  const Mesh& ref = c.reference;
-  const std::vector<std::vector<uint32_t>> regions = ControlRegions(s.model.binding, s.model.node_vertices.size());
-  const std::vector<Eigen::Matrix3f> rot = NodeRotations(s.p);
-  const size_t n = s.model.node_vertices.size(), q = size_t(s.model.binding.q);
-  std::vector<Vec3> grad(n, Vec3::Zero());
-  for (size_t j = 0; j < n; ++j) {
-    const Eigen::Matrix3f a = Eigen::Matrix3f::Identity() - rot[j];
-    for (uint32_t v : regions[j]) {
-      if (!s.data.used[v]) continue;
-      float w = 0;
-      for (size_t k = 0; k < q; ++k)
-        if (s.model.binding.node[v * q + k] == j) w += s.model.binding.weight[v * q + k];
-      const Vec3 r = s.data.deformed[v] - s.data.target[v];
-      const Vec3 g = 2 * r.dot(s.data.normal[v]) * s.data.normal[v] + float(2 * kPointWeight) * r;
-      grad[j] += s.data.weight[v] * w * (a.transpose() * g);
-    }
-  }
-  float largest = 0;
-  for (const Vec3& g : grad) largest = std::max(largest, g.norm());
-  if (!(largest > 0)) return;
-  const float step = float(0.1 * std::sqrt(SurfaceArea(ref) / double(nodes->size())));
-  std::vector<uint32_t> ids;
-  std::vector<Vec3> points;
-  std::vector<uint8_t> used(ref.vertex_count(), 0);
-  for (const Face& f : ref.faces) for (uint32_t v : f) used[v] = 1;
-  for (uint32_t v = 0; v < ref.vertex_count(); ++v) if (used[v]) ids.push_back(v), points.push_back(ref.positions[v]);
-  const PointIndex snap(std::move(points));
-  std::vector<uint8_t> is_node(ref.vertex_count(), 0), drop(n, 0);
-  for (uint32_t j : removed) drop[j] = 1;
-  for (uint32_t v : *nodes) is_node[v] = 1;
-  std::vector<std::pair<uint32_t, NodeTransform>> kept;
-  for (size_t j = 0; j < n; ++j) {
-    if (drop[j]) continue;
-    uint32_t at = s.model.node_vertices[j];
-    const uint32_t k = snap.Nearest(ref.positions[at] - (step / largest) * grad[j]);
-    if (k != UINT32_MAX && !is_node[ids[k]]) is_node[at] = 0, at = ids[k], is_node[at] = 1, ++relocated_total;
-    kept.emplace_back(at, s.p[j]);
-  }
-  std::sort(kept.begin(), kept.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  nodes->clear();
-  warm->clear();
-  for (const auto& [v, t] : kept) nodes->push_back(v), warm->push_back(t);
-}
-
 // The remaining nodes' removal costs once `removed` went (the sweep re-priced them).
 std::vector<double> KeptCosts(const std::vector<double>& cost, const std::vector<uint32_t>& removed) {
   std::vector<uint8_t> drop(cost.size(), 0);
@@ -178,7 +117,6 @@ Expected<AdmmResult> Optimise(Context& c, const std::vector<uint32_t>& start, co
     const Sweep sweep = SweepRemovals(c.reference, s.model, s.p, s.data, s.cost, batch, o.lambda, o.max_distortion);
     trace.removed = int(sweep.removed.size());
     Remove(s, sweep.removed, &nodes, &warm);
-    if (o.settings.relocation) RelocateAfter(c, s, sweep.removed, &nodes, &warm);  // EXPERIMENT
     if (o.settings.dual) UpdateDual(c, s.data);  // 3.
     trace.seconds = Since(ti);
     result.trace.push_back(trace);
@@ -206,7 +144,7 @@ size_t RemovalBatch(AdmmSettings::Schedule schedule, size_t nodes, size_t target
   if (nodes <= target) return 0;
   double fraction = 0;
   switch (schedule) {
-    case AdmmSettings::Schedule::kBalanced: fraction = nodes > 2 * target ? (getenv("EDMC_ADMM_COARSE") ? atof(getenv("EDMC_ADMM_COARSE")) : 0.25) : (getenv("EDMC_ADMM_FINE") ? atof(getenv("EDMC_ADMM_FINE")) : 0.10); break;
+    case AdmmSettings::Schedule::kBalanced: fraction = nodes > 2 * target ? 0.25 : 0.10; break;
     case AdmmSettings::Schedule::kFine: fraction = 0.02; break;
     case AdmmSettings::Schedule::kSingle: fraction = 0; break;
   }
@@ -214,13 +152,7 @@ size_t RemovalBatch(AdmmSettings::Schedule schedule, size_t nodes, size_t target
 }
 
 Expected<AdmmResult> OptimiseKeyNodes(const Mesh& reference, const std::vector<const SurfaceIndex*>& keys,
-                                      const AdmmOptions& o_in, const AdmmProgress& progress) {
-  AdmmOptions o = o_in;  // EXPERIMENT switches
-  if (getenv("EDMC_ADMM_RELOCATE")) o.settings.relocation = true;
-  if (getenv("EDMC_ADMM_DUAL")) o.settings.dual = true;
-  if (getenv("EDMC_ADMM_VERTEX")) o.settings.area_weighted = false;
-  if (getenv("EDMC_ADMM_T2S")) o.settings.target_to_source = true;
-  if (getenv("EDMC_ADMM_SCHEDULE")) o.settings.schedule = AdmmSettings::Schedule(atoi(getenv("EDMC_ADMM_SCHEDULE")));
+                                      const AdmmOptions& o, const AdmmProgress& progress) {
   const auto t0 = Clock::now();
   if (o.target_nodes < 4) return UsageError("key-node optimiser: target below 4 nodes");
   if (keys.empty()) return UsageError("key-node optimiser: no key frame");
@@ -244,10 +176,8 @@ Expected<AdmmResult> OptimiseKeyNodes(const Mesh& reference, const std::vector<c
     Context c{reference, *keys[k], o, weight, max_distance, reverse, std::vector<Vec3>(vertices, Vec3::Zero())};
     EDMC_ASSIGN_OR_RETURN(Step first, PStep(c, nodes, {}));
     const double fit = FitError(reference, first, *keys[k]);
-    if (getenv("EDMC_ADMM_PROFILE")) fprintf(stderr, "fit key %zu of %zu: %g\n", k, keys.size(), fit);
     if (fit > o.failed_fit_over_diag && k + 1 < keys.size()) continue;
     EDMC_ASSIGN_OR_RETURN(AdmmResult r, Optimise(c, nodes, progress, std::move(first)));
-    if (getenv("EDMC_ADMM_PROFILE")) fprintf(stderr, "relocated %d\n", relocated_total);
     r.key_used = k;
     r.key_fit_over_diag = fit;
     r.seconds = Since(t0);

@@ -11,16 +11,19 @@
 //      data cost its control region gains when that node's weight is taken out and the others
 //      renormalised ("reduced GT", Algorithm 2: the cached deformation, only that region
 //      re-deformed), priced against the undisplaced correspondences on the key frame, each
-//      vertex weighted by its share of the surface area; all candidates in parallel. The
-//      schedule (AdmmSettings) removes one node, or a small batch of the cheapest nodes whose
-//      regions do not overlap (their costs then add up exactly), before the next P-step.
+//      vertex weighted by its share of the surface area; all candidates in parallel. Nodes then
+//      go one at a time: the cheapest goes, its region is re-deformed in the cache, and the nodes
+//      that share a vertex with it are priced again on that fit, so every removal is priced on
+//      the current fit with the other nodes held fixed (the paper's "one at a time"). The
+//      schedule (AdmmSettings) says how many go before the next P-step re-fits R, T.
 //   3. (dual on) dual update: u += (M'_t - C_t) / 2, bounded.
 // Relocation (method.md 5 step 3) is not done: with a fixed binding, moving node j by d is the
-// same motion as changing t_j by (I - R_j) d, which the next P-step re-optimises anyway; measured
-// as a no-op on dancer (docs/results_issue17.md).
+// same motion as changing t_j by (I - R_j) d, which the next P-step re-optimises anyway; with the
+// id mapping fixed it measured -0.04% on dancer and +12.8% on basketball at 150 nodes
+// (docs/results_issue17.md), so it was deleted.
 // Stops: the target count, lambda (the cheapest removal costs more than the price of one node),
-// or the distortion bound (the last set within it is returned). Deterministic: the same nodes for
-// any thread count.
+// or the distortion bound (the last set within it is returned). A failed key-frame fit falls back
+// to a frame nearer the I-frame. Deterministic: the same nodes for any thread count.
 #pragma once
 
 #include <atomic>

@@ -7,12 +7,13 @@
 namespace edmc {
 
 struct AdmmSettings {
-  // How many nodes one iteration removes. The paper removes one at a time; a batch is priced on
-  // a fit that the batch itself makes out of date, so large batches lose (method.md 5).
-  //   balanced: 10% of the nodes while more than twice the target are left, then 2% (the default:
-  //             within a factor ~2 of fine in time, measured in docs/results_issue17.md);
+  // How many nodes go (one at a time, each priced on the current cached fit) before the next
+  // P-step re-fits R, T (method.md 5: large batches priced on one fit measured 8-23% worse):
+  //   balanced: 25% of the nodes while more than twice the target are left, then 10% (default:
+  //             9 P-steps for 600 -> 150; as good as fine on the shared sequences, a fifth of the
+  //             time, docs/results_issue17.md);
   //   fine:     2% throughout;
-  //   single:   one node per iteration (the paper; slow: one P-step per node removed).
+  //   single:   a P-step after every node (the paper's literal loop; slowest).
   enum class Schedule : uint8_t { kBalanced, kFine, kSingle };
   Schedule schedule = Schedule::kBalanced;
   // The scaled dual u of the augmented Lagrangian shifts the P-step's source-to-target points.
@@ -25,7 +26,6 @@ struct AdmmSettings {
   // Add the target-to-source term (key-frame vertices to their nearest deformed reference
   // vertex, pairs held fixed) to the removal cost, at the solver's relative weight.
   bool target_to_source = false;
-  bool relocation = false;  // EXPERIMENT: measured, then kept or deleted
 };
 
 // "balanced", "fine", "single"; nullptr for an unknown value.

@@ -141,20 +141,31 @@ float WeightOf(const Binding& b, uint32_t v, uint32_t j) {
   return w;
 }
 
-// What removing node j costs over `region` (its vertices, some perhaps no longer bound to it).
-double RemovalCost(const Mesh& reference, const GofModel& model, const std::vector<NodeTransform>& p,
-                   const std::vector<Eigen::Matrix3f>& rotations, const DataTerm& d, uint32_t j,
-                   const std::vector<uint32_t>& region) {
+// Calls fn(v, x'_v without j) for every vertex of `region` (j's vertices, some perhaps no longer
+// bound to it) that j still moves; false, and no more calls, at a vertex j alone would move.
+template <typename Fn>
+bool ForEachWithout(const Mesh& reference, const GofModel& model, const std::vector<NodeTransform>& p,
+                    const std::vector<Eigen::Matrix3f>& rotations, const DataTerm& d, uint32_t j,
+                    const std::vector<uint32_t>& region, const Fn& fn) {
   const Vec3 g = reference.positions[model.node_vertices[j]];
-  double c = 0;
   for (uint32_t v : region) {
     const float w = WeightOf(model.binding, v, j);
     if (w == 0) continue;
-    if (w >= 1.0f - 1e-4f) return std::numeric_limits<double>::infinity();  // v would be left unbound
-    const Vec3 without = WithoutNode(d.deformed[v], reference.positions[v], w, g, rotations[j], p[j].translation);
-    c += d.Energy(v, without) - d.Energy(v, d.deformed[v]);
+    if (w >= 1.0f - 1e-4f) return false;  // v would be left unbound
+    fn(v, WithoutNode(d.deformed[v], reference.positions[v], w, g, rotations[j], p[j].translation));
   }
-  return c;
+  return true;
+}
+
+// What removing node j costs: the data energy its region gains.
+double RemovalCost(const Mesh& reference, const GofModel& model, const std::vector<NodeTransform>& p,
+                   const std::vector<Eigen::Matrix3f>& rotations, const DataTerm& d, uint32_t j,
+                   const std::vector<uint32_t>& region) {
+  double c = 0;
+  const bool bound = ForEachWithout(reference, model, p, rotations, d, j, region, [&](uint32_t v, const Vec3& without) {
+    c += d.Energy(v, without) - d.Energy(v, d.deformed[v]);
+  });
+  return bound ? c : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace
@@ -198,15 +209,12 @@ std::vector<uint32_t> TakeOut(const Mesh& reference, GofModel& model, const std:
 double SquaredSumChange(const Mesh& reference, const GofModel& model, const std::vector<NodeTransform>& p,
                         const std::vector<Eigen::Matrix3f>& rotations, const DataTerm& d, uint32_t j,
                         const std::vector<uint32_t>& region) {
-  const Vec3 g = reference.positions[model.node_vertices[j]];
   double change = 0;
-  for (uint32_t v : region) {
-    const float w = WeightOf(model.binding, v, j);
-    if (w == 0 || !d.used[v]) continue;
-    const Vec3 without = WithoutNode(d.deformed[v], reference.positions[v], w, g, rotations[j], p[j].translation);
-    change += double(d.weight[v]) * (double((without - d.target[v]).squaredNorm()) -
-                                     double((d.deformed[v] - d.target[v]).squaredNorm()));
-  }
+  ForEachWithout(reference, model, p, rotations, d, j, region, [&](uint32_t v, const Vec3& without) {
+    if (d.used[v])
+      change += double(d.weight[v]) * (double((without - d.target[v]).squaredNorm()) -
+                                       double((d.deformed[v] - d.target[v]).squaredNorm()));
+  });
   return change;
 }
 

@@ -39,8 +39,9 @@ set output '{out}'
 set multiplot layout {rows},{cols} title 'Fig. 6: sequence RMSE / bbox diagonal against key nodes (GoF 10, qp 10, no residuals)'
 set xlabel 'key nodes'
 set ylabel 'RMSE / diag'
-set logscale y
-set format y '%.1e'
+set termoption noenhanced
+set format y '%.2e'
+set offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1
 set grid
 set key top right font ',8'
 {''.join(panels)}unset multiplot
@@ -86,7 +87,7 @@ plot '{body}' using 1:2 with dots lc rgb '#bbbbbb' notitle, \\
      '{split["head/torso"]}' using 1:2 with points pt 7 ps 1.1 lc rgb '#d62728' title 'head/torso', \\
      '{split["limbs"]}' using 1:2 with points pt 7 ps 1.1 lc rgb '#1f77b4' title 'limbs'
 """)
-    script = f"""set terminal pngcairo size 1000,760 font 'DejaVu Sans,10'
+    script = f"""set terminal pngcairo size 1000,760 font 'DejaVu Sans,10' noenhanced
 set output '{out}'
 set multiplot layout 1,2 title 'Fig. 4: key nodes on tvm/dancer (first GoF, front view)'
 set size ratio -1

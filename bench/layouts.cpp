@@ -68,8 +68,8 @@ std::string SequenceTable(const std::string& name, const std::vector<Row>& rows,
 std::string GofTable(const std::string& name, const Row& r) {
   std::ostringstream out;
   out << "\n" << name << ", " << r.nodes << " nodes, per GoF (symmetric RMS / diag; key = the GoF's middle frame):\n\n"
-      << "| GoF | uniform key, mean [min-max] | admm key | uniform GoF RMSE | admm GoF RMSE | admm fitted to | "
-         "dense fit / diag |\n|---|---|---|---|---|---|---|\n";
+      << "| GoF | uniform key, mean [min-max] | admm key | uniform GoF RMSE | admm GoF RMSE | admm fitted to |\n"
+         "|---|---|---|---|---|---|\n";
   for (size_t g = 0; g < r.admm.gofs.size(); ++g) {
     std::vector<double> key, gof;
     for (const LayoutRun& u : r.uniform) key.push_back(u.gofs[g].key_error), gof.push_back(u.gofs[g].rmse);
@@ -77,7 +77,7 @@ std::string GofTable(const std::string& name, const Row& r) {
     const GofFigures& a = r.admm.gofs[g];
     out << "| " << a.first << " | " << Num(k.mean) << " [" << Num(k.min) << "-" << Num(k.max) << "] | "
         << Num(a.key_error) << " | " << Num(e.mean) << " [" << Num(e.min) << "-" << Num(e.max) << "] | " << Num(a.rmse)
-        << " | frame " << a.fitted_frame << " | " << Num(a.fit_over_diag) << " |\n";
+        << " | frame " << a.fitted_frame << " |\n";
   }
   return out.str();
 }

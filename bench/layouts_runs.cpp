@@ -204,7 +204,9 @@ std::string Ablation(const Options& o) {
     data.push_back(std::move(seq->frames));
     out << " " << name << " |";
   }
-  out << "\n|---|" << std::string(3 * o.ablation.size(), '-') << "\n";
+  out << "\n|---|";
+  for (size_t k = 0; k < o.ablation.size(); ++k) out << "---|";
+  out << "\n";
   std::vector<double> base(o.ablation.size(), 0);
   for (const Variant& v : variants) {
     out << "| " << v.name << " |";

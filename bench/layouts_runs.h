@@ -18,7 +18,6 @@ struct GofFigures {
   double key_error = 0;        // symmetric RMS / diag of the GoF's middle frame
   double rmse = 0;             // the GoF's sequence RMSE / diag (method.md 8 over its frames)
   size_t fitted_frame = 0;     // admm: the frame the nodes were fitted to (the key, or the guard's fallback)
-  double fit_over_diag = 0;    // admm: unused by uniform/simplify
 };
 
 struct LayoutRun {

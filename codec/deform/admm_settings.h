@@ -10,8 +10,8 @@ struct AdmmSettings {
   // How many nodes go (one at a time, each priced on the current cached fit) before the next
   // P-step re-fits R, T (method.md 5: large batches priced on one fit measured 8-23% worse):
   //   balanced: 25% of the nodes while more than twice the target are left, then 10% (default:
-  //             9 P-steps for 600 -> 150; as good as fine on the shared sequences, a fifth of the
-  //             time, docs/results_issue17.md);
+  //             9 P-steps for 600 -> 150; as good as fine or better on the shared sequences at
+  //             an eighth of the time, docs/results_issue17.md);
   //   fine:     2% throughout;
   //   single:   a P-step after every node (the paper's literal loop; slowest).
   enum class Schedule : uint8_t { kBalanced, kFine, kSingle };

@@ -28,8 +28,9 @@ void NodeLayoutFields(EncoderSettings& s) {
   if (ImGui::Combo("Node layout", &layout, names, 3)) s.node_layout = Layout(layout);
   Hint("Uniform: farthest-point sampling on the decoded I-frame.\n"
        "Simplify: the vertices of a mesh simplification to N vertices.\n"
-       "Optimised (ADMM): the fewest, best-placed nodes that predict the GoF's key frame (method.md 5);\n"
-       "about 10 s a GoF on a 20k-vertex frame.");
+       "Optimised (ADMM): the fewest, best-placed nodes that predict the GoF's key frame (method.md 5):\n"
+       "4-20% less error than Uniform at 100-200 nodes on the shared captures (one exception), for\n"
+       "about 1.5x a GoF's encode time (7 s on a 20k-vertex frame, one thread).");
   ImGui::SliderInt("Key nodes", &s.nodes, 4, 2000, "%d", ImGuiSliderFlags_Logarithmic);
   Hint(s.node_layout == Layout::kAdmm ? "ADMM: the target count (it stops there unless Lambda stops it first)."
                                       : "Key nodes per GoF: each P-frame sends one rotation and one translation per node.");
@@ -43,8 +44,8 @@ void NodeLayoutFields(EncoderSettings& s) {
   if (ImGui::Combo("Refit schedule", &schedule, schedules, 3)) s.admm.schedule = AdmmSettings::Schedule(schedule);
   Hint("Nodes go one at a time, each priced on the current fit; the fit itself is redone (a P-step)\n"
        "after every 25% of the nodes while more than twice the target are left, then every 10% (Balanced),\n"
-       "every 2% (Fine), or after every node (Single, the paper's; slowest). Balanced measured as good as\n"
-       "the others at a fraction of the time (docs/results_issue17.md).");
+       "every 2% (Fine, ~8x slower), or after every node (Single, the paper's; slowest). Balanced measured\n"
+       "as good as Fine or better (docs/results_issue17.md).");
   int key = int(s.key_frame);
   const char* keys[] = {"Middle of the GoF", "Farthest from the I-frame"};
   if (ImGui::Combo("Key frame", &key, keys, 2)) s.key_frame = EncoderSettings::KeyFrame(key);

@@ -208,6 +208,9 @@ class SequenceEncoder {
       if (!coded.ok()) return coded.status().WithContext("frame " + std::to_string(t));
       coded->decision = coded->decision.empty() ? why : why + "; " + coded->decision;
     }
+    if (intra) {  // laying the GoF's nodes may have read later frames: a file source may have dropped t
+      EDMC_ASSIGN_OR_RETURN(src, source_.Get(t));
+    }
     EncodedFrame& f = *coded;
     if (!intra && gof_->set.id == 0) {  // the node set's first P-frame: now it has an id
       gof_->set.id = ++node_set_id_;
@@ -254,19 +257,22 @@ class SequenceEncoder {
     }
     gof_.reset();
     const bool pframes_follow = !s_.intra_only && s_.gof_size > 1 && t + 1 < source_.size() && !SegmentStarts(t + 1);
+    const Mesh* source = &src;
     if (pframes_follow) {
       EDMC_ASSIGN_OR_RETURN(GofCoder gof, StartGof(f.mesh, t, &f));
+      // Laying nodes reads later frames (the key frame): a file source may have dropped frame t.
+      EDMC_ASSIGN_OR_RETURN(source, source_.Get(t));
       gof_ = std::move(gof);
       f.model = gof_->model;
       gof_->iframe_bytes = pending->chunk.payload.size() + kChunkOverheadBytes;
-      gof_->iframe_vertices = std::max<size_t>(src.vertex_count(), 1);
+      gof_->iframe_vertices = std::max<size_t>(source->vertex_count(), 1);
       if (Residuals() || s_.Edits()) {
         f.topology = std::make_shared<const ResidualTopology>(BuildResidualTopology(f.mesh));
-        f.estimate = gof_->iframe_error = EstimateSurfaceError(TriangleBvh(f.mesh), TriangleBvh(src));
+        f.estimate = gof_->iframe_error = EstimateSurfaceError(TriangleBvh(f.mesh), TriangleBvh(*source));
         gof_->level_length = MeanEdgeLength(f.mesh);
       }
     }
-    if (s_.vertex_errors) f.vertex_error = VertexDistances(f.mesh, TriangleBvh(src));
+    if (s_.vertex_errors) f.vertex_error = VertexDistances(f.mesh, TriangleBvh(*source));
     return f;
   }
 
@@ -293,24 +299,38 @@ class SequenceEncoder {
 
   Expected<std::vector<uint32_t>> LayNodes(const Mesh& iframe, size_t t, EncodedFrame* f) {
     switch (s_.node_layout) {
-      case EncoderSettings::NodeLayout::kUniform: return SampleUniformNodes(iframe, s_.nodes);
+      case EncoderSettings::NodeLayout::kUniform: return SampleUniformNodes(iframe, s_.nodes, s_.node_seed);
       case EncoderSettings::NodeLayout::kSimplify: return SimplificationNodes(iframe, s_.nodes);
       case EncoderSettings::NodeLayout::kAdmm: break;
     }
     EDMC_ASSIGN_OR_RETURN(const size_t key, KeyFrameOf(iframe, t));
-    EDMC_ASSIGN_OR_RETURN(const Mesh* key_source, source_.Get(key));
+    // The key frame, then frames nearer the I-frame: the optimiser's guard against a failed fit.
+    std::vector<size_t> keys{key};
+    for (size_t k = t + (key - t) / 2; k > t && k < keys.back(); k = t + (k - t) / 2) keys.push_back(k);
+    std::vector<Mesh> frames(keys.size());  // copies: a file source may drop a frame on the next Get
+    for (size_t i = 0; i < keys.size(); ++i) {
+      EDMC_ASSIGN_OR_RETURN(const Mesh* m, source_.Get(keys[i]));
+      frames[i] = *m;
+    }
+    std::vector<SurfaceIndex> indices;
+    indices.reserve(keys.size());
+    for (const Mesh& m : frames) indices.emplace_back(m);
+    std::vector<const SurfaceIndex*> views;
+    for (const SurfaceIndex& i : indices) views.push_back(&i);
     AdmmOptions o;
     o.target_nodes = s_.nodes;
     o.lambda = s_.lambda;
+    o.seed = s_.node_seed;
+    o.settings = s_.admm;
     o.binding_q = s_.binding_q;
     o.solver = s_.solver;
     o.cancel = progress_ ? &progress_->cancel : nullptr;  // the first solve is the longest step
     Report(progress_, Stage::kKeyNodes, int(t), int(source_.size()));
-    EDMC_ASSIGN_OR_RETURN(AdmmResult r, OptimiseKeyNodes(iframe, SurfaceIndex(*key_source), o, [&](int it, int nodes, double cost) {
+    EDMC_ASSIGN_OR_RETURN(AdmmResult r, OptimiseKeyNodes(iframe, views, o, [&](int it, int nodes, double cost) {
       if (progress_) progress_->SetDetail(it, nodes, cost);
       return !IsCancelled(progress_);
     }));
-    f->key_frame = uint32_t(key);
+    f->key_frame = uint32_t(keys[r.key_used]);
     f->node_cost = std::move(r.removal_cost);
     f->admm_seconds = r.seconds;
     return r.nodes;

@@ -496,7 +496,7 @@ class SequenceEncoder {
     o.keep_beyond = std::max(o.delete_tau, o.tau);
     if (const char* x = std::getenv("EDMC_KEEP")) o.keep_beyond = float(std::atof(x) * diag);
     o.max_live_vertices = size_t(double(s_.max_vertex_growth) * double(src.vertex_count()));
-    o.max_vertices = (kMaxReconstructionGrowth - 1) * src.vertex_count();
+    o.max_vertices = MaxReconstructionVertices(src.vertex_count()) * 3 / 4;  // the decoder's bound, with a margin
     return o;
   }
 

@@ -119,8 +119,8 @@ Expected<EditStats> PlanRefinementEdit(const SurfaceIndex& source_index, const E
   EditStats stats;
   if (o.refine_levels <= 0 || !f->topology) return stats;
   FrameEditor editor(f, chunk->source_vertices);
-  // A tenth of the room stays for patches: coverage matters more per vertex than resolution.
-  EDMC_ASSIGN_OR_RETURN(chunk->refinement, PlanRefinement(source_index, o, Room(f->mesh, o) * 9 / 10, *f));
+  // Half the room stays for patches: new surface matters more per vertex than resolution.
+  EDMC_ASSIGN_OR_RETURN(chunk->refinement, PlanRefinement(source_index, o, Room(f->mesh, o) / 2, *f));
   if (chunk->refinement.empty()) return stats;
   EDMC_RETURN_IF_ERROR(editor.Refine(chunk->refinement));
   EDMC_ASSIGN_OR_RETURN(const RefinementHeader h, ReadRefinementHeader(chunk->refinement));

@@ -7,6 +7,7 @@
 
 #include "codec/decoder.h"
 #include "codec/encoder.h"
+#include "codec/geometry/topology.h"
 #include "codec/metrics/metro.h"
 #include "codec/io/sequence.h"
 #include "tests/support/mesh_generators.h"
@@ -171,6 +172,94 @@ TEST(CodecRoundTrip, BadSettingsAndInputAreErrors) {
   EXPECT_EQ(EncodeSequence({}, EncoderSettings{}).status().code(), ErrorCode::kBadInput);
   seq[1] = Mesh{};
   EXPECT_EQ(EncodeSequence(seq, EncoderSettings{}).status().code(), ErrorCode::kBadInput);
+}
+
+// A capture whose topology changes inside one GoF (method.md 7, issue 16): a torso with a head,
+// and a small ball that appears beside it in frame 1 (a patch in the GoF's first P-frame) and
+// moves a little in frame 2 (the prediction follows it); in frame 3 (the last P-frame) head and
+// ball are gone (their faces deleted; a key node on the head stays as a ghost) and another ball
+// has appeared on the other side (a patch in the same frame).
+std::vector<Mesh> TopologyEvents() {
+  std::vector<Mesh> seq;
+  for (int t = 0; t < 4; ++t) {
+    std::vector<Mesh> parts{test::MakeCapsule(Vec3(0, 0.2f, 0), Vec3(0, 1.2f, 0), 0.3f, 4, 16)};
+    if (t < 3) parts.push_back(test::MakeIcosphere(2, 0.18f, Vec3(0, 1.75f, 0)));
+    if (t == 1) parts.push_back(test::MakeIcosphere(2, 0.12f, Vec3(0.7f, 0.9f, 0)));
+    if (t == 2) parts.push_back(test::MakeIcosphere(2, 0.12f, Vec3(0.76f, 0.9f, 0)));
+    if (t == 3) parts.push_back(test::MakeIcosphere(2, 0.12f, Vec3(-0.7f, 0.5f, 0)));
+    seq.push_back(test::MergeMeshes(parts));
+  }
+  return seq;
+}
+
+EncoderSettings EditSettings() {
+  EncoderSettings s;
+  s.gof_size = 4;
+  s.nodes = 16;
+  s.vertex_errors = false;
+  s.mode_decision = false;  // one GoF, whatever it costs
+  s.max_drift_over_diag = 0;
+  s.patches_always = s.refine_always = true;
+  s.patch_threshold_over_diag = 0.01f;
+  return s;
+}
+
+TEST(CodecRoundTrip, PatchesDeletedFacesAndGhostsDecodeBitForBit) {
+  const std::vector<Mesh> seq = TopologyEvents();
+  Expected<EncodeResult> enc = EncodeSequence(seq, EditSettings());
+  ASSERT_TRUE(enc.ok()) << enc.status().message();
+  Expected<DecodeResult> dec = DecodeSequence(enc->stream);
+  ASSERT_TRUE(dec.ok()) << dec.status().message();
+  ExpectBitIdentical(*enc, *dec);
+  Expected<StreamContent> content = ReadStream(enc->stream);
+  ASSERT_TRUE(content.ok());
+  ASSERT_EQ(content->gofs.size(), 1u);
+  const std::vector<FrameChunk>& f = content->frames;
+  EXPECT_FALSE(f[1].patch.empty()) << "a patch in the first P-frame";
+  EXPECT_FALSE(f[3].patch.empty()) << "and in the last";
+  EXPECT_FALSE(f[3].deletion.empty()) << "deleted faces in the frame of a new patch";
+  // The head's faces are gone by the last frame, and a key node on it stays as a ghost.
+  const ReconstructedFrame& last = dec->frames[3];
+  const std::vector<bool> used = ReferencedVertices(last.mesh);
+  size_t ghost_nodes = 0;
+  for (uint32_t v : last.model->node_vertices) ghost_nodes += !used[v];
+  EXPECT_GT(ghost_nodes, 0u);
+  EXPECT_EQ(last.model->binding.vertex_count(), last.mesh.vertex_count());
+  // The edits follow the capture: each frame ends much nearer its source than without them.
+  EncoderSettings plain = EditSettings();
+  plain.patches = false;
+  plain.refine_levels = 0;
+  Expected<EncodeResult> without = EncodeSequence(seq, plain);
+  ASSERT_TRUE(without.ok());
+  for (size_t t = 1; t < seq.size(); ++t) {
+    const double e = CompareFrames(seq[t], dec->frames[t].mesh).hausdorff;
+    const double w = CompareFrames(seq[t], without->frames[t].mesh).hausdorff;
+    EXPECT_LT(e, 0.5 * w) << "frame " << t;
+  }
+}
+
+TEST(CodecRoundTrip, EditedStreamsAreTheSameForAnyThreadCount) {
+  const std::vector<Mesh> seq = TopologyEvents();
+  EncoderSettings one = EditSettings(), two = EditSettings();
+  one.threads = 1;
+  two.threads = 2;
+  Expected<EncodeResult> a = EncodeSequence(seq, one), b = EncodeSequence(seq, two);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->stream, b->stream);
+  // And the decoder refuses them cut anywhere inside an edit chunk.
+  Expected<StreamContent> c = ReadStream(a->stream);
+  ASSERT_TRUE(c.ok());
+  for (size_t t = 1; t < c->frames.size(); ++t)
+    for (std::vector<uint8_t>* edit : {&c->frames[t].refinement, &c->frames[t].deletion, &c->frames[t].patch}) {
+      if (edit->size() < 2) continue;
+      StreamContent broken = *c;
+      std::vector<uint8_t>& payload = edit == &c->frames[t].refinement ? broken.frames[t].refinement
+                                      : edit == &c->frames[t].deletion ? broken.frames[t].deletion
+                                                                       : broken.frames[t].patch;
+      payload.resize(payload.size() / 2);
+      const Expected<DecodeResult> d = DecodeSequence(WriteStream(broken));
+      EXPECT_EQ(d.status().code(), ErrorCode::kCorruptStream) << "frame " << t;
+    }
 }
 
 }  // namespace

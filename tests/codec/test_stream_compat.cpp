@@ -51,7 +51,11 @@ TEST_P(OldStream, DecodesToWhatItsVersionDecoded) {
 INSTANTIATE_TEST_SUITE_P(Fixtures, OldStream,
                          ::testing::Values(Case{"v1.0_cesiumman_huffman.edm", 0, 7, 0x0e1dbcefu},
                                            Case{"v1.0_cesiumman_adaptive.edm", 0, 7, 0xc2a85240u},
-                                           Case{"v1.0_cesiumman_drift.edm", 0, 12, 0x40c6d415u}),
+                                           Case{"v1.0_cesiumman_drift.edm", 0, 12, 0x40c6d415u},
+                                           Case{"v1.1_cesiumman_residual.edm", 1, 8, 0xd0843a27u},
+                                           Case{"v1.1_cesiumman_segments_reuse.edm", 1, 12, 0x2fa96fc0u},
+                                           Case{"v1.1_cesiumman_huffman_residual.edm", 1, 6, 0xe4f92e53u},
+                                           Case{"v1.2_cesiumman_edits.edm", 2, 6, 0x13474000u}),
                          [](const auto& info) {
                            std::string name = info.param.file;
                            for (char& c : name)

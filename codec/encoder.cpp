@@ -60,6 +60,7 @@ struct GofCoder {
   std::vector<NodeTransform> last;  // the previous P-frame's R, T: warm start and R/T prediction
   bool solver_stale = false;        // the reference gained vertices or lost faces since Create
   float level_length = 0;           // the decoded I-frame's mean edge (refinement levels)
+  size_t first_frame = 0;           // of the GoF (its I-frame)
   std::vector<int32_t> last_residual;        // the previous P-frame's residuals (coding context)
   float target_step = 0;                     // the quality target's last residual step
   FrameEstimate iframe_error;                // of the GoF's I-frame (mode decision)
@@ -186,6 +187,7 @@ class SequenceEncoder {
   bool Huffman() const { return s_.rt_coding == format::RtCoding::kHuffmanFloat; }
 
   Status CodeFrame(size_t t) {
+    current_frame_ = t;
     EDMC_ASSIGN_OR_RETURN(const Mesh* src, source_.Get(t));
     if (src->empty()) return BadInput("frame " + std::to_string(t) + " is empty");
     bool intra = GofStarts(t);
@@ -263,6 +265,7 @@ class SequenceEncoder {
       // Laying nodes reads later frames (the key frame): a file source may have dropped frame t.
       EDMC_ASSIGN_OR_RETURN(source, source_.Get(t));
       gof_ = std::move(gof);
+      gof_->first_frame = t;
       f.model = gof_->model;
       gof_->iframe_bytes = pending->chunk.payload.size() + kChunkOverheadBytes;
       gof_->iframe_vertices = std::max<size_t>(source->vertex_count(), 1);
@@ -440,7 +443,10 @@ class SequenceEncoder {
   Status CodeEdits(const Mesh& src, const SurfaceIndex& target, const TriangleBvh& source_bvh, GofCoder& gof,
                    EncodedFrame* f, PendingFrame* pending) {
     f->estimate = EstimateSurfaceError(TriangleBvh(f->mesh), source_bvh);
-    const EditOptions o = EditOptionsFor(gof, src);
+    EditOptions o = EditOptionsFor(gof, src);
+    // This frame's share of the refinement room: the frames left in the GoF split it.
+    const size_t left = std::max<size_t>(GofEnd(gof.first_frame) - current_frame_, 1);
+    o.refine_share = float(std::getenv("EDMC_SHARE") ? std::atof(std::getenv("EDMC_SHARE")) : 1.0) * 2.0f / float(left + 1);
     const double lambda = s_.rd_slope * gof.iframe_error.rms_sym() / double(std::max<uint32_t>(pending->chunk.source_vertices, 1));
     auto cost = [&](const EncodedFrame& e, const PendingFrame& p) { return e.estimate.rms_sym() + lambda * 8.0 * double(PFrameBytes(p)); };
     for (int step = 0; step < 2; ++step) {
@@ -594,6 +600,7 @@ class SequenceEncoder {
   EncodedFrame previous_;
   std::vector<PendingFrame> pending_;
   size_t since_iframe_ = 0;
+  size_t current_frame_ = 0;
   uint32_t gof_index_ = 0, node_set_id_ = 0;
   int reuse_run_ = 0;            // GoFs in a row that carried their nodes over
   double fresh_key_error_ = 0;   // the last fresh (admm) set's key-frame error

@@ -119,8 +119,11 @@ Expected<EditStats> PlanRefinementEdit(const SurfaceIndex& source_index, const E
   EditStats stats;
   if (o.refine_levels <= 0 || !f->topology) return stats;
   FrameEditor editor(f, chunk->source_vertices);
-  // Half the room stays for patches: new surface matters more per vertex than resolution.
-  EDMC_ASSIGN_OR_RETURN(chunk->refinement, PlanRefinement(source_index, o, Room(f->mesh, o) / 2, *f));
+  // Half the room stays for patches (new surface matters more per vertex than resolution), and
+  // the frame takes its share of the rest: a GoF's first frames would otherwise spend the whole
+  // bound on refinement and leave its later frames nothing to patch with.
+  const size_t budget = size_t(double(Room(f->mesh, o)) / 2 * std::clamp(o.refine_share, 0.0f, 1.0f));
+  EDMC_ASSIGN_OR_RETURN(chunk->refinement, PlanRefinement(source_index, o, budget, *f));
   if (chunk->refinement.empty()) return stats;
   EDMC_RETURN_IF_ERROR(editor.Refine(chunk->refinement));
   EDMC_ASSIGN_OR_RETURN(const RefinementHeader h, ReadRefinementHeader(chunk->refinement));

@@ -70,6 +70,7 @@ struct EditOptions {
   OffSurfaceRule rule = OffSurfaceRule::kAnyVertex;
   float max_distance = 0;      // a closest point farther than this is not trusted (displacements)
   GridSettings grid;           // the patches' Draco grid
+  float refine_share = 1;      // of the room for refinement, the share this frame may use
   size_t max_live_vertices = 0;   // live vertices after the edits, at most
   size_t max_vertices = 0;        // every vertex (ghosts too), at most
 };

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs every Debian package edmc needs to build, test and run (idempotent).
 # Used by README.md's two commands and by .ci/run. clang-14 and libclang-rt-14-dev (its
-# libFuzzer and sanitizer runtimes) build the fuzz harnesses (scripts/fuzz.sh).
+# libFuzzer and sanitizer runtimes) build the fuzz harnesses (scripts/fuzz.sh). pybind11-dev and
+# python3-dev build the Python module; numpy and pytest run its tests; scipy runs the independent
+# D1/D2 checker (scripts/mpeg_check.py). They belong to /usr/bin/python3, which the build uses.
 set -euo pipefail
 
 PACKAGES=(
@@ -12,6 +14,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth fonts-dejavu-core parallel ffmpeg
   clang-14 libclang-rt-14-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-scipy
 )
 
 missing=()

@@ -1,22 +1,16 @@
 // edmc eval SOURCE DECODED
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <optional>
 
 #include "app/cli/commands.h"
-#include "app/cli/output_folder.h"
 #include "app/cli/eval_report.h"
+#include "app/cli/output_folder.h"
 #include "app/cli/progress_printer.h"
 #include "app/common/args.h"
 #include "app/common/exit_codes.h"
-#include "codec/core/parallel.h"
-#include "codec/decoder.h"
-#include "codec/io/frame_source.h"
-#include "codec/metrics/evaluation.h"
 #include "codec/core/file_util.h"
-#include "codec/core/format.h"
-#include "codec/io/sequence.h"
+#include "codec/core/parallel.h"
+#include "codec/evaluate.h"
 
 namespace edmc::cli {
 
@@ -27,85 +21,46 @@ CommandSpec EvalSpec() {
           "Measures the distortion of DECODED against SOURCE (METRO-style surface distance, both\n"
           "directions) and, when DECODED is an .edm stream, its rate in bpvf. A stream is decoded one GoF at\n"
           "a time; its frame i is compared with SOURCE frame F + i, F being the first frame it was encoded\n"
-          "from (--frames A:... at encode time).",
+          "from (--frames A:... at encode time). --mpeg adds MPEG's D1 (point-to-point) and D2\n"
+          "(point-to-plane) PSNR on point clouds sampled as V-DMC's mmetric does (grid sampling over the\n"
+          "source sequence's bounding box, plus the vertices), per frame and as the mean over frames.",
           2,
           {{"--json", "", "FILE|-", "write the report as JSON (- for stdout)"},
            {"--csv", "", "FILE", "write the per-frame table as CSV"},
            {"--frames", "", "A:B[:STEP]", "frames of SOURCE to compare (default: all, or for a stream the frames it holds)"},
            {"--samples", "", "N", "surface samples per face (default 10)"},
+           {"--mpeg", "", "", "also D1/D2 MSE and PSNR (MPEG pc_error on mmetric-style grid samples)"},
+           {"--peak", "", "P|side|diag", "PSNR peak: a number, the largest side of the source sequence's box\n"
+                                          "(side, the default, as V-DMC's test model) or its diagonal (diag)"},
+           {"--mpeg-grid", "", "N", "sampling grid lines along the box's largest side (default 1024, V-DMC's CTC)"},
            {"--threads", "", "N", "worker threads, 0 = every core (default 0); the figures are the same for any N"},
            {"--yes", "-y", "", "overwrite existing report files"}}};
-}
-
-// A stream is recognised by its magic, whatever its name; folders and patterns are sequences.
-bool IsStream(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  char head[8] = {};
-  return in.read(head, 8) && !std::memcmp(head, format::kMagic, 8);
-}
-
-// Compares a stream's frames with their source, one GoF at a time (memory O(GoF)). Stream frame
-// i is source position header.first_frame + i; --frames picks source positions, and only the
-// GoFs holding them are decoded.
-Expected<SequenceEvaluation> EvaluateStream(const std::string& source_input, const std::string& path,
-                                            const std::optional<FrameRange>& range, const MetricOptions& options,
-                                            Progress* progress) {
-  EDMC_ASSIGN_OR_RETURN(const MappedFile bytes, MappedFile::Open(path, format::kMaxStreamFileBytes));
-  Expected<ParsedStream> stream = ParseStream(bytes.data(), bytes.size());
-  if (!stream.ok()) return stream.status().WithContext(path);
-  const size_t frames = stream->content.frames.size(), first = stream->content.header.first_frame;
-  FrameRange wanted = range.value_or(FrameRange{int64_t(first), int64_t(first + frames), 1});
-  EDMC_ASSIGN_OR_RETURN(std::vector<std::string> paths, ListSequenceFrames(source_input, wanted));
-  std::vector<size_t> positions;  // source position of each listed path
-  for (int64_t p = wanted.first; positions.size() < paths.size(); p += wanted.step) positions.push_back(size_t(p));
-  for (size_t p : positions)
-    if (p < first || p >= first + frames)
-      return BadInput(path + ": holds source frames " + std::to_string(first) + ".." + std::to_string(first + frames - 1) +
-                      ", not frame " + std::to_string(p));
-  FileFrames source(std::move(paths), 2);
-  SequenceEvaluator evaluator(options);
-  size_t next = 0;  // index into positions
-  uint64_t frame_bits = 0;
-  EDMC_RETURN_IF_ERROR(DecodeFrames(*stream, positions.front() - first, positions.back() - first + 1,
-                                    [&](ReconstructedFrame&& f) -> Status {
-    if (next == positions.size() || f.info.index != positions[next] - first) return Status::Ok();  // skipped by STEP
-    Report(progress, Stage::kEvaluating, int(next), int(positions.size()));
-    EDMC_ASSIGN_OR_RETURN(const Mesh* src, source.Get(next));
-    EDMC_RETURN_IF_ERROR(evaluator.Add(*src, f.mesh, f.info));
-    frame_bits += f.info.bits;
-    source.Release(++next);
-    return Status::Ok();
-  }, progress));
-  // The rate of what was compared: the whole file, or for a part of it the chunks of its frames.
-  return evaluator.Finish(range ? frame_bits : uint64_t(bytes.size()) * 8);
-}
-
-// Decoded frames from files: --frames applies to both sequences alike.
-Expected<SequenceEvaluation> EvaluateFiles(const std::string& source_input, const std::string& decoded_input,
-                                           const FrameRange& range, const MetricOptions& options, Progress* progress) {
-  EDMC_ASSIGN_OR_RETURN(std::vector<std::string> source_paths, ListSequenceFrames(source_input, range));
-  EDMC_ASSIGN_OR_RETURN(std::vector<std::string> decoded_paths, ListSequenceFrames(decoded_input, range));
-  if (source_paths.size() != decoded_paths.size())
-    return BadInput("the source has " + std::to_string(source_paths.size()) + " frames, the decoded sequence " +
-                    std::to_string(decoded_paths.size()));
-  FileFrames source(std::move(source_paths), 2), decoded(std::move(decoded_paths), 2);
-  SequenceEvaluator evaluator(options);
-  for (size_t t = 0; t < source.size(); ++t) {
-    if (IsCancelled(progress)) return Cancelled();
-    Report(progress, Stage::kEvaluating, int(t), int(source.size()));
-    EDMC_ASSIGN_OR_RETURN(const Mesh* a, source.Get(t));
-    EDMC_ASSIGN_OR_RETURN(const Mesh* b, decoded.Get(t));
-    EDMC_RETURN_IF_ERROR(evaluator.Add(*a, *b, FrameInfo{}));
-    source.Release(t + 1);
-    decoded.Release(t + 1);
-  }
-  return evaluator.Finish(0);
 }
 
 Status WriteReport(const std::string& target, const std::string& text, bool overwrite) {
   if (target.empty()) return Status::Ok();
   if (target == "-") return std::fputs(text.c_str(), stdout), Status::Ok();
   return WriteFileAtomic(target, text, overwrite);
+}
+
+// --mpeg, --peak and --mpeg-grid into MPEG options (none without --mpeg; the others then refused).
+Expected<std::optional<MpegOptions>> MpegFlags(const Args& args) {
+  if (!args.has("--mpeg")) {
+    for (const char* flag : {"--peak", "--mpeg-grid"})
+      if (args.has(flag)) return UsageError(std::string(flag) + " needs --mpeg");
+    return std::optional<MpegOptions>();
+  }
+  MpegOptions m;
+  EDMC_ASSIGN_OR_RETURN(m.grid_size, args.GetInt("--mpeg-grid", m.grid_size));
+  if (m.grid_size < 2 || m.grid_size > 8192) return UsageError("--mpeg-grid expects 2..8192");
+  const std::string peak = args.get("--peak", "side");
+  if (peak == "diag") {
+    m.peak_rule = MpegOptions::PeakRule::kDiagonal;
+  } else if (peak != "side") {
+    EDMC_ASSIGN_OR_RETURN(m.peak, args.GetNumber("--peak", 0));
+    if (!(m.peak > 0)) return UsageError("--peak expects a positive number, side or diag");
+  }
+  return std::optional<MpegOptions>(m);
 }
 
 }  // namespace
@@ -117,10 +72,13 @@ int RunEval(int argc, char** argv) {
   bool quiet = args->has("--quiet"), overwrite = args->has("--yes");
   Expected<FrameRange> range = ParseFrameRange(args->get("--frames", "::"));
   if (!range.ok()) return Fail(range.status());
-  MetricOptions options;
-  Expected<int> samples = args->GetInt("--samples", options.samples_per_face);
+  EvaluationOptions options;
+  Expected<int> samples = args->GetInt("--samples", options.metro.samples_per_face);
   if (!samples.ok() || *samples < 1) return Fail(UsageError("--samples expects a positive integer"));
-  options.samples_per_face = *samples;
+  options.metro.samples_per_face = *samples;
+  Expected<std::optional<MpegOptions>> mpeg = MpegFlags(*args);
+  if (!mpeg.ok()) return Fail(mpeg.status());
+  options.mpeg = *mpeg;
 
   Expected<int> threads = args->GetInt("--threads", 0);
   if (!threads.ok() || *threads < 0) return Fail(UsageError("--threads expects a count >= 0"));
@@ -133,13 +91,8 @@ int RunEval(int argc, char** argv) {
   {
     ProgressPrinter printer("eval", &progress, quiet);
     const std::string source = args->positionals()[0], decoded = args->positionals()[1];
-    RunWithThreads(*threads, [&] {
-      if (IsStream(decoded))
-        e = EvaluateStream(source, decoded, args->has("--frames") ? std::optional<FrameRange>(*range) : std::nullopt,
-                           options, &progress);
-      else
-        e = EvaluateFiles(source, decoded, *range, options, &progress);
-    });
+    const std::optional<FrameRange> picked = args->has("--frames") ? std::optional<FrameRange>(*range) : std::nullopt;
+    RunWithThreads(*threads, [&] { e = EvaluatePaths(source, decoded, picked, options, &progress); });
   }
   if (!e.ok()) return Fail(e.status());
   bool json_to_stdout = args->get("--json") == "-";

@@ -9,5 +9,6 @@ int RunEval(int argc, char** argv);
 int RunInfo(int argc, char** argv);
 int RunConcat(int argc, char** argv);
 int RunBench(int argc, char** argv);
+int RunBdrate(int argc, char** argv);
 
 }  // namespace edmc::cli

@@ -20,6 +20,35 @@ char TypeOf(const FrameEvaluation& f, const SequenceEvaluation& e) {
   return e.bits ? FrameTypeLetter(f.info.type) : '-';
 }
 
+// D1/D2 per frame, as pc_error prints them: both directions' MSE, the symmetric (larger) one and
+// its PSNR.
+std::string MpegTable(const SequenceEvaluation& e) {
+  const MpegSummary& m = *e.mpeg;
+  std::string out = Format("\nMPEG D1 (point-to-point) and D2 (point-to-plane), grid %d, peak %.6g:\n", m.grid_size, m.peak);
+  out += " frame  src_points  dec_points  D1 src->dec  D1 dec->src      D1 MSE  D1 PSNR  D2 src->dec  D2 dec->src"
+         "      D2 MSE  D2 PSNR\n";
+  for (const FrameEvaluation& f : e.frames) {
+    const MpegFrameError& d = *f.mpeg;
+    out += Format("%6u  %10llu  %10llu  %11.4e  %11.4e  %10.4e  %7.3f  %11.4e  %11.4e  %10.4e  %7.3f\n", f.info.index,
+                  (unsigned long long)d.source_to_decoded.points, (unsigned long long)d.decoded_to_source.points,
+                  d.source_to_decoded.d1, d.decoded_to_source.d1, d.d1_mse, d.d1_psnr, d.source_to_decoded.d2,
+                  d.decoded_to_source.d2, d.d2_mse, d.d2_psnr);
+  }
+  out += Format("D1 PSNR (mean over frames) %.4f dB   D2 PSNR %.4f dB\n", m.d1_psnr, m.d2_psnr);
+  return out;
+}
+
+std::string MpegJsonFrame(const FrameEvaluation& f) {
+  if (!f.mpeg) return "";
+  const MpegFrameError& d = *f.mpeg;
+  return Format(", \"source_points\": %llu, \"decoded_points\": %llu, \"d1_mse_source_to_decoded\": %.9g, "
+                "\"d1_mse_decoded_to_source\": %.9g, \"d1_mse\": %.9g, \"d1_psnr\": %.9g, \"d2_mse_source_to_decoded\": %.9g, "
+                "\"d2_mse_decoded_to_source\": %.9g, \"d2_mse\": %.9g, \"d2_psnr\": %.9g",
+                (unsigned long long)d.source_to_decoded.points, (unsigned long long)d.decoded_to_source.points,
+                d.source_to_decoded.d1, d.decoded_to_source.d1, d.d1_mse, d.d1_psnr, d.source_to_decoded.d2,
+                d.decoded_to_source.d2, d.d2_mse, d.d2_psnr);
+}
+
 }  // namespace
 
 std::string EvalTable(const SequenceEvaluation& e) {
@@ -31,12 +60,14 @@ std::string EvalTable(const SequenceEvaluation& e) {
     out += Format("%6u    %c %10llu %10u %10u %18.4e %18.4e %11.4e %11.4e\n", f.info.index, TypeOf(f, e),
                   (unsigned long long)f.info.bits, f.info.source_vertices, f.decoded_vertices, f.error.rms_source_to_decoded,
                   f.error.rms_decoded_to_source, f.error.rms_sym, f.error.hausdorff);
+  if (e.mpeg) out += MpegTable(e);
   const SequenceError& s = e.summary;
   out += Format("\nframes %zu, source vertices %llu, bbox diagonal %.6g\n", e.frames.size(),
                 (unsigned long long)e.source_vertices, s.diag);
   if (e.bits) out += Format("bits %llu, bpvf %.4f\n", (unsigned long long)e.bits, e.bpvf());
   out += Format("RMSE (sequence) %.6e  (%.4e of diagonal)\n", s.rmse_seq, s.rmse_seq_over_diag);
   out += Format("Hausdorff       %.6e  (%.4e of diagonal)\n", s.hausdorff, s.hausdorff_over_diag);
+  if (e.mpeg) out += Format("D1 PSNR         %.4f dB, D2 PSNR %.4f dB (peak %.6g)\n", e.mpeg->d1_psnr, e.mpeg->d2_psnr, e.mpeg->peak);
   return out;
 }
 
@@ -47,25 +78,40 @@ std::string EvalJson(const SequenceEvaluation& e) {
                 e.frames.size(), (unsigned long long)e.source_vertices, (unsigned long long)e.bits, e.bpvf());
   out += Format("  \"diag\": %.9g,\n  \"rmse_seq\": %.9g,\n  \"rmse_seq_over_diag\": %.9g,\n", s.diag, s.rmse_seq,
                 s.rmse_seq_over_diag);
-  out += Format("  \"hausdorff\": %.9g,\n  \"hausdorff_over_diag\": %.9g,\n  \"per_frame\": [\n", s.hausdorff,
-                s.hausdorff_over_diag);
+  out += Format("  \"hausdorff\": %.9g,\n  \"hausdorff_over_diag\": %.9g,\n", s.hausdorff, s.hausdorff_over_diag);
+  if (e.mpeg)
+    out += Format("  \"peak\": %.9g,\n  \"grid_size\": %d,\n  \"d1_psnr\": %.9g,\n  \"d2_psnr\": %.9g,\n"
+                  "  \"d1_mse\": %.9g,\n  \"d2_mse\": %.9g,\n",
+                  e.mpeg->peak, e.mpeg->grid_size, e.mpeg->d1_psnr, e.mpeg->d2_psnr, e.mpeg->d1_mse, e.mpeg->d2_mse);
+  out += "  \"per_frame\": [\n";
   for (size_t i = 0; i < e.frames.size(); ++i) {
     const FrameEvaluation& f = e.frames[i];
     out += Format("    {\"frame\": %u, \"type\": \"%c\", \"bits\": %llu, \"vertices\": %u, \"decoded_vertices\": %u, "
-                  "\"rms_source_to_decoded\": %.9g, \"rms_decoded_to_source\": %.9g, \"rms_sym\": %.9g, \"hausdorff\": %.9g}%s\n",
+                  "\"rms_source_to_decoded\": %.9g, \"rms_decoded_to_source\": %.9g, \"rms_sym\": %.9g, \"hausdorff\": %.9g",
                   f.info.index, TypeOf(f, e), (unsigned long long)f.info.bits, f.info.source_vertices,
-                  f.decoded_vertices, f.error.rms_source_to_decoded, f.error.rms_decoded_to_source, f.error.rms_sym, f.error.hausdorff,
-                  i + 1 < e.frames.size() ? "," : "");
+                  f.decoded_vertices, f.error.rms_source_to_decoded, f.error.rms_decoded_to_source, f.error.rms_sym,
+                  f.error.hausdorff);
+    out += MpegJsonFrame(f) + (i + 1 < e.frames.size() ? "},\n" : "}\n");
   }
   return out + "  ]\n}\n";
 }
 
 std::string EvalCsv(const SequenceEvaluation& e) {
-  std::string out = "frame,type,bits,vertices,decoded_vertices,rms_source_to_decoded,rms_decoded_to_source,rms_sym,hausdorff\n";
-  for (const FrameEvaluation& f : e.frames)
-    out += Format("%u,%c,%llu,%u,%u,%.9g,%.9g,%.9g,%.9g\n", f.info.index, TypeOf(f, e),
+  std::string out = "frame,type,bits,vertices,decoded_vertices,rms_source_to_decoded,rms_decoded_to_source,rms_sym,hausdorff";
+  if (e.mpeg)
+    out += ",source_points,decoded_points,d1_mse_source_to_decoded,d1_mse_decoded_to_source,d1_mse,d1_psnr,"
+           "d2_mse_source_to_decoded,d2_mse_decoded_to_source,d2_mse,d2_psnr";
+  out += "\n";
+  for (const FrameEvaluation& f : e.frames) {
+    out += Format("%u,%c,%llu,%u,%u,%.9g,%.9g,%.9g,%.9g", f.info.index, TypeOf(f, e),
                   (unsigned long long)f.info.bits, f.info.source_vertices, f.decoded_vertices, f.error.rms_source_to_decoded,
                   f.error.rms_decoded_to_source, f.error.rms_sym, f.error.hausdorff);
+    if (const auto& d = f.mpeg)
+      out += Format(",%llu,%llu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", (unsigned long long)d->source_to_decoded.points,
+                    (unsigned long long)d->decoded_to_source.points, d->source_to_decoded.d1, d->decoded_to_source.d1,
+                    d->d1_mse, d->d1_psnr, d->source_to_decoded.d2, d->decoded_to_source.d2, d->d2_mse, d->d2_psnr);
+    out += "\n";
+  }
   return out;
 }
 

@@ -17,9 +17,10 @@ const char kUsage[] =
     "commands:\n"
     "  encode INPUT -o OUT.edm     code a sequence (folder, printf pattern or mesh file)\n"
     "  decode IN.edm -o OUTDIR     write every frame as frame_0000.obj ...\n"
-    "  eval SOURCE DECODED         distortion and rate (DECODED: folder, pattern or .edm)\n"
+    "  eval SOURCE DECODED         distortion and rate (DECODED: folder, pattern or .edm); --mpeg: D1/D2\n"
     "  info IN.edm                 header, GoFs, frame types and sizes\n"
     "  concat A.edm B.edm -o OUT   join shards encoded from consecutive frame ranges\n"
+    "  bdrate A.csv B.csv          Bjontegaard delta rate and PSNR between two RD curves\n"
     "  bench [options]             rate-distortion and speed tables (needs ../shared/data)\n"
     "\n"
     "'edmc <command> --help' describes each. Exit codes: 0 ok, 1 usage, 2 bad input,\n"
@@ -35,7 +36,8 @@ int main(int argc, char** argv) {
   }
   struct Command { const char* name; int (*run)(int, char**); };
   const Command commands[] = {{"encode", RunEncode}, {"decode", RunDecode}, {"eval", RunEval},
-                              {"info", RunInfo}, {"concat", RunConcat}, {"bench", RunBench}};
+                              {"info", RunInfo}, {"concat", RunConcat}, {"bench", RunBench},
+                              {"bdrate", RunBdrate}};
   try {
     for (const Command& c : commands)
       if (!std::strcmp(argv[1], c.name)) return c.run(argc - 2, argv + 2);

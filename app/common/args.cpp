@@ -1,7 +1,9 @@
 #include "app/common/args.h"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "app/common/exit_codes.h"
 
@@ -36,6 +38,15 @@ Expected<int> Args::GetInt(const std::string& flag, int fallback) const {
   auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || end != s.data() + s.size())
     return UsageError(flag + " expects an integer, got '" + s + "'");
+  return v;
+}
+
+Expected<double> Args::GetNumber(const std::string& flag, double fallback) const {
+  if (!has(flag)) return fallback;
+  const std::string& s = values_.at(flag);
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end || !std::isfinite(v)) return UsageError(flag + " expects a number, got '" + s + "'");
   return v;
 }
 

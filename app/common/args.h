@@ -32,6 +32,8 @@ class Args {
   bool has(const std::string& flag) const { return values_.count(flag) > 0; }
   std::string get(const std::string& flag, const std::string& fallback = "") const;
   Expected<int> GetInt(const std::string& flag, int fallback) const;
+  // A finite number (strtod syntax); kUsage naming the flag otherwise.
+  Expected<double> GetNumber(const std::string& flag, double fallback) const;
   const std::vector<std::string>& positionals() const { return positionals_; }
   bool help = false;
 

@@ -11,3 +11,9 @@ target_link_libraries(edmc PRIVATE edmc_app_common edmc_codec edmc_warnings)
 if(EDMC_BUILD_STUDIO)
   add_subdirectory(studio)
 endif()
+
+# `cmake --install`: the programs (they link the static library, so they need nothing of edmc's).
+install(TARGETS edmc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(EDMC_BUILD_STUDIO)
+  install(TARGETS edmc-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

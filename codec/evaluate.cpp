@@ -90,20 +90,26 @@ Expected<SequenceEvaluation> EvaluatePaths(const std::string& source, const std:
   EDMC_ASSIGN_OR_RETURN(const MappedFile bytes, MappedFile::Open(decoded, format::kMaxStreamFileBytes));
   Expected<ParsedStream> stream = ParseStream(bytes.data(), bytes.size());
   if (!stream.ok()) return stream.status().WithContext(decoded);
-  const size_t frames = stream->content.frames.size(), first = stream->content.header.first_frame;
+  return EvaluateStreamAgainst(source, *stream, bytes.size(), range, o, progress);
+}
+
+Expected<SequenceEvaluation> EvaluateStreamAgainst(const std::string& source, const ParsedStream& stream,
+                                                   uint64_t stream_bytes, const std::optional<FrameRange>& range,
+                                                   const EvaluationOptions& o, Progress* progress) {
+  const size_t frames = stream.content.frames.size(), first = stream.content.header.first_frame;
   const FrameRange wanted = range.value_or(FrameRange{int64_t(first), int64_t(first + frames), 1});
   EDMC_ASSIGN_OR_RETURN(std::vector<std::string> paths, ListSequenceFrames(source, wanted));
   std::vector<size_t> stream_frames;  // the stream frame of each listed source path
   for (int64_t p = wanted.first; stream_frames.size() < paths.size(); p += wanted.step) {
     if (p < int64_t(first) || p >= int64_t(first + frames))
-      return BadInput(decoded + ": holds source frames " + std::to_string(first) + ".." +
-                      std::to_string(first + frames - 1) + ", not frame " + std::to_string(p));
+      return BadInput("the stream holds source frames " + std::to_string(first) + ".." + std::to_string(first + frames - 1) +
+                      ", not frame " + std::to_string(p));
     stream_frames.push_back(size_t(p) - first);
   }
   FileFrames src(std::move(paths), 2);
-  // The rate of what was compared: the whole file, or for a part of it the chunks of its frames.
-  return EvaluateStream(src, *stream, stream_frames, range ? std::nullopt : std::optional<uint64_t>(bytes.size() * 8),
-                        o, progress);
+  // The rate of what was compared: the whole stream, or for a part of it the chunks of its frames.
+  return EvaluateStream(src, stream, stream_frames, range ? std::nullopt : std::optional<uint64_t>(stream_bytes * 8), o,
+                        progress);
 }
 
 }  // namespace edmc

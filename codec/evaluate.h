@@ -34,6 +34,13 @@ Expected<SequenceEvaluation> EvaluateStream(FrameSource& source, const ParsedStr
                                             const std::vector<size_t>& stream_frames, std::optional<uint64_t> bits,
                                             const EvaluationOptions& o, Progress* progress = nullptr);
 
+// A parsed stream against the sequence at `source` (folder, pattern, file): stream frame i is
+// source position first_frame + i; `range` picks source positions (default: all the stream
+// holds). The rate: `stream_bytes` * 8 for all of it, the compared frames' bits for a range.
+Expected<SequenceEvaluation> EvaluateStreamAgainst(const std::string& source, const ParsedStream& stream,
+                                                   uint64_t stream_bytes, const std::optional<FrameRange>& range,
+                                                   const EvaluationOptions& o, Progress* progress = nullptr);
+
 // SOURCE and DECODED as `edmc eval` takes them: sequences (folder, printf pattern, mesh file) or,
 // for DECODED, an .edm stream (recognised by its magic, whatever its name). A stream's frame i is
 // source position first_frame + i (the --frames it was encoded from); `range` picks source

@@ -52,3 +52,30 @@ add_test(NAME CodecLayering.UpwardAndGlIncludesFail
 set_tests_properties(CodecLayering.UpwardAndGlIncludesFail PROPERTIES
   PASS_REGULAR_EXPRESSION "core/gl.h: front-end or GL include.*geometry/upward.h: geometry \\(level 1\\) includes top \\(level 5\\)")
 set_tests_properties(CodecLayering.CodecTreePasses CodecLayering.UpwardAndGlIncludesFail PROPERTIES LABELS codec)
+
+# The Python module against the CLI (label python): pytest with the interpreter it was built for.
+if(TARGET edmc_python)
+  add_test(NAME Python.Pytest
+           COMMAND ${EDMC_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.Pytest PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EDMC_CLI=$<TARGET_FILE:edmc>;EDMC_ASSETS=${EDMC_ASSETS_DIR};EDMC_SHARED_DATA=${EDMC_SHARED_DATA_DIR}")
+endif()
+
+# The installed library from a consumer outside the tree, shared and static (label install;
+# tests/install/run_consumer.cmake): dancer when ../shared/data has it, else CesiumMan.
+if(EXISTS ${EDMC_SHARED_DATA_DIR}/tvm/dancer)
+  set(EDMC_INSTALL_TEST_INPUT ${EDMC_SHARED_DATA_DIR}/tvm/dancer)
+else()
+  set(EDMC_INSTALL_TEST_INPUT ${EDMC_ASSETS_DIR}/cesiumman)
+endif()
+foreach(kind Shared Static)
+  if(kind STREQUAL "Shared" AND NOT EDMC_BUILD_SHARED)
+    continue()
+  endif()
+  string(TOLOWER ${kind} lower)
+  add_test(NAME Install.Consumer${kind}
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-${lower} -DINPUT=${EDMC_INSTALL_TEST_INPUT}
+                   -DSTATIC=$<STREQUAL:${kind},Static> -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
+  set_tests_properties(Install.Consumer${kind} PROPERTIES LABELS install TIMEOUT 900)
+endforeach()

@@ -2,7 +2,8 @@
 # interpreter python3-dev and python3-numpy belong to (the first python3 on PATH may be another:
 # docs/platform-facts). In the build tree the package is build/python/edmc, so
 #     PYTHONPATH=build/python /usr/bin/python3 -c "import edmc"
-# works; `cmake --install` puts it in PREFIX/lib/python3/dist-packages/edmc.
+# works; `cmake --install` puts it in PREFIX/lib/python3/dist-packages/edmc (Debian's layout:
+# with --prefix /usr that is where /usr/bin/python3 looks).
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
 endif()
@@ -24,5 +25,5 @@ add_custom_command(TARGET edmc_python POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/edmc/__init__.py ${EDMC_PYTHON_DIR}/__init__.py)
 set(EDMC_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
 
-install(TARGETS edmc_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/edmc)
-install(FILES edmc/__init__.py DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/edmc)
+install(TARGETS edmc_python LIBRARY DESTINATION lib/python3/dist-packages/edmc)
+install(FILES edmc/__init__.py DESTINATION lib/python3/dist-packages/edmc)

@@ -2,7 +2,7 @@
 """Independent check of `edmc eval --mpeg`: MPEG D1/D2 PSNR written from the definitions alone.
 
 usage: scripts/mpeg_check.py SOURCE_DIR DECODED_DIR [--grid N] [--peak P|side|diag]
-                             [--compare EDMC.json] [--tolerance DB] [--frames N]
+                             [--compare EDMC.json] [--tolerance DB] [--frames N] [--no-vertices]
 
 SOURCE_DIR and DECODED_DIR hold OBJ frames (v and f lines; `edmc decode` writes them), paired in
 natural file-name order. Nothing here comes from edmc's code: its own OBJ reader and cleaning,
@@ -117,9 +117,14 @@ def grid_points(v, faces, origin, step, lines):
     return pts.astype(np.float32), unit[f].astype(np.float32)
 
 
-def sample(verts, faces, origin, step, lines):
+def sample(verts, faces, origin, step, lines, vertices=True):
     v = verts.astype(np.float64)
     pts, nrm = grid_points(v, faces, origin, step, lines)
+    if not vertices:  # mmetric's grid sampling proper, without the vertices edmc adds
+        uniq, inverse = np.unique(pts, axis=0, return_inverse=True)
+        summed = np.zeros((len(uniq), 3))
+        np.add.at(summed, inverse.reshape(-1), nrm.astype(np.float64))
+        return uniq, summed / np.maximum(np.linalg.norm(summed, axis=1), 1e-300)[:, None]
     used = np.unique(faces)
     vn = np.zeros_like(v)
     cross = np.cross(v[faces[:, 1]] - v[faces[:, 0]], v[faces[:, 2]] - v[faces[:, 0]])
@@ -159,6 +164,7 @@ def main():
     ap.add_argument("--grid", type=int, default=1024)
     ap.add_argument("--peak", default="side")
     ap.add_argument("--frames", type=int, default=0, help="compare only the first N frames")
+    ap.add_argument("--no-vertices", action="store_true", help="grid points only (mmetric), to see what the vertices add")
     ap.add_argument("--compare", help="edmc eval --mpeg --json output to check against")
     ap.add_argument("--tolerance", type=float, default=0.1)
     args = ap.parse_args()
@@ -176,8 +182,8 @@ def main():
     rows = []
     for t, ((sv, sf), dp) in enumerate(zip(sources, dec_paths)):
         dv, df = read_obj(dp)
-        s_pts, s_nrm = sample(sv, clean(sv, sf), lo, step, args.grid)
-        d_pts, d_nrm = sample(dv, clean(dv, df), lo, step, args.grid)
+        s_pts, s_nrm = sample(sv, clean(sv, sf), lo, step, args.grid, not args.no_vertices)
+        d_pts, d_nrm = sample(dv, clean(dv, df), lo, step, args.grid, not args.no_vertices)
         sd1, sd2 = directed(s_pts, d_pts, d_nrm)
         ds1, ds2 = directed(d_pts, s_pts, s_nrm)
         d1, d2 = max(sd1, ds1), max(sd2, ds2)

@@ -58,7 +58,7 @@ if(TARGET edmc_python)
   add_test(NAME Python.Pytest
            COMMAND ${EDMC_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(Python.Pytest PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT
-    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EDMC_CLI=$<TARGET_FILE:edmc>;EDMC_ASSETS=${EDMC_ASSETS_DIR};EDMC_SHARED_DATA=${EDMC_SHARED_DATA_DIR}")
+    "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;EDMC_CLI=$<TARGET_FILE:edmc>;EDMC_ASSETS=${EDMC_ASSETS_DIR};EDMC_SHARED_DATA=${EDMC_SHARED_DATA_DIR}")
 endif()
 
 # The installed library from a consumer outside the tree, shared and static (label install;

@@ -45,17 +45,26 @@ print(f"{sys.argv[2]},{sys.argv[3]},{e['frames']},{e['bits']},{e['bpvf']:.6f},{e
 EOF
 }
 
-bd() {  # anchor test quality-flag column -> "BD-rate % | BD-PSNR dB" cells, or why not
+bd() {  # anchor test quality-flag column -> "BD-rate % | BD-PSNR dB" cells ("n/a": no shared interval)
   local r
   if r=$("$EDMC" bdrate "$1" "$2" "$3" "$4" --json - 2>&1); then
-    "$PY" -c 'import json,sys; r=json.loads(sys.argv[1]); print("%+.1f %% | %+.2f dB" % (r["bd_rate_percent"], r["bd_psnr_db"]))' "$r"
+    "$PY" -c '
+import json, sys
+r = json.loads(sys.argv[1])
+rate, psnr = r["bd_rate_percent"], r["bd_psnr_db"]
+print(("%+.1f %%" % rate if rate is not None else "n/a") + " | " + ("%+.2f dB" % psnr if psnr is not None else "n/a (no shared rate)"))' "$r"
   else
     echo "n/a | ${r#edmc: error: }" | tr '\n' ' '
   fi
 }
 
-header="| sequence | frames | Draco bpvf (qp ${QPS// /,}) | edmc bpvf | BD-rate D1 | BD-PSNR D1 | BD-rate D2 | BD-PSNR D2 | BD-rate RMSE | BD-(-20 log10 RMSE) |"
-table="$header"$'\n'"|---|---|---|---|---|---|---|---|---|---|"
+interval() {  # anchor test -> the D1 PSNR interval BD-rate D1 averages over
+  "$EDMC" bdrate "$1" "$2" --quality d1_psnr --json - 2>/dev/null |
+    "$PY" -c 'import json,sys; r=json.load(sys.stdin); print("%.1f-%.1f" % (r["quality_lo"], r["quality_hi"]))' || echo "-"
+}
+
+header="| sequence | frames | Draco bpvf (qp ${QPS// /,}) | edmc bpvf | D1 PSNR shared (dB) | BD-rate D1 | BD-PSNR D1 | BD-rate D2 | BD-PSNR D2 | BD-rate RMSE | BD-(-20 log10 RMSE) |"
+table="$header"$'\n'"|---|---|---|---|---|---|---|---|---|---|---|"
 for s in $SEQUENCES; do
   work="$out/${s//\//_}"
   mkdir -p "$work"
@@ -70,7 +79,7 @@ for s in $SEQUENCES; do
   done
   frames=$(tail -n 1 "$work/edmc.csv" | cut -d, -f3)
   range() { "$PY" -c 'import csv,sys; r=[float(x["bpvf"]) for x in csv.DictReader(open(sys.argv[1]))]; print(f"{min(r):.2f}-{max(r):.2f}")' "$1"; }
-  row="| $s | $frames | $(range "$work/draco.csv") | $(range "$work/edmc.csv") | $(bd "$work/draco.csv" "$work/edmc.csv" --quality d1_psnr) | $(bd "$work/draco.csv" "$work/edmc.csv" --quality d2_psnr) | $(bd "$work/draco.csv" "$work/edmc.csv" --distortion rmse_seq_over_diag) |"
+  row="| $s | $frames | $(range "$work/draco.csv") | $(range "$work/edmc.csv") | $(interval "$work/draco.csv" "$work/edmc.csv") | $(bd "$work/draco.csv" "$work/edmc.csv" --quality d1_psnr) | $(bd "$work/draco.csv" "$work/edmc.csv" --quality d2_psnr) | $(bd "$work/draco.csv" "$work/edmc.csv" --distortion rmse_seq_over_diag) |"
   table+=$'\n'"$row"
 done
 {

@@ -20,7 +20,8 @@ namespace {
 CommandSpec BdrateSpec() {
   return {"bdrate", "ANCHOR.csv TEST.csv [options]",
           "Bjontegaard delta rate (the test's rate change at equal quality, %) and delta PSNR (its quality\n"
-          "change at equal rate, dB) between two rate-distortion curves of 4 or more points each.\n"
+          "change at equal rate, dB) between two rate-distortion curves of 4 or more points each. Each\n"
+          "needs the curves to share its interval (quality for BD-rate, rate for BD-PSNR); n/a otherwise.\n"
           "Each CSV has a header row naming its columns, then one row per RD point ('#' lines are\n"
           "skipped); `edmc eval --mpeg --json` gives every figure a row needs (scripts/bdrate_table.sh\n"
           "builds such files). The rate column is bpvf by default; --fps F reads bits and frames\n"
@@ -120,29 +121,42 @@ Expected<std::vector<RdPoint>> ReadCurve(const std::string& path, const Axes& ax
   return points;
 }
 
-std::string Report(const BdResult& r, const Axes& axes, const std::string& method, size_t na, size_t nt) {
+std::string Summary(const BdResult& r, const Axes& axes, const std::string& method, size_t na, size_t nt) {
   const std::string unit = axes.fps > 0 ? "Mbps" : axes.rate;
   const std::string quality = axes.distortion ? "-20 log10(" + axes.quality + ")" : axes.quality;
   char buf[1024];
-  std::snprintf(buf, sizeof buf,
-                "anchor %zu points, test %zu points; rate %s, quality %s dB, %s interpolation\n"
-                "shared quality %.4f .. %.4f dB, shared rate %.6g .. %.6g %s\n"
-                "BD-rate %+.4f %%  (test against anchor at equal quality; negative = fewer bits)\n"
-                "BD-PSNR %+.4f dB (test against anchor at equal rate; positive = better)\n",
-                na, nt, unit.c_str(), quality.c_str(), method.c_str(), r.quality_lo, r.quality_hi, r.rate_lo, r.rate_hi,
-                unit.c_str(), r.rate_percent, r.quality_delta);
-  return buf;
+  std::snprintf(buf, sizeof buf, "anchor %zu points, test %zu points; rate %s, quality %s dB, %s interpolation\n", na, nt,
+                unit.c_str(), quality.c_str(), method.c_str());
+  std::string out = buf;
+  if (r.rate_percent)
+    std::snprintf(buf, sizeof buf,
+                  "BD-rate %+.4f %%  (test against anchor at equal quality, over %.4f .. %.4f dB; negative = fewer bits)\n",
+                  *r.rate_percent, r.quality_lo, r.quality_hi);
+  else
+    std::snprintf(buf, sizeof buf, "BD-rate n/a: %s\n", r.rate_missing.c_str());
+  out += buf;
+  if (r.quality_delta)
+    std::snprintf(buf, sizeof buf,
+                  "BD-PSNR %+.4f dB (test against anchor at equal rate, over %.6g .. %.6g %s; positive = better)\n",
+                  *r.quality_delta, r.rate_lo, r.rate_hi, unit.c_str());
+  else
+    std::snprintf(buf, sizeof buf, "BD-PSNR n/a: %s\n", r.quality_missing.c_str());
+  return out + buf;
 }
 
 std::string Json(const BdResult& r, const Axes& axes, const std::string& method) {
+  auto number = [](const std::optional<double>& v) {
+    char b[64];
+    return v ? (std::snprintf(b, sizeof b, "%.9g", *v), std::string(b)) : std::string("null");
+  };
   char buf[1024];
   std::snprintf(buf, sizeof buf,
-                "{\"bd_rate_percent\": %.9g, \"bd_psnr_db\": %.9g, \"method\": \"%s\", \"rate\": \"%s\", "
+                "{\"bd_rate_percent\": %s, \"bd_psnr_db\": %s, \"method\": \"%s\", \"rate\": \"%s\", "
                 "\"quality\": \"%s\", \"distortion\": %s, \"quality_lo\": %.9g, \"quality_hi\": %.9g, "
                 "\"rate_lo\": %.9g, \"rate_hi\": %.9g}\n",
-                r.rate_percent, r.quality_delta, method.c_str(), axes.fps > 0 ? "mbps" : axes.rate.c_str(),
-                axes.quality.c_str(), axes.distortion ? "true" : "false", r.quality_lo, r.quality_hi, r.rate_lo,
-                r.rate_hi);
+                number(r.rate_percent).c_str(), number(r.quality_delta).c_str(), method.c_str(),
+                axes.fps > 0 ? "mbps" : axes.rate.c_str(), axes.quality.c_str(), axes.distortion ? "true" : "false",
+                r.quality_lo, r.quality_hi, r.rate_lo, r.rate_hi);
   return buf;
 }
 
@@ -174,7 +188,7 @@ int RunBdrate(int argc, char** argv) {
   if (!test.ok()) return Fail(test.status());
   Expected<BdResult> r = Bjontegaard(*anchor, *test, method == "cubic" ? BdMethod::kCubic : BdMethod::kPchip);
   if (!r.ok()) return Fail(r.status());
-  if (json != "-") std::fputs(Report(*r, axes, method, anchor->size(), test->size()).c_str(), stdout);
+  if (json != "-") std::fputs(Summary(*r, axes, method, anchor->size(), test->size()).c_str(), stdout);
   if (json == "-") std::fputs(Json(*r, axes, method).c_str(), stdout);
   else if (!json.empty())
     if (Status s = WriteFileAtomic(json, Json(*r, axes, method), args->has("--yes")); !s.ok()) return Fail(s);

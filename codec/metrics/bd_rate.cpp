@@ -133,15 +133,21 @@ Expected<BdResult> Bjontegaard(const std::vector<RdPoint>& anchor, const std::ve
   EDMC_ASSIGN_OR_RETURN(const Curve t, Prepare(test, "the test"));
   BdResult r;
   Expected<double> rate_gap = MeanGap(a.quality, a.log_rate, t.quality, t.log_rate, method, &r.quality_lo, &r.quality_hi);
-  if (!rate_gap.ok())
-    return BadInput("the curves share no quality interval (anchor " + std::to_string(a.quality.front()) + ".." +
-                    std::to_string(a.quality.back()) + ", test " + std::to_string(t.quality.front()) + ".." +
-                    std::to_string(t.quality.back()) + "): BD-rate is undefined");
+  if (rate_gap.ok()) r.rate_percent = (std::pow(10.0, *rate_gap) - 1) * 100;
+  else
+    r.rate_missing = "the curves share no quality interval (anchor " + std::to_string(a.quality.front()) + ".." +
+                     std::to_string(a.quality.back()) + " dB, test " + std::to_string(t.quality.front()) + ".." +
+                     std::to_string(t.quality.back()) + " dB)";
   double log_lo = 0, log_hi = 0;
   Expected<double> quality_gap = MeanGap(a.log_rate, a.quality, t.log_rate, t.quality, method, &log_lo, &log_hi);
-  if (!quality_gap.ok()) return BadInput("the curves share no rate interval: BD-PSNR is undefined");
-  r.rate_percent = (std::pow(10.0, *rate_gap) - 1) * 100;
-  r.quality_delta = *quality_gap;
+  if (quality_gap.ok()) r.quality_delta = *quality_gap;
+  else
+    r.quality_missing = "the curves share no rate interval (anchor " + std::to_string(std::pow(10.0, a.log_rate.front())) +
+                        ".." + std::to_string(std::pow(10.0, a.log_rate.back())) + ", test " +
+                        std::to_string(std::pow(10.0, t.log_rate.front())) + ".." +
+                        std::to_string(std::pow(10.0, t.log_rate.back())) + ")";
+  if (!r.rate_percent && !r.quality_delta)
+    return BadInput(r.rate_missing + ", nor a rate interval" + r.quality_missing.substr(r.quality_missing.find(" (")));
   r.rate_lo = std::pow(10.0, log_lo);
   r.rate_hi = std::pow(10.0, log_hi);
   return r;

@@ -14,6 +14,8 @@
 // Both curves must have at least 4 points with quality rising strictly with rate.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "codec/core/status.h"
@@ -27,17 +29,20 @@ struct RdPoint {
 
 enum class BdMethod { kPchip, kCubic };
 
+// Each delta exists when the curves share its interval: a codec whose whole curve lies at lower
+// rates than the other's can still be compared at equal quality (BD-rate), not at equal rate.
 struct BdResult {
-  double rate_percent = 0;   // test against anchor at equal quality; negative = the test needs fewer bits
-  double quality_delta = 0;  // test minus anchor at equal rate (dB)
-  double quality_lo = 0, quality_hi = 0;    // the shared quality interval BD-rate averages over
-  double rate_lo = 0, rate_hi = 0;          // the shared rate interval BD-PSNR averages over
+  std::optional<double> rate_percent;   // test against anchor at equal quality; negative = fewer bits
+  std::optional<double> quality_delta;  // test minus anchor at equal rate (dB)
+  double quality_lo = 0, quality_hi = 0;  // the shared quality interval BD-rate averages over
+  double rate_lo = 0, rate_hi = 0;        // the shared rate interval BD-PSNR averages over
+  std::string rate_missing, quality_missing;  // why a delta is absent
 };
 
 inline constexpr size_t kMinBdPoints = 4;
 
 // kBadInput for fewer than kMinBdPoints points, a non-positive or non-finite rate, a curve whose
-// quality does not rise strictly with its rate, or curves that share no quality or rate interval.
+// quality does not rise strictly with its rate, or curves that share neither interval.
 Expected<BdResult> Bjontegaard(const std::vector<RdPoint>& anchor, const std::vector<RdPoint>& test,
                                BdMethod method = BdMethod::kPchip);
 

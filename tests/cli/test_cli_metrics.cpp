@@ -130,6 +130,14 @@ TEST(CliMetrics, BdrateReproducesThePublishedExample) {
   r = Edmc("bdrate " + dir + "/a.csv " + dir + "/b.csv --distortion rmse");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("quality -20 log10(rmse) dB"), std::string::npos) << r.output;
+  // A test curve at a hundredth of the rate: BD-rate -99 %, BD-PSNR n/a (no shared rate).
+  WriteText(dir + "/cheap.csv", "bpvf,d1_psnr\n94.8776,40.037\n45.936,38.615\n24.8644,36.845\n13.5824,34.851\n");
+  r = Edmc("bdrate " + dir + "/a.csv " + dir + "/cheap.csv --json -");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NEAR(JsonNumber(r.output, "bd_rate_percent"), -99.0, 1e-6);
+  EXPECT_NE(r.output.find("\"bd_psnr_db\": null"), std::string::npos) << r.output;
+  EXPECT_NE(Edmc("bdrate " + dir + "/a.csv " + dir + "/cheap.csv").output.find("BD-PSNR n/a: the curves share no rate"),
+            std::string::npos);
 }
 
 TEST(CliMetrics, BdrateRefusals) {

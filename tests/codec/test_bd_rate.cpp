@@ -27,8 +27,8 @@ const std::vector<RdPoint> kTest = Curve({9787.80, 4469.00, 2451.52, 1356.24}, {
 TEST(BdRate, PublishedExamplePchip) {
   Expected<BdResult> r = Bjontegaard(kAnchor, kTest);
   ASSERT_TRUE(r.ok()) << r.status().message();
-  EXPECT_NEAR(r->rate_percent, -4.417485350589045, 1e-9);
-  EXPECT_NEAR(r->quality_delta, 0.11969278542479489, 1e-9);
+  EXPECT_NEAR(*r->rate_percent, -4.417485350589045, 1e-9);
+  EXPECT_NEAR(*r->quality_delta, 0.11969278542479489, 1e-9);
   EXPECT_DOUBLE_EQ(r->quality_lo, 34.987);  // the shared interval
   EXPECT_DOUBLE_EQ(r->quality_hi, 40.037);
 }
@@ -36,7 +36,7 @@ TEST(BdRate, PublishedExamplePchip) {
 TEST(BdRate, PublishedExampleCubic) {
   Expected<BdResult> r = Bjontegaard(kAnchor, kTest, BdMethod::kCubic);
   ASSERT_TRUE(r.ok());
-  EXPECT_NEAR(r->rate_percent, -4.420462706, 1e-6);
+  EXPECT_NEAR(*r->rate_percent, -4.420462706, 1e-6);
 }
 
 TEST(BdRate, HalfTheRateAtEveryQualityIsMinusFiftyPercent) {
@@ -47,9 +47,9 @@ TEST(BdRate, HalfTheRateAtEveryQualityIsMinusFiftyPercent) {
   for (BdMethod m : {BdMethod::kPchip, BdMethod::kCubic}) {
     Expected<BdResult> r = Bjontegaard(Curve(rate, q), Curve(half, q), m);
     ASSERT_TRUE(r.ok());
-    EXPECT_NEAR(r->rate_percent, -50.0, 1e-9);
+    EXPECT_NEAR(*r->rate_percent, -50.0, 1e-9);
     // And the anchor against the test costs twice the bits.
-    EXPECT_NEAR(Bjontegaard(Curve(half, q), Curve(rate, q), m)->rate_percent, 100.0, 1e-9);
+    EXPECT_NEAR(*Bjontegaard(Curve(half, q), Curve(rate, q), m)->rate_percent, 100.0, 1e-9);
   }
 }
 
@@ -64,8 +64,8 @@ TEST(BdRate, LogLinearCurvesHaveClosedFormDeltas) {
   for (BdMethod m : {BdMethod::kPchip, BdMethod::kCubic}) {
     Expected<BdResult> r = Bjontegaard(Curve(rate, qa), Curve(rate, qt), m);
     ASSERT_TRUE(r.ok());
-    EXPECT_NEAR(r->quality_delta, 1.0, 1e-9);
-    EXPECT_NEAR(r->rate_percent, (std::pow(10.0, -1.0 / 8) - 1) * 100, 1e-9);
+    EXPECT_NEAR(*r->quality_delta, 1.0, 1e-9);
+    EXPECT_NEAR(*r->rate_percent, (std::pow(10.0, -1.0 / 8) - 1) * 100, 1e-9);
   }
 }
 
@@ -73,9 +73,9 @@ TEST(BdRate, SymmetryAndPointOrder) {
   std::vector<RdPoint> shuffled = kTest;
   std::reverse(shuffled.begin(), shuffled.end());
   std::swap(shuffled[1], shuffled[2]);
-  EXPECT_DOUBLE_EQ(Bjontegaard(kAnchor, shuffled)->rate_percent, Bjontegaard(kAnchor, kTest)->rate_percent);
-  EXPECT_NEAR(Bjontegaard(kTest, kAnchor)->quality_delta, -Bjontegaard(kAnchor, kTest)->quality_delta, 1e-12);
-  EXPECT_DOUBLE_EQ(Bjontegaard(kAnchor, kAnchor)->rate_percent, 0.0);
+  EXPECT_DOUBLE_EQ(*Bjontegaard(kAnchor, shuffled)->rate_percent, *Bjontegaard(kAnchor, kTest)->rate_percent);
+  EXPECT_NEAR(*Bjontegaard(kTest, kAnchor)->quality_delta, -*Bjontegaard(kAnchor, kTest)->quality_delta, 1e-12);
+  EXPECT_DOUBLE_EQ(*Bjontegaard(kAnchor, kAnchor)->rate_percent, 0.0);
 }
 
 TEST(BdRate, PchipIsShapePreservingAndExactOnLines) {
@@ -98,6 +98,25 @@ TEST(BdRate, PchipIsShapePreservingAndExactOnLines) {
   EXPECT_NEAR(bent.slopes()[1], 27.0 / 19, 1e-12);
 }
 
+TEST(BdRate, EachDeltaNeedsOnlyItsOwnOverlap) {
+  // A test curve far cheaper than the anchor, over the same qualities (edmc against Draco on
+  // samba): BD-rate exists (equal quality), BD-PSNR does not (no rate both curves reach).
+  std::vector<RdPoint> cheap = kAnchor;
+  for (RdPoint& p : cheap) p.rate /= 100;
+  Expected<BdResult> r = Bjontegaard(kAnchor, cheap);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_NEAR(*r->rate_percent, -99.0, 1e-9);
+  EXPECT_FALSE(r->quality_delta.has_value());
+  EXPECT_NE(r->quality_missing.find("no rate interval"), std::string::npos);
+  // The other way round: the same rates, far better quality.
+  std::vector<RdPoint> better = kAnchor;
+  for (RdPoint& p : better) p.quality += 20;
+  r = Bjontegaard(kAnchor, better);
+  ASSERT_TRUE(r.ok());
+  EXPECT_NEAR(*r->quality_delta, 20.0, 1e-9);
+  EXPECT_FALSE(r->rate_percent.has_value());
+}
+
 TEST(BdRate, Refusals) {
   const std::vector<RdPoint> three(kAnchor.begin(), kAnchor.begin() + 3);
   Expected<BdResult> r = Bjontegaard(three, kTest);
@@ -107,10 +126,14 @@ TEST(BdRate, Refusals) {
   falling[1].quality = 41;  // more bits, less quality than the next point
   EXPECT_EQ(Bjontegaard(kAnchor, falling).status().code(), ErrorCode::kBadInput);
   std::vector<RdPoint> apart = kTest;
-  for (RdPoint& p : apart) p.quality += 20;  // no shared quality
+  for (RdPoint& p : apart) {  // shares neither quality nor rate
+    p.quality += 20;
+    p.rate *= 100;
+  }
   r = Bjontegaard(kAnchor, apart);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("no quality interval"), std::string::npos) << r.status().message();
+  EXPECT_NE(r.status().message().find("nor a rate interval"), std::string::npos) << r.status().message();
   std::vector<RdPoint> zero = kTest;
   zero[0].rate = 0;
   EXPECT_FALSE(Bjontegaard(kAnchor, zero).ok());

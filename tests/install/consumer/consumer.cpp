@@ -1,5 +1,5 @@
 // edmc_consumer INPUT OUT.edm OUTDIR: encodes INPUT with the default settings into OUT.edm,
-// decodes it into OUTDIR/frame_0000.obj ... and evaluates it, through the installed public API
+// decodes it into OUTDIR/frame_0000.obj ... and evaluates its first frames, through the installed public API
 // only. tests/install/run_consumer.cmake compares the files with `edmc encode` / `edmc decode`.
 #include <cstdio>
 #include <fstream>
@@ -43,9 +43,11 @@ int main(int argc, char** argv) {
   const std::vector<uint8_t> on_disk((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   if (mem->stream != on_disk) return std::fprintf(stderr, "the in-memory and file streams differ\n"), 6;
 
-  api::Result<api::Evaluation> e = api::Evaluate(input, out);
+  api::EvalOptions first_two;  // the evaluation links and runs; its figures are tested elsewhere
+  first_two.end = 2;
+  api::Result<api::Evaluation> e = api::Evaluate(input, out, first_two);
   if (!e.ok()) return Fail(e.status());
-  std::printf("edmc %s: %zu frames, %llu bytes, %.4f bpvf, RMSE/diag %.4e\n", api::Version(), written,
+  std::printf("edmc %s: %zu frames, %llu bytes, %.4f bpvf; frames 0-1: RMSE/diag %.4e\n", api::Version(), written,
               (unsigned long long)enc->bytes, enc->bpvf, e->rmse_seq_over_diag);
   return 0;
 }

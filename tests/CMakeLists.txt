@@ -68,6 +68,9 @@ if(EXISTS ${EDMC_SHARED_DATA_DIR}/tvm/dancer)
 else()
   set(EDMC_INSTALL_TEST_INPUT ${EDMC_ASSETS_DIR}/cesiumman)
 endif()
+# PREFIX lies outside the source and build trees (a folder of its own under /tmp per build tree).
+string(MD5 EDMC_BUILD_ID ${CMAKE_BINARY_DIR})
+string(SUBSTRING ${EDMC_BUILD_ID} 0 12 EDMC_BUILD_ID)
 foreach(kind Shared Static)
   if(kind STREQUAL "Shared" AND NOT EDMC_BUILD_SHARED)
     continue()
@@ -75,7 +78,7 @@ foreach(kind Shared Static)
   string(TOLOWER ${kind} lower)
   add_test(NAME Install.Consumer${kind}
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
-                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-${lower} -DINPUT=${EDMC_INSTALL_TEST_INPUT}
+                   -DWORK=/tmp/edmc-install-test-${EDMC_BUILD_ID}-${lower} -DINPUT=${EDMC_INSTALL_TEST_INPUT}
                    -DSTATIC=$<STREQUAL:${kind},Static> -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
   set_tests_properties(Install.Consumer${kind} PROPERTIES LABELS install TIMEOUT 900)
 endforeach()

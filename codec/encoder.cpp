@@ -16,6 +16,7 @@
 #include "codec/entropy/rt_coding.h"
 #include "codec/frame_edits.h"
 #include "codec/geometry/bvh.h"
+#include "codec/geometry/topology.h"
 #include "codec/iframe/draco_iframe.h"
 #include "codec/metrics/frame_estimate.h"
 #include "codec/metrics/metro.h"
@@ -448,7 +449,17 @@ class SequenceEncoder {
     const size_t left = std::max<size_t>(GofEnd(gof.first_frame) - current_frame_, 1);
     o.refine_share = float(std::getenv("EDMC_SHARE") ? std::atof(std::getenv("EDMC_SHARE")) : 1.0) * 2.0f / float(left + 1);
     const double lambda = s_.rd_slope * gof.iframe_error.rms_sym() / double(std::max<uint32_t>(pending->chunk.source_vertices, 1));
-    auto cost = [&](const EncodedFrame& e, const PendingFrame& p) { return e.estimate.rms_sym() + lambda * 8.0 * double(PFrameBytes(p)); };
+    // A vertex the edits add is coded by every later P-frame's residuals too: its cost goes on
+    // for the rest of the GoF (at this frame's bits per residual value), not only this frame's.
+    const double bits_per_value =
+        f->residual.empty() ? 0.0 : 8.0 * double(pending->chunk.residual.size()) / double(f->residual.size());
+    const double later_frames = double(left > 0 ? left - 1 : 0);
+    double future_weight = later_frames * bits_per_value;
+    if (const char* x = std::getenv("EDMC_FUTURE")) future_weight *= std::atof(x);
+    auto cost = [&](const EncodedFrame& e, const PendingFrame& p) {
+      const double added = double(ReferencedVertexCount(e.mesh)) - double(ReferencedVertexCount(f->mesh));
+      return e.estimate.rms_sym() + lambda * (8.0 * double(PFrameBytes(p)) + future_weight * std::max(added, 0.0));
+    };
     for (int step = 0; step < 2; ++step) {
       EncodedFrame trial = *f;
       PendingFrame trial_pending = *pending;

@@ -44,6 +44,12 @@ void Camera::Rotate(float dx_px, float dy_px) {
   pitch_ = std::clamp(pitch_ + dy_px * kRadiansPerPixel, -kMaxPitch, kMaxPitch);
 }
 
+void Camera::RotateInView(float dx_px, float dy_px, float viewport_height_px) {
+  if (!(viewport_height_px > 1.0f)) return Rotate(dx_px, dy_px);
+  const float scale = glm::pi<float>() / viewport_height_px / kRadiansPerPixel;
+  Rotate(dx_px * scale, dy_px * scale);
+}
+
 void Camera::Pan(float dx_px, float dy_px, float viewport_height_px) {
   if (!(viewport_height_px > 0.0f) || !std::isfinite(dx_px) || !std::isfinite(dy_px)) return;
   const glm::vec3 forward = Forward();
@@ -58,6 +64,34 @@ void Camera::Zoom(float factor) {
   if (!(factor > 0.0f) || !std::isfinite(factor)) return;
   distance_ = std::clamp(distance_ / factor, 1e-4f * scene_radius_, 1e3f * scene_radius_);
 }
+
+void Camera::ZoomToward(float factor, float x_px, float y_px, int width, int height) {
+  if (!(factor > 0.0f) || !std::isfinite(factor) || !std::isfinite(x_px) || !std::isfinite(y_px)) return;
+  // The cursor's ray meets the plane through the target facing the camera at p; moving the
+  // target toward p by the share the distance shrank keeps p under the cursor.
+  const Ray ray = PixelRay(x_px, y_px, width, height);
+  const glm::vec3 forward = Forward();
+  const float denom = glm::dot(ray.direction, forward);
+  const float before = distance_;
+  Zoom(factor);
+  if (!(denom > 1e-6f)) return;
+  const glm::vec3 p = ray.origin + ray.direction * (glm::dot(target_ - ray.origin, forward) / denom);
+  if (!Finite(p)) return;
+  target_ += (p - target_) * (1.0f - distance_ / before);
+}
+
+void Camera::LookAt(const glm::vec3& center, const glm::vec3& direction, float distance) {
+  if (!Finite(center) || !Finite(direction) || glm::length(direction) < 1e-6f || !(distance > 0.0f) ||
+      !std::isfinite(distance))
+    return;
+  const glm::vec3 d = glm::normalize(direction);
+  const glm::vec3 right_ref = glm::cross(up_, front_ref_);
+  target_ = center;
+  set_orbit(std::atan2(glm::dot(d, right_ref), glm::dot(d, front_ref_)),
+            std::asin(std::clamp(glm::dot(d, up_), -1.0f, 1.0f)), distance);
+}
+
+glm::vec3 Camera::EyeDirection() const { return -Forward(); }
 
 void Camera::SetSceneBounds(const glm::vec3& box_min, const glm::vec3& box_max) {
   if (!Finite(box_min) || !Finite(box_max) || glm::any(glm::greaterThan(box_min, box_max))) return;

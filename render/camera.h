@@ -19,10 +19,21 @@ class Camera {
   // Mouse drag in pixels: dx > 0 turns the scene to the right, dy > 0 (down) raises the eye.
   // Pitch stays within +-89 degrees so the view never flips.
   void Rotate(float dx_px, float dy_px);
+  // The same at a speed that follows the view: a drag across the whole height of a view of
+  // `viewport_height_px` turns the camera half a turn, so big and small windows feel alike.
+  void RotateInView(float dx_px, float dy_px, float viewport_height_px);
   // Moves the target so the point under the cursor follows the mouse (needs the view's height).
   void Pan(float dx_px, float dy_px, float viewport_height_px);
   // factor > 1 moves closer, < 1 farther; non-positive or non-finite factors are ignored.
   void Zoom(float factor);
+  // Zooms toward (or away from) what is under pixel (x, y) of a width x height view: the point
+  // of the target's depth plane under the cursor stays under the cursor.
+  void ZoomToward(float factor, float x_px, float y_px, int width, int height);
+  // Looks at `center` from `direction` (from the centre toward the eye; normalised here) at
+  // `distance`; the pitch is clamped as Rotate clamps it. Non-finite input is ignored.
+  void LookAt(const glm::vec3& center, const glm::vec3& direction, float distance);
+  // The unit direction from the target to the eye.
+  glm::vec3 EyeDirection() const;
   // Centres the box and sets the distance so its bounding sphere fills the view, keeping the
   // current direction. The result becomes the home that Reset() returns to. An empty or
   // non-finite box is ignored.
@@ -46,6 +57,7 @@ class Camera {
   glm::vec3 WorldToPixel(const glm::vec3& p, int width, int height) const;
 
   glm::vec3 target() const { return target_; }
+  glm::vec3 up() const { return up_; }
   float distance() const { return distance_; }
   float yaw() const { return yaw_; }
   float pitch() const { return pitch_; }

@@ -12,6 +12,7 @@ inline constexpr glm::vec3 kMaterial{0.80f, 0.74f, 0.68f};      // default mesh 
 inline constexpr glm::vec3 kWire{0.10f, 0.10f, 0.11f};          // wireframe overlay
 inline constexpr glm::vec3 kAccent{0.15f, 0.78f, 0.95f};        // key nodes
 inline constexpr glm::vec3 kHighlight{1.00f, 0.72f, 0.18f};     // selected node / its region
+inline constexpr glm::vec3 kWorst{1.00f, 0.20f, 0.85f};         // the frame's worst point (magenta)
 inline constexpr glm::vec3 kNoData{0.45f, 0.45f, 0.47f};        // NaN scalars
 
 }  // namespace edmc::render::palette

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <atomic>
 #include <map>
 
 #include "app/studio/region_colors.h"
@@ -60,48 +61,86 @@ std::vector<float> RegionRms(const GofOverlay& o, const std::vector<float>& erro
 
 }  // namespace
 
-void ComputeSignedErrors(const std::vector<Mesh>& source, CodingResult* r) {
-  r->signed_error.assign(r->frames.size(), {});
-  if (source.size() != r->frames.size()) return;
+namespace {
+
+// The side of the source surface a decoded vertex lies on (the closest source triangle's
+// normal), times its distance.
+std::vector<float> SignedErrors(const Mesh& decoded, const std::vector<float>& error, const Mesh& source,
+                                const TriangleBvh& source_bvh) {
+  std::vector<float> out(decoded.vertex_count());
+  for (size_t v = 0; v < out.size(); ++v) {
+    const Vec3& p = decoded.positions[v];
+    const ClosestHit h = source_bvh.Closest(p);
+    float sign = 1;
+    if (h.found()) {
+      const Face& face = source.faces[h.face];
+      const Vec3 n = (source.positions[face[1]] - source.positions[face[0]])
+                         .cross(source.positions[face[2]] - source.positions[face[0]]);
+      sign = n.dot(p - h.point) < 0 ? -1.0f : 1.0f;
+    }
+    out[v] = sign * error[v];
+  }
+  return out;
+}
+
+// Every heatmap of frame t (see ComputeHeatmaps); one BVH of each surface.
+void FrameHeatmaps(const Mesh& source, size_t t, CodingResult* r) {
+  EncodedFrame& f = r->frames[t];
+  if (source.faces.empty() || f.mesh.empty()) return;
+  const TriangleBvh source_bvh(source);
+  // One thread per frame already (the caller's chunks): the inner queries stay on it.
+  if (f.vertex_error.size() != f.mesh.vertex_count()) f.vertex_error = VertexDistances(f.mesh, source_bvh, 1);
+  r->signed_error[t] = SignedErrors(f.mesh, f.vertex_error, source, source_bvh);
+  if (!f.predicted.empty() && f.predicted.size() == f.mesh.vertex_count()) {
+    Mesh before = f.mesh;
+    before.positions = f.predicted;
+    r->predicted_error[t] = VertexDistances(before, source_bvh, 1);
+  }
+  if (!f.mesh.faces.empty()) r->source_error[t] = VertexDistances(source, TriangleBvh(f.mesh), 1);
+}
+
+}  // namespace
+
+bool ComputeHeatmaps(const std::vector<Mesh>& source, CodingResult* r, Progress* progress) {
+  const size_t n = r->frames.size();
+  r->signed_error.assign(n, {});
+  r->predicted_error.assign(n, {});
+  r->source_error.assign(n, {});
+  const size_t frames = std::min(n, source.size());
+  std::atomic<int> done{0};
+  std::atomic<bool> stop{false};
+  if (progress) progress->SetDetail(kHeatmapPass, 0, 0);
+  Report(progress, Stage::kEvaluating, 0, int(frames));
   // Frames are independent: one per task (core/parallel.h).
-  ForEachChunk(r->frames.size(), 1, [&](size_t, size_t begin, size_t end) {
-    for (size_t t = begin; t < end; ++t) {
-      const EncodedFrame& f = r->frames[t];
-      if (f.vertex_error.size() != f.mesh.vertex_count() || source[t].faces.empty()) continue;
-      const TriangleBvh bvh(source[t]);
-      std::vector<float>& out = r->signed_error[t];
-      out.resize(f.mesh.vertex_count());
-      for (size_t v = 0; v < out.size(); ++v) {
-        const Vec3& p = f.mesh.positions[v];
-        const ClosestHit h = bvh.Closest(p);
-        float sign = 1;
-        if (h.found()) {
-          const Face& face = source[t].faces[h.face];
-          const Vec3 n = (source[t].positions[face[1]] - source[t].positions[face[0]])
-                             .cross(source[t].positions[face[2]] - source[t].positions[face[0]]);
-          sign = n.dot(p - h.point) < 0 ? -1.0f : 1.0f;
-        }
-        out[v] = sign * f.vertex_error[v];
+  ForEachChunk(frames, 1, [&](size_t, size_t begin, size_t end) {
+    for (size_t t = begin; t < end && !stop.load(); ++t) {
+      if (IsCancelled(progress)) {
+        stop.store(true);
+        return;
       }
+      FrameHeatmaps(source[t], t, r);
+      const int d = ++done;
+      if (progress) progress->done.store(d);
     }
   });
+  if (progress) progress->SetDetail(0, 0, 0);
+  return !stop.load();
 }
 
-void ComputePredictedErrors(const std::vector<Mesh>& source, CodingResult* r) {
-  r->predicted_error.assign(r->frames.size(), {});
-  if (source.size() != r->frames.size()) return;
-  ForEachChunk(r->frames.size(), 1, [&](size_t, size_t begin, size_t end) {
-    for (size_t t = begin; t < end; ++t) {
-      const EncodedFrame& f = r->frames[t];
-      if (f.predicted.size() != f.mesh.vertex_count() || f.predicted.empty() || source[t].faces.empty()) continue;
-      Mesh before = f.mesh;
-      before.positions = f.predicted;
-      r->predicted_error[t] = VertexDistances(before, TriangleBvh(source[t]));
-    }
-  });
+WorstPoint WorstPointOf(const CodingResult& r, size_t t, const Mesh* source) {
+  WorstPoint w;
+  const EncodedFrame& f = r.frames[t];
+  for (size_t v = 0; v < f.vertex_error.size() && v < f.mesh.vertex_count(); ++v)
+    if (std::isfinite(f.vertex_error[v]) && f.vertex_error[v] > w.distance)
+      w = {true, false, uint32_t(v), f.vertex_error[v], f.mesh.positions[v]};
+  if (t < r.source_error.size() && source)
+    for (size_t v = 0; v < r.source_error[t].size() && v < source->vertex_count(); ++v)
+      if (std::isfinite(r.source_error[t][v]) && r.source_error[t][v] > w.distance)
+        w = {true, true, uint32_t(v), r.source_error[t][v], source->positions[v]};
+  return w;
 }
 
-void PrepareDerivedData(CodingResult* r) {
+void PrepareDerivedData(CodingResult* r, const std::vector<Mesh>* source) {
   std::map<const GofModel*, std::shared_ptr<const GofOverlay>> made;
   r->overlay.assign(r->frames.size(), nullptr);
   r->frame_error_scale.assign(r->frames.size(), 0.0f);
@@ -114,6 +153,7 @@ void PrepareDerivedData(CodingResult* r) {
     }
     std::vector<float> both = f.vertex_error;
     if (t < r->predicted_error.size()) both.insert(both.end(), r->predicted_error[t].begin(), r->predicted_error[t].end());
+    if (t < r->source_error.size()) both.insert(both.end(), r->source_error[t].begin(), r->source_error[t].end());
     r->frame_error_scale[t] = RobustMax(both);
   }
   r->region_rms.assign(r->frames.size(), {});
@@ -123,7 +163,11 @@ void PrepareDerivedData(CodingResult* r) {
   std::vector<float> all;
   for (const EncodedFrame& f : r->frames) all.insert(all.end(), f.vertex_error.begin(), f.vertex_error.end());
   for (const std::vector<float>& e : r->predicted_error) all.insert(all.end(), e.begin(), e.end());
+  for (const std::vector<float>& e : r->source_error) all.insert(all.end(), e.begin(), e.end());
   r->sequence_error_scale = RobustMax(all);
+  r->worst.assign(r->frames.size(), WorstPoint{});
+  for (size_t t = 0; t < r->frames.size(); ++t)
+    r->worst[t] = WorstPointOf(*r, t, source && t < source->size() ? &(*source)[t] : nullptr);
 }
 
 }  // namespace edmc::studio

@@ -1,12 +1,15 @@
 #include "app/studio/controller.h"
 
 #include <cstdio>
+#include <algorithm>
+#include <map>
 #include <memory>
 
 #include "app/studio/jobs.h"
 #include "app/studio/recent.h"
 #include "app/studio/ui/format.h"
 #include "codec/decoder.h"
+#include "codec/encoder.h"
 
 namespace edmc::studio {
 
@@ -24,6 +27,35 @@ std::string Number(double v) {
   return buf;
 }
 
+// What an encode goes through, for its ETA: code, (decode,) METRO, heatmaps.
+std::vector<JobPart> EncodeParts(bool intra, bool timed_decode) {
+  std::vector<JobPart> parts = {intra ? JobPart::kCodeIntra : JobPart::kCode};
+  if (timed_decode) parts.push_back(JobPart::kDecode);
+  parts.insert(parts.end(), {JobPart::kMeasure, JobPart::kHeatmaps});
+  return parts;
+}
+
+void SizeOf(const LoadedSequence* seq, JobPlan* p) {
+  if (!seq || seq->frames.empty()) return;
+  p->frames = int(seq->frames.size());
+  p->kvertices = double(seq->vertices) / double(seq->frames.size()) / 1000;
+}
+
+JobPlan EncodePlan(const LoadedSequence& seq, bool intra, bool timed_decode, int steps = 1) {
+  JobPlan p = JobPlan::Of(EncodeParts(intra, timed_decode), steps);
+  SizeOf(&seq, &p);
+  return p;
+}
+
+// A stream: decode, METRO, heatmaps (frames known once it is read; the open sequence's size
+// meanwhile). Loading the source first, when given.
+JobPlan DecodePlan(const LoadedSequence* seq, int steps, bool load_source) {
+  JobPlan p = JobPlan::Of({JobPart::kDecode, JobPart::kMeasure, JobPart::kHeatmaps}, steps);
+  if (load_source) p.steps[0].insert(p.steps[0].begin(), JobPart::kLoad);
+  SizeOf(seq, &p);
+  return p;
+}
+
 // Reports a failed job: cancellation is not an error.
 void ReportFailure(Model& model, const std::string& what, const Status& status) {
   if (status.code() == ErrorCode::kCancelled) model.Info(what + " cancelled");
@@ -39,7 +71,9 @@ void ApplyResult(Model& model, std::shared_ptr<const CodingResult> r, const char
   std::string text = std::string(verb) + " " + r->label + ": " + std::to_string(r->frame_count()) + " frames, " +
                      Number(r->bpvf()) + " bpvf";
   if (r->evaluated) text += ", RMSE " + Number(r->summary.rmse_seq);
-  if (r->encode_seconds >= 0) text += ", " + Seconds(r->encode_seconds);
+  if (r->encode_seconds >= 0) text += ", encode " + Seconds(r->encode_seconds);
+  // The whole job, not only the encoder: decoding and measuring can take longer than coding.
+  if (r->job_seconds >= 0) text += ", whole job " + Seconds(r->job_seconds);
   const int id = model.AddResult(std::move(r), origin);
   model.Info("run #" + std::to_string(id) + ": " + text);
 }
@@ -86,7 +120,7 @@ bool StartOpenStream(Model& model, Worker& worker, const std::string& path, cons
       ApplyResult(model, shared, "Opened", RunOrigin::kStream);
     });
   };
-  return worker.Start("Decoding", job, OnException(model, "Decoding"));
+  return worker.Start("Decoding", job, OnException(model, "Decoding"), DecodePlan(current.get(), 1, !source_path.empty()));
 }
 
 }  // namespace
@@ -107,7 +141,7 @@ bool StartOpen(Model& model, Worker& worker, const std::string& path, const Fram
                  FormatCount(shared->vertices) + " vertices");
     });
   };
-  return worker.Start("Loading", job, OnException(model, "Loading"));
+  return worker.Start("Loading", job, OnException(model, "Loading"), JobPlan::Of({JobPart::kLoad}));
 }
 
 bool StartEncode(Model& model, Worker& worker) {
@@ -123,7 +157,7 @@ bool StartEncode(Model& model, Worker& worker) {
       ApplyResult(model, shared, "Encoded");
     });
   };
-  return worker.Start("Encoding", job, OnException(model, "Encoding"));
+  return worker.Start("Encoding", job, OnException(model, "Encoding"), EncodePlan(*seq, settings.intra_only, true));
 }
 
 int DracoRunAt(const Model& model, int qp) {
@@ -132,12 +166,15 @@ int DracoRunAt(const Model& model, int qp) {
   return -1;
 }
 
-bool StartDracoReference(Model& model, Worker& worker) {
+bool StartDracoReference(Model& model, Worker& worker, int qp) {
   const Run* a = model.runs.Find(model.runs.a);
-  if (!model.sequence || worker.busy() || !a || DracoRunAt(model, a->settings.iframe.qp) >= 0) return false;
+  if (!model.sequence || worker.busy() || !a) return false;
+  if (qp < 0) qp = a->settings.iframe.qp;
+  if (DracoRunAt(model, qp) >= 0) return false;
   std::shared_ptr<const LoadedSequence> seq = model.sequence;
   EncoderSettings settings = a->settings;
   settings.intra_only = true;
+  settings.iframe.qp = qp;
   auto job = [&model, seq, settings](Progress& progress, RunQueue& queue) {
     Expected<CodingResult> r = EncodeJob(*seq, settings, StudioMetricOptions(), progress, false);
     auto shared = r.ok() ? std::make_shared<const CodingResult>(std::move(*r)) : nullptr;
@@ -146,7 +183,7 @@ bool StartDracoReference(Model& model, Worker& worker) {
       if (model.sequence == seq) ApplyResult(model, shared, "Measured", RunOrigin::kSweep);
     });
   };
-  return worker.Start("Draco reference", job, OnException(model, "Draco reference"));
+  return worker.Start("Draco reference", job, OnException(model, "Draco reference"), EncodePlan(*seq, true, false));
 }
 
 bool StartCompare(Model& model, Worker& worker, const std::string& a, const std::string& b,
@@ -179,13 +216,118 @@ bool StartCompare(Model& model, Worker& worker, const std::string& a, const std:
       model.settings.solver = solver;
     });
   };
-  return worker.Start("Decoding A/B", job, OnException(model, "Decoding A/B"));
+  return worker.Start("Decoding A/B", job, OnException(model, "Decoding A/B"),
+                      DecodePlan(current.get(), 2, !source_path.empty()));
+}
+
+namespace {
+
+// The rate of Draco all-intra at `qp` on the sequence: an encode without measuring (the
+// expensive part), for the equal-rate search.
+Expected<double> DracoRate(const LoadedSequence& seq, EncoderSettings s, int qp, Progress& progress) {
+  s.intra_only = true;
+  s.iframe.qp = qp;
+  s.vertex_errors = false;
+  s.keep_frames = false;
+  EDMC_ASSIGN_OR_RETURN(EncodeResult r, EncodeSequence(seq.frames, s, &progress));
+  return r.bpvf();
+}
+
+// A and B from a job: listed, made the pair and compared on the pair's own scale.
+void ShowPair(Model& model, int a, const std::shared_ptr<const CodingResult>& b_result, const char* verb) {
+  ApplyResult(model, b_result, verb, RunOrigin::kSweep);
+  model.SetCompare(false);
+  model.SetPair(a, model.runs.runs.back().id);
+  model.SetCompare(true);
+}
+
+}  // namespace
+
+bool StartEqualRateDraco(Model& model, Worker& worker) {
+  const Run* a = model.runs.Find(model.runs.a);
+  if (!model.sequence || worker.busy() || !a || a->intra() || !(a->bpvf > 0)) return false;
+  std::shared_ptr<const LoadedSequence> seq = model.sequence;
+  const EncoderSettings base = a->settings;
+  const double target = a->bpvf;
+  const int a_id = a->id;
+  // Draco runs already listed are free probes.
+  std::vector<std::pair<int, double>> known;
+  std::map<int, int> run_at;  // qp -> listed Draco run
+  for (const Run& r : model.runs.runs)
+    if (r.intra() && r.settings.iframe.level == base.iframe.level && r.bpvf > 0 && r.evaluated)
+      known.push_back({r.settings.iframe.qp, r.bpvf}), run_at[r.settings.iframe.qp] = r.id;
+  Worker* w = &worker;
+  constexpr int kProbes = 5;
+  auto job = [&model, w, seq, base, target, a_id, known, run_at](Progress& progress, RunQueue& queue) {
+    std::vector<std::pair<int, double>> probes = known;
+    for (int i = 0; i < kProbes; ++i) {
+      const int qp = NextRateProbe(probes, target, base.iframe.qp - 3, 1, 20);
+      if (qp < 0) break;
+      w->SetStep(i, kProbes + 1);
+      Expected<double> rate = DracoRate(*seq, base, qp, progress);
+      if (!rate.ok()) return queue.Post([&model, st = rate.status()] { ReportFailure(model, "Equal-rate Draco", st); });
+      probes.push_back({qp, *rate});
+    }
+    const auto best = *std::min_element(probes.begin(), probes.end(), [&](const auto& x, const auto& y) {
+      return std::abs(x.second - target) < std::abs(y.second - target);
+    });
+    w->SetStep(kProbes, kProbes + 1);
+    if (auto it = run_at.find(best.first); it != run_at.end())  // measured already: compare it
+      return queue.Post([&model, seq, a_id, b = it->second] {
+        if (model.sequence != seq) return;
+        model.SetCompare(false);
+        model.SetPair(a_id, b);
+        model.SetCompare(true);
+        model.Info("Equal rate: Draco qp " + std::to_string(model.runs.Find(b)->settings.iframe.qp) + " was listed");
+      });
+    EncoderSettings s = base;
+    s.intra_only = true;
+    s.iframe.qp = best.first;
+    Expected<CodingResult> r = EncodeJob(*seq, s, StudioMetricOptions(), progress, /*timed_decode=*/false);
+    auto shared = r.ok() ? std::make_shared<const CodingResult>(std::move(*r)) : nullptr;
+    queue.Post([&model, seq, a_id, shared, status = r.status()] {
+      if (!shared) return ReportFailure(model, "Equal-rate Draco", status);
+      if (model.sequence != seq || !model.runs.Find(a_id)) return;
+      ShowPair(model, a_id, shared, "Equal rate:");
+    });
+  };
+  JobPlan plan = JobPlan::Of({JobPart::kCodeIntra}, kProbes);
+  plan.steps.push_back(EncodeParts(true, false));
+  SizeOf(seq.get(), &plan);
+  return worker.Start("Equal-rate Draco", job, OnException(model, "Equal-rate Draco"), plan);
+}
+
+bool StartFixedRerun(Model& model, Worker& worker) {
+  const Run* a = model.runs.Find(model.runs.a);
+  const Run* b = model.runs.Find(model.runs.b);
+  if (!model.sequence || worker.busy() || !a || !b) return false;
+  std::shared_ptr<const LoadedSequence> seq = model.sequence;
+  const EncoderSettings sa = WithFixedGofs(a->settings), sb = WithFixedGofs(b->settings);
+  Worker* w = &worker;
+  auto job = [&model, w, seq, sa, sb](Progress& progress, RunQueue& queue) {
+    std::shared_ptr<const CodingResult> out[2];
+    for (int i = 0; i < 2; ++i) {
+      w->SetStep(i, 2);
+      Expected<CodingResult> r = EncodeJob(*seq, i == 0 ? sa : sb, StudioMetricOptions(), progress, /*timed_decode=*/false);
+      if (!r.ok()) return queue.Post([&model, st = r.status()] { ReportFailure(model, "Fixed-GoF re-run", st); });
+      out[i] = std::make_shared<const CodingResult>(std::move(*r));
+    }
+    queue.Post([&model, seq, ra = out[0], rb = out[1]] {
+      if (model.sequence != seq) return;
+      ApplyResult(model, ra, "Fixed GoFs:", RunOrigin::kSweep);
+      const int a_id = model.runs.runs.back().id;
+      ShowPair(model, a_id, rb, "Fixed GoFs:");
+    });
+  };
+  JobPlan plan = EncodePlan(*seq, false, false, 2);
+  return worker.Start("Fixed-GoF re-run", job, OnException(model, "Fixed-GoF re-run"), plan);
 }
 
 bool StartRdSweep(Model& model, Worker& worker) {
   if (!model.sequence || worker.busy()) return false;
   std::shared_ptr<const LoadedSequence> seq = model.sequence;
-  const EncoderSettings base = model.settings;
+  // Fixed structure: node counts compared without the I/P decision moving the GoFs.
+  const EncoderSettings base = model.rd.fixed_structure ? WithFixedGofs(model.settings) : model.settings;
   size_t min_vertices = SIZE_MAX;
   for (const Mesh& m : seq->frames) min_vertices = std::min(min_vertices, m.vertex_count());
   const std::vector<RdPoint> plan = PlanRdSweep(base, min_vertices);
@@ -215,7 +357,7 @@ bool StartRdSweep(Model& model, Worker& worker) {
     }
     queue.Post([&model] { model.rd.status = "done"; });
   };
-  return worker.Start("RD sweep", job, OnException(model, "RD sweep"));
+  return worker.Start("RD sweep", job, OnException(model, "RD sweep"), EncodePlan(*seq, false, false, int(plan.size())));
 }
 
 }  // namespace edmc::studio

@@ -25,9 +25,17 @@ bool StartRdSweep(Model& model, Worker& worker);
 // sequence; empty: the open sequence when it matches, else the streams alone.
 bool StartCompare(Model& model, Worker& worker, const std::string& a, const std::string& b,
                   const std::string& source = "", const FrameRange& source_range = {});
-// Encodes Draco all-intra at run A's qp (the reference of its bpvf ratio), as a run that is
-// listed but not shown; false if busy, nothing is open, or such a run exists already.
-bool StartDracoReference(Model& model, Worker& worker);
+// Encodes Draco all-intra at `qp` (default: run A's; the reference of the caption's bpvf
+// ratio), as a run that is listed but not shown; false if busy, nothing is open, or such a run
+// exists already.
+bool StartDracoReference(Model& model, Worker& worker, int qp = -1);
+// The equal-rate demo (the same bits, two codecs): encodes Draco all-intra at the qp whose rate
+// is nearest run A's (a few rate-only encodes, NextRateProbe), then compares A with it on one
+// camera and one locked scale. False if busy, nothing is open, or A is itself all-intra.
+bool StartEqualRateDraco(Model& model, Worker& worker);
+// Encodes A's and B's settings again with fixed GoFs (WithFixedGofs) and compares the two new
+// runs: for runs whose I/P decisions cut their GoFs differently. False if busy or no pair.
+bool StartFixedRerun(Model& model, Worker& worker);
 // The listed Draco run at `qp` (-1 if none).
 int DracoRunAt(const Model& model, int qp);
 

@@ -46,6 +46,14 @@ Status Evaluate(const std::vector<Mesh>& source, const MetricOptions& metrics, P
   return Status::Ok();
 }
 
+// The per-vertex heatmaps of both directions (ComputeHeatmaps), timed.
+Status Heatmaps(const std::vector<Mesh>& source, Progress& progress, CodingResult* r) {
+  const auto t0 = Clock::now();
+  if (!ComputeHeatmaps(source, r, &progress)) return Cancelled();
+  r->heatmap_seconds = SecondsSince(t0);
+  return Status::Ok();
+}
+
 bool SameBox(const Aabb& a, const Aabb& b, float diag) {
   if (!a.valid() || !b.valid()) return false;
   const float tol = 0.01f * diag;
@@ -137,6 +145,7 @@ LoadedSequence MakeLoadedSequence(std::vector<Mesh> frames, std::string input, s
 Expected<CodingResult> EncodeJob(const LoadedSequence& sequence, const EncoderSettings& settings,
                                  const MetricOptions& metrics, Progress& progress, bool timed_decode) {
   EncoderSettings s = settings;
+  const auto t0 = Clock::now();
   s.vertex_errors = true;  // the heatmap
   EDMC_ASSIGN_OR_RETURN(EncodeResult encoded, EncodeSequence(sequence.frames, s, &progress));
   CodingResult r;
@@ -153,14 +162,15 @@ Expected<CodingResult> EncodeJob(const LoadedSequence& sequence, const EncoderSe
   }
   r.frames = std::move(encoded.frames);
   EDMC_RETURN_IF_ERROR(Evaluate(sequence.frames, metrics, progress, &r));
-  ComputeSignedErrors(sequence.frames, &r);
-  ComputePredictedErrors(sequence.frames, &r);
-  PrepareDerivedData(&r);
+  EDMC_RETURN_IF_ERROR(Heatmaps(sequence.frames, progress, &r));
+  PrepareDerivedData(&r, &sequence.frames);
+  r.job_seconds = SecondsSince(t0);
   return r;
 }
 
 Expected<CodingResult> DecodeJob(const std::string& path, const LoadedSequence* source, bool check_box,
                                  const MetricOptions& metrics, Progress& progress, std::string* note) {
+  const auto t0 = Clock::now();
   Report(&progress, Stage::kDecoding, 0, 0);
   EDMC_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, ReadFileBytes(path));
   Expected<DecodeResult> decoded = DecodeSequence(bytes, &progress);
@@ -185,18 +195,13 @@ Expected<CodingResult> DecodeJob(const std::string& path, const LoadedSequence* 
   else if (source && check_box && !SameBox(source->box, decoded->header.bbox, float(source->diag)))
     why = "the open sequence's bounding box differs from the stream's";
   if (source && why.empty()) {
-    for (size_t t = 0; t < r.frames.size(); ++t) {
-      if (progress.cancelled()) return Cancelled();
-      Report(&progress, Stage::kEvaluating, int(t), int(r.frames.size()));
-      r.frames[t].vertex_error = VertexDistances(r.frames[t].mesh, TriangleBvh(source->frames[t]));
-    }
     EDMC_RETURN_IF_ERROR(Evaluate(source->frames, metrics, progress, &r));
-    ComputeSignedErrors(source->frames, &r);
-    ComputePredictedErrors(source->frames, &r);
+    EDMC_RETURN_IF_ERROR(Heatmaps(source->frames, progress, &r));  // also the vertex errors
   } else if (source && note) {
     *note = why + ": no error heatmap";
   }
-  PrepareDerivedData(&r);
+  PrepareDerivedData(&r, source && why.empty() ? &source->frames : nullptr);
+  r.job_seconds = SecondsSince(t0);
   return r;
 }
 
@@ -281,7 +286,35 @@ std::string DescribeSettings(const EncoderSettings& s) {
   if (s.residual == EncoderSettings::Residual::kOff) name += ", no residual";
   else if (s.residual == EncoderSettings::Residual::kStep) name += ", residual " + ResidualName(s);
   if (s.max_error_over_diag > 0) name += ", max error " + Short(s.max_error_over_diag);
+  if (FixedGofs(s)) name += ", fixed GoFs";
+  else if (!s.mode_decision) name += ", no I/P decision";
   return name;
+}
+
+bool FixedGofs(const EncoderSettings& s) {
+  return !s.intra_only && !s.mode_decision && !(s.max_drift_over_diag > 0) && !(s.max_error_over_diag > 0);
+}
+
+EncoderSettings WithFixedGofs(EncoderSettings s) {
+  s.mode_decision = false;
+  s.max_drift_over_diag = 0;
+  s.max_error_over_diag = 0;  // a quality target cuts GoFs too
+  return s;
+}
+
+int NextRateProbe(const std::vector<std::pair<int, double>>& probes, double target, int start_qp, int min_qp, int max_qp) {
+  auto clamp = [&](long q) { return int(std::clamp<long>(q, min_qp, max_qp)); };
+  if (probes.empty()) return clamp(start_qp);
+  // The two probes nearest the target in rate give the local slope (bpvf per qp bit).
+  std::vector<std::pair<int, double>> p = probes;
+  std::sort(p.begin(), p.end(), [&](const auto& x, const auto& y) { return std::abs(x.second - target) < std::abs(y.second - target); });
+  const auto [q0, b0] = p[0];
+  double slope = kDracoBpvfPerQp;
+  if (p.size() > 1 && p[1].first != q0) slope = std::max(0.3, (p[1].second - b0) / double(p[1].first - q0));
+  int q = clamp(std::lround(q0 + (target - b0) / slope));
+  if (q == q0) q = clamp(q0 + (target > b0 ? 1 : -1));  // look at the neighbour on the target's side
+  const bool probed = std::any_of(probes.begin(), probes.end(), [q](const auto& x) { return x.first == q; });
+  return probed ? -1 : q;
 }
 
 }  // namespace edmc::studio

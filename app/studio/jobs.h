@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/studio/coding_result.h"
@@ -58,6 +59,19 @@ int FileNumber(const std::string& path);
 // follow: "GoF 10, 150 ADMM nodes, qp 10, residual 5e-4, max error 5e-4", "ADMM lambda 0.02
 // (>= 50 nodes)", "no residual".
 std::string DescribeSettings(const EncoderSettings& s);
+// GoFs that only the GoF size cuts: no I/P decision, no safety net, no quality target.
+bool FixedGofs(const EncoderSettings& s);
+EncoderSettings WithFixedGofs(EncoderSettings s);
+
+// Draco all-intra's rate per qp bit on a person (tvm/dancer, qp 8-12: ~2.6 bpvf for each halving
+// of the error): the first guess of an equal-rate search.
+inline constexpr double kDracoBpvfPerQp = 2.6;
+// The next qp to try when looking for the Draco rate nearest `target_bpvf`, from the (qp, bpvf)
+// pairs measured so far: `start_qp` first, then a step along the local slope; -1 when the qp it
+// would try was tried already (the nearest probe is the answer).
+int NextRateProbe(const std::vector<std::pair<int, double>>& probes, double target_bpvf, int start_qp, int min_qp,
+                  int max_qp);
+
 // "off", "auto" or the fixed step relative to the diagonal ("5e-4"): the CLI's --residual value.
 std::string ResidualName(const EncoderSettings& s);
 

@@ -54,24 +54,57 @@ void Model::SetSequence(std::shared_ptr<const LoadedSequence> seq) {
   if (sequence) ResetCamera(*this);
 }
 
-namespace {
+const char* ErrorSideName(ErrorSide s) {
+  switch (s) {
+    case ErrorSide::kDecoded: return "decoded";
+    case ErrorSide::kSource: return "source";
+    case ErrorSide::kBoth: break;
+  }
+  return "both";
+}
 
-// 1, 2 or 5 times a power of ten, the nearest at or above v (a lock value one can read).
-double NiceAbove(double v) {
+double NiceNearest(double v) {
   if (!(v > 0) || !std::isfinite(v)) return 0;
   const double mag = std::pow(10.0, std::floor(std::log10(v)));
-  for (double m : {1.0, 2.0, 5.0})
-    if (m * mag >= v * (1 - 1e-9)) return m * mag;
-  return 10 * mag;
+  double best = mag, gap = 1e300;
+  for (double m : {1.0, 2.0, 5.0, 10.0})  // nearest on a log scale: 1.4 -> 1, 1.5 -> 2, 3.2 -> 5
+    if (const double g = std::abs(std::log(m * mag / v)); g < gap) gap = g, best = m * mag;
+  return best;
+}
+
+namespace {
+
+// Every finite vertex error of a result in both directions (the heatmap's values).
+void AppendErrors(const CodingResult* r, std::vector<float>* all) {
+  if (!r) return;
+  for (const EncodedFrame& f : r->frames) all->insert(all->end(), f.vertex_error.begin(), f.vertex_error.end());
+  for (const std::vector<float>& e : r->source_error) all->insert(all->end(), e.begin(), e.end());
 }
 
 }  // namespace
 
+double PairLockFraction(const CodingResult* a, const CodingResult* b, double diag) {
+  if (!(diag > 0)) return 0;
+  std::vector<float> all;
+  AppendErrors(a, &all);
+  AppendErrors(b, &all);
+  double top = RobustMax(all);
+  if (!(top > 0))  // figures without per-vertex errors: the larger of the runs' own scales
+    top = std::max(a ? a->sequence_error_scale : 0.0f, b ? b->sequence_error_scale : 0.0f);
+  return NiceNearest(top / diag);
+}
+
+void RefitLock(Model& m) {
+  if (m.view.lock_typed) return;
+  const CodingResult* b = m.compare.on ? m.result_b.get() : nullptr;
+  if (const double f = PairLockFraction(m.result.get(), b, m.diag()); f > 0) m.view.lock_fraction = f;
+}
+
 int Model::AddResult(std::shared_ptr<const CodingResult> res, RunOrigin origin) {
   if (!res) return -1;
-  // The lock is chosen once, from the first run measured against a source.
-  if (view.lock_fraction <= 0 && res->evaluated && res->sequence_error_scale > 0 && res->summary.diag > 0)
-    view.lock_fraction = NiceAbove(res->sequence_error_scale / res->summary.diag);
+  // Until a pair is compared, the lock comes from the first run measured against a source.
+  if (view.lock_fraction <= 0 && res->evaluated && res->summary.diag > 0)
+    view.lock_fraction = PairLockFraction(res.get(), nullptr, res->summary.diag);
   const int id = AddRun(runs, res, origin);
   if (origin == RunOrigin::kSweep) {
     if (runs.a < 0) runs.a = id;
@@ -93,8 +126,12 @@ void Model::SetPair(int a, int b) {
 }
 
 void Model::SetCompare(bool on) {
+  const bool starts = on && !compare.on;
   compare.on = on;
   SyncShown();
+  // A comparison's scale comes from the pair's own data; it stays while the pair changes
+  // (switching A or B keeps the colours comparable) until the comparison starts again.
+  if (starts && comparing()) RefitLock(*this);
 }
 
 void Model::SyncShown() {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/studio/ab_compare.h"
 #include "app/studio/coding_result.h"
 #include "app/studio/playback.h"
 #include "app/studio/runs.h"
@@ -36,6 +37,13 @@ enum class HeatRangeMode : int { kSequence = 0, kFrame = 1, kCustom = 2 };
 // runs compare by colour. Auto locks while two runs are compared.
 enum class HeatLock : int { kAuto = 0, kOn = 1, kOff = 2 };
 
+// Which way the error heatmap measures (both directions of the brief): the distance of each
+// decoded vertex to the source surface, drawn on M'_t (decoded_to_source: surface that should
+// not be there), of each source vertex to the decoded surface, drawn on M_t (source_to_decoded:
+// surface that is missing), or both side by side in the error column.
+enum class ErrorSide : int { kDecoded = 0, kSource = 1, kBoth = 2 };
+const char* ErrorSideName(ErrorSide s);  // "decoded", "source", "both" (the --error values)
+
 struct ViewSettings {
   bool show_nodes = true;
   bool show_regions = false;  // tint the decoded view by dominant node
@@ -47,6 +55,7 @@ struct ViewSettings {
   float custom_min = 0.0f, custom_max = 0.01f;  // scene units
   HeatLock heat_lock = HeatLock::kAuto;
   double lock_fraction = 0;  // the locked top / bbox diagonal; 0: taken from the first run
+  bool lock_typed = false;   // typed in (or --lock): never re-chosen from the data
   render::Colormap colormap = render::Colormap::kTurbo;
   bool signed_error = false;  // heatmap of the signed distance (outside +, inside -)
   bool file_numbers = false;  // timeline and titles number frames by their files
@@ -56,6 +65,10 @@ struct ViewSettings {
   bool decoded_before_residual = false;
   bool error_before_residual = false;
   bool nodes_by_cost = true;  // key nodes coloured by their ADMM removal cost, where known (K)
+  ErrorSide error_side = ErrorSide::kBoth;  // while comparing, "both" shows decoded_to_source
+  bool ab_diff = false;       // comparing: the second heatmap shows A's error minus B's (M)
+  bool show_worst = true;     // mark the frame's worst point (either direction) in every view
+  bool tooltips = true;       // off in the presentation layout and in recordings
 };
 
 // One planned point of a rate-distortion sweep; finished points become runs.
@@ -67,6 +80,7 @@ struct RdPoint {
 };
 
 struct RdSweep {
+  bool fixed_structure = false;  // node-count points without the I/P decision: GoFs stay fixed
   int planned = 0;  // points in the running (or last) sweep
   int done = 0;
   std::string status;
@@ -120,6 +134,7 @@ struct Model {
   RunList runs;
   CompareState compare;
   std::shared_ptr<const CodingResult> result_b;  // run B while comparing, else null
+  AbFrame ab;  // A against B in the current frame (UpdateAbFrame, on the UI thread)
   std::vector<Message> messages;
   Status first_error;  // the first failure since startup (the headless exit code)
 
@@ -163,6 +178,15 @@ struct Model {
   void Info(std::string text);
   void Error(std::string text, ErrorCode code = ErrorCode::kInternal);
 };
+
+// 1, 2 or 5 times a power of ten, the nearest to v on a log scale (0 for v <= 0): a lock value
+// one can read that stays within 1.6x of the data's own.
+double NiceNearest(double v);
+// The heatmap lock for a pair (b may be null): the 98th percentile of both runs' vertex errors
+// in both directions, over the diagonal, to the nearest 1-2-5 step; 0 without data.
+double PairLockFraction(const CodingResult* a, const CodingResult* b, double diag);
+// Re-chooses the lock from the shown pair (unless it was typed in).
+void RefitLock(Model& model);
 
 // R: the camera back home, facing the person (camera_home.h), the whole sequence in view.
 void ResetCamera(Model& model);

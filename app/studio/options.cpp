@@ -6,6 +6,7 @@
 
 #include "app/common/args.h"
 #include "app/common/encoder_flags.h"
+#include "app/studio/model.h"
 #include "render/colormap.h"
 
 namespace edmc::studio {
@@ -25,7 +26,8 @@ cli::CommandSpec StudioSpec(size_t positionals) {
       {"--headless", "", "", "render offscreen (EGL), no window; with --screenshot writes the UI as PNG"},
       {"--screenshot", "", "FILE", "write a PNG of the window once loading (and --encode) finished"},
       {"--view", "", "NAME", "with --screenshot: only one view (source, decoded or error)"},
-      {"--frame", "", "N", "frame shown at start (default 0)"},
+      {"--frame", "", "N|worst", "frame shown at start (default 0); worst: the frame with the largest error"},
+      {"--focus", "", "worst|region", "turn the camera to the frame's worst point (either direction) or its worst region"},
       {"--size", "", "WxH", "window or headless size (default 1600x900)"},
       {"--frames", "", "A:B[:STEP]", "load only these positions of the sorted frame list"},
       {"--source", "", "SEQ", "source sequence of a .edm input, for the error heatmap and RMSE"},
@@ -42,6 +44,12 @@ cli::CommandSpec StudioSpec(size_t positionals) {
       {"--colormap", "", "NAME", "heatmap colours: turbo, viridis or coolwarm (diverging: signed error)"},
       {"--lock", "", "F", "lock the heatmap top at F x bbox diagonal (e.g. 0.001 or 0.1%)"},
       {"--nodes-csv", "", "FILE", "write the shown frame's key nodes (vertex, position, region, ADMM cost) as CSV"},
+      {"--diff", "", "", "with two runs compared: the second heatmap shows A's error minus B's (blue: A better)"},
+      {"--compare-draco", "", "", "then encode Draco all-intra at the qp whose rate is nearest A's and compare the two"},
+      {"--error", "", "SIDE", "heatmap direction: decoded (decoded->source on M'_t), source (source->decoded on M_t,\n"
+                              "missing surface) or both (default, side by side)"},
+      {"--min-seconds", "", "S", "a playback --video lasts at least S seconds: short captures slow to 10 fps and loop (default 3)"},
+      {"--sweep-fixed", "", "", "the sweep's node-count points with fixed GoFs (no I/P decision, no safety net)"},
   };
   for (const cli::FlagSpec& f : cli::EncoderFlagSpecs()) spec.flags.push_back(f);
   return spec;
@@ -102,8 +110,27 @@ Status ReadOptions(const cli::Args& args, StudioOptions* o) {
   o->record_dir = args.get("--record");
   o->source = args.get("--source");
   o->nodes_csv = args.get("--nodes-csv");
-  EDMC_ASSIGN_OR_RETURN(o->frame, args.GetInt("--frame", 0));
-  if (o->frame < 0) return UsageError("--frame must be >= 0");
+  if (args.get("--frame") == "worst") {
+    o->frame_worst = true;
+  } else {
+    EDMC_ASSIGN_OR_RETURN(o->frame, args.GetInt("--frame", 0));
+    if (o->frame < 0) return UsageError("--frame must be >= 0 or worst");
+  }
+  o->focus = args.get("--focus");
+  if (!o->focus.empty() && o->focus != "worst" && o->focus != "region")
+    return UsageError("--focus must be worst or region (got '" + o->focus + "')");
+  o->diff = args.has("--diff");
+  o->compare_draco = args.has("--compare-draco");
+  o->sweep_fixed = args.has("--sweep-fixed");
+  if (args.has("--error"))
+    EDMC_RETURN_IF_ERROR((ParseName<ErrorSide, 3>("--error", args.get("--error"), ErrorSideName, &o->error_side)));
+  if (args.has("--min-seconds")) {
+    char* end = nullptr;
+    const std::string v = args.get("--min-seconds");
+    o->min_seconds = std::strtod(v.c_str(), &end);
+    if (v.empty() || end != v.c_str() + v.size() || !(o->min_seconds >= 0) || o->min_seconds > 600)
+      return UsageError("--min-seconds expects 0..600 seconds (got '" + v + "')");
+  }
   EDMC_ASSIGN_OR_RETURN(o->quit_after, args.GetInt("--quit-after", -1));
   if (args.has("--quit-after") && o->quit_after < 0) return UsageError("--quit-after must be >= 0");
   if (args.has("--size")) EDMC_RETURN_IF_ERROR(ParseSize(args.get("--size"), &o->width, &o->height));

@@ -29,6 +29,8 @@ struct StudioOptions {
   std::string screenshot;     // --screenshot FILE
   int view_only = -1;         // --view NAME: the screenshot shows one view (ViewId), -1 = window
   int frame = 0;              // --frame N: frame shown at start
+  bool frame_worst = false;   // --frame worst: the worst frame of the sequence (after the startup jobs)
+  std::string focus;          // --focus worst|region: the camera on the worst point / the worst region
   int width = 1600, height = 900;  // --size WxH
   bool encode = false;        // --encode: encode after opening
   bool sweep = false;         // --sweep: then run the rate-distortion sweep
@@ -44,6 +46,11 @@ struct StudioOptions {
   int colormap = -1;          // --colormap NAME: render::Colormap, -1: default
   double lock = 0;            // --lock F: lock the heatmap top at F x bbox diagonal (0: not given)
   std::string nodes_csv;      // --nodes-csv FILE: the shown frame's key nodes (position, cost) as CSV
+  bool diff = false;          // --diff: comparing, the second heatmap shows A - B
+  bool compare_draco = false; // --compare-draco: then Draco all-intra at A's rate, compared with A
+  int error_side = -1;        // --error decoded|source|both: the heatmap's direction (ErrorSide)
+  double min_seconds = 3;     // --min-seconds S: a playback video lasts at least this long
+  bool sweep_fixed = false;   // --sweep-fixed: the sweep's points with fixed GoFs
   bool help = false;
 };
 

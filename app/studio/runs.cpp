@@ -39,11 +39,34 @@ int AddRun(RunList& list, std::shared_ptr<const CodingResult> result, RunOrigin 
   run.hausdorff_over_diag = result->summary.hausdorff_over_diag;
   run.encode_seconds = result->encode_seconds;
   run.decode_seconds = result->decode_seconds;
+  run.job_seconds = result->job_seconds;
   run.frames = result->frame_count();
+  for (const EncodedFrame& f : result->frames) run.intra_frames.push_back(f.info.type == format::FrameType::kIntra);
   run.result = std::move(result);
   list.runs.push_back(std::move(run));
   return list.runs.back().id;
 }
+
+int Run::iframes() const { return int(std::count(intra_frames.begin(), intra_frames.end(), uint8_t(1))); }
+
+std::string FrameTypesText(const Run& run) {
+  return std::to_string(run.iframes()) + " I, " + std::to_string(run.pframes()) + " P";
+}
+
+std::string GofStructureText(const Run& run) {
+  std::string out;
+  int length = 0;
+  for (size_t t = 0; t <= run.intra_frames.size(); ++t) {
+    if (t == run.intra_frames.size() || (run.intra_frames[t] && t > 0)) {
+      if (length) out += (out.empty() ? "" : "+") + std::to_string(length);
+      length = 0;
+    }
+    ++length;
+  }
+  return out;
+}
+
+bool SameStructure(const Run& a, const Run& b) { return a.intra_frames == b.intra_frames; }
 
 bool DiscardRun(RunList& list, int id) {
   auto it = std::find_if(list.runs.begin(), list.runs.end(), [id](const Run& r) { return r.id == id; });
@@ -130,7 +153,8 @@ std::string SettingsCells(const Run& r) {
 std::string RunsCsv(const RunList& list) {
   std::string csv =
       "id,name,origin,intra,gof,nodes,qp,level,rt,binding_q,layout,lambda,key_frame,residual,residual_step,max_error,"
-      "max_drift,frames,bpvf,rmse,rmse_over_diag,hausdorff,hausdorff_over_diag,encode_s,decode_s,kept\n";
+      "max_drift,frames,bpvf,rmse,rmse_over_diag,hausdorff,hausdorff_over_diag,encode_s,decode_s,kept,iframes,pframes,"
+      "gof_lengths,mode_decision,job_s\n";
   for (const Run& r : list.runs) {
     const EncoderSettings& s = r.settings;
     csv += std::to_string(r.id) + "," + Quoted(r.name) + "," + RunOriginName(r.origin) + "," + (r.intra() ? "1" : "0") +
@@ -141,7 +165,9 @@ std::string RunsCsv(const RunList& list) {
            std::to_string(r.frames) + "," + Cell(r.bpvf, true) + "," + Cell(r.rmse, r.evaluated) + "," +
            Cell(r.rmse_over_diag, r.evaluated) + "," + Cell(r.hausdorff, r.evaluated) + "," +
            Cell(r.hausdorff_over_diag, r.evaluated) + "," + Cell(r.encode_seconds, r.encode_seconds >= 0) + "," +
-           Cell(r.decode_seconds, r.decode_seconds >= 0) + "," + (r.kept ? "1" : "0") + "\n";
+           Cell(r.decode_seconds, r.decode_seconds >= 0) + "," + (r.kept ? "1" : "0") + "," +
+           std::to_string(r.iframes()) + "," + std::to_string(r.pframes()) + "," + GofStructureText(r) + "," +
+           (s.mode_decision ? "1" : "0") + "," + Cell(r.job_seconds, r.job_seconds >= 0) + "\n";
   }
   return csv;
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,7 +24,14 @@ struct Run {
   bool evaluated = false;    // RMSE and Hausdorff known (a source to compare with)
   double bpvf = 0, rmse = 0, rmse_over_diag = 0, hausdorff = 0, hausdorff_over_diag = 0;
   double encode_seconds = -1, decode_seconds = -1;  // -1: not known
+  double job_seconds = -1;   // the whole job: coding, decoding, measuring (-1: not known)
   int frames = 0;
+  // The GoF structure: 1 per I-frame, 0 per P-frame, in frame order (kept when the
+  // reconstruction is dropped). The I/P decision can change it between runs, and with it the
+  // rate and the error, more than the setting that was changed.
+  std::vector<uint8_t> intra_frames;
+  int iframes() const;
+  int pframes() const { return int(intra_frames.size()) - iframes(); }
   bool kept = false;  // kept runs survive "Clear unkept" and keep their reconstruction
   // The reconstruction (for the views); null once dropped to bound memory (the figures stay).
   std::shared_ptr<const CodingResult> result;
@@ -50,6 +58,13 @@ int ClearUnkept(RunList& list);
 // so a long tuning session does not hold every encode in memory. Their figures stay listed.
 void DropOldReconstructions(RunList& list, size_t recent);
 
+// "6 I, 4 P".
+std::string FrameTypesText(const Run& run);
+// The GoF lengths, "10" for one GoF of 10, "3+2+5" for three.
+std::string GofStructureText(const Run& run);
+// Both runs cut their GoFs at the same frames.
+bool SameStructure(const Run& a, const Run& b);
+
 // A deformation run with a fixed residual step: a point of a residual curve of the RD plot.
 bool ResidualStepRun(const Run& run);
 // "150" for a key-node run, "5e-4" for a fixed-step residual run, "qp 11" for a Draco one: the
@@ -64,7 +79,8 @@ std::string RunSeriesKey(const Run& run);
 // level, rt, binding_q, layout (uniform|simplify|admm), lambda, key_frame (middle|farthest),
 // residual (off|auto|step), residual_step (over the diagonal), max_error (over the diagonal),
 // max_drift, frames, bpvf, rmse, rmse_over_diag, hausdorff, hausdorff_over_diag, encode_s,
-// decode_s, kept. Unknown or not applicable figures are empty cells.
+// decode_s, kept, iframes, pframes, gof_lengths ("3+2+5"), mode_decision, job_s. Unknown or
+// not applicable figures are empty cells.
 std::string RunsCsv(const RunList& list);
 
 }  // namespace edmc::studio

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "app/studio/ab_compare.h"
 #include "app/studio/frame_queries.h"
 #include "app/studio/model_queries.h"
 #include "render/palette.h"
@@ -37,11 +38,12 @@ render::Result<std::unique_ptr<Scene>> Scene::Create(int samples) {
   auto background = render::Background::Create();
   if (!background) return render::Error{"background: " + background.error()};
   s->background_ = std::move(*background);
-  for (CodedSide& side : s->sides_) {
-    auto glyphs = render::NodeGlyphs::Create();
-    if (!glyphs) return render::Error{"node glyphs: " + glyphs.error()};
-    side.glyphs = std::move(*glyphs);
-  }
+  for (CodedSide& side : s->sides_)
+    for (render::NodeGlyphs* g : {&side.glyphs, &side.worst}) {
+      auto glyphs = render::NodeGlyphs::Create();
+      if (!glyphs) return render::Error{"node glyphs: " + glyphs.error()};
+      *g = std::move(*glyphs);
+    }
   for (ViewSet* set : {&s->fine_, &s->fast_})
     for (View& v : *set) {
       auto fb = render::Framebuffer::Create(1, 1, set == &s->fine_ ? samples : 0);
@@ -85,14 +87,12 @@ void Scene::UploadSource(const Model& model) {
   }
 }
 
-int Scene::SideOf(const Model& model, ViewId view) {
-  switch (view) {
-    case ViewId::kSource: return -1;
-    case ViewId::kDecodedB:
-    case ViewId::kErrorB: return 1;
-    default: break;
+bool Scene::Shows(const Model& model, ImageKind kind, int side) const {
+  for (int v = 0; v < kViewCount; ++v) {
+    const ImageContent c = ContentOf(model, ViewId(v));
+    if (c.kind == kind && (side < 0 || c.side == side)) return true;
   }
-  return model.comparing() && model.compare.flip && model.compare.show_b ? 1 : 0;
+  return false;
 }
 
 // The key of what a side shows of the current frame: run, frame, before or after the residuals,
@@ -121,7 +121,8 @@ void Scene::UploadCoded(const Model& model, int side) {
   // Every frame of a GoF has the decoded I-frame's topology: only positions change.
   const std::vector<Vec3>& positions = *ShownPositions(model, side);
   const uint64_t topology = Key(model.result_generation * 2 + uint64_t(side), int(f->info.gof));
-  const bool same = topology == c.topology && c.mesh.vertex_count() == f->mesh.vertex_count();
+  const bool same = topology == c.topology && c.mesh.vertex_count() == f->mesh.vertex_count() &&
+                    c.mesh.triangle_count() == f->mesh.face_count();
   Mesh shown;
   if (!same && &positions != &f->mesh.positions) shown = f->mesh, shown.positions = positions;
   const Mesh& upload = shown.empty() ? f->mesh : shown;
@@ -174,6 +175,56 @@ void Scene::UploadMask(const Model& model, int side, int node) {
   (void)c.mesh.SetHighlightMask(mask.data(), mask.size());
 }
 
+// The source frame with run `side`'s source_to_decoded errors, when an image shows them.
+void Scene::UploadSourceHeat(const Model& model, int side) {
+  CodedSide& c = sides_[side];
+  const CodingResult* r = model.result_of(side);
+  const Mesh* src = model.source_frame();
+  const size_t t = size_t(model.frame());
+  const bool known = r && src && !src->empty() && t < r->source_error.size() && r->source_error[t].size() == src->vertex_count();
+  const uint64_t key = known && Shows(model, ImageKind::kErrorSource, side) ? source_key_ ^ (CodedKey(model, side) << 1) : 0;
+  if (key == c.source_heat_key) return;
+  c.source_heat_key = key;
+  if (!key) return;
+  if (!c.source_heat.Upload(Arrays(*src)).ok() || !c.source_heat.SetScalars(r->source_error[t].data(), src->vertex_count()).ok()) {
+    c.source_heat = render::GpuMesh();
+    c.source_heat_key = 0;
+  }
+}
+
+// A - B on A's M'_t (decoded side) or on M_t (source side), when an image shows it.
+void Scene::UploadDiff(const Model& model) {
+  const AbFrame& ab = model.ab;
+  const ImageContent content = ContentOf(model, model.compare.flip ? ViewId::kError : ViewId::kErrorB);
+  const bool on_source = content.diff_on_source;
+  const std::vector<float>& values = on_source ? ab.diff_source : ab.diff_decoded;
+  const Mesh* mesh = on_source ? model.source_frame() : model.coded_frame(0) ? &model.coded_frame(0)->mesh : nullptr;
+  const bool usable = content.kind == ImageKind::kDiff && ab.valid() && ab.frame == model.frame() && mesh &&
+                      values.size() == mesh->vertex_count() && !mesh->empty();
+  const uint64_t key = usable ? (Key(model.result_generation, model.frame()) ^ (uint64_t(on_source) << 60)) ^
+                                    (on_source ? source_key_ << 1 : 0)
+                              : 0;
+  if (key == diff_key_) return;
+  diff_key_ = key;
+  if (!key) return;
+  if (!diff_mesh_.Upload(Arrays(*mesh)).ok() || !diff_mesh_.SetScalars(values.data(), values.size()).ok()) {
+    diff_mesh_ = render::GpuMesh();
+    diff_key_ = 0;
+  }
+}
+
+// The worst point of run `side` in this frame, as one glyph.
+void Scene::UploadWorst(const Model& model, int side) {
+  CodedSide& c = sides_[side];
+  const CodingResult* r = model.result_of(side);
+  const size_t t = size_t(model.frame());
+  const WorstPoint* w = r && t < r->worst.size() && r->worst[t].valid ? &r->worst[t] : nullptr;
+  const uint64_t key = w ? Key(model.result_generation * 2 + uint64_t(side), model.frame()) ^ uint64_t(model.view.node_scale * 1000) : 0;
+  if (key == c.worst_key) return;
+  c.worst_key = key;
+  c.has_worst = w && c.worst.Update(w->position.data(), 1, nullptr, 2.2f * NodeRadius(model), nullptr, render::palette::kWorst).ok();
+}
+
 Scene::ViewState Scene::StateOf(const Model& model, ViewId view) const {
   ViewState s;
   const glm::ivec2 px = size(view);
@@ -182,25 +233,41 @@ Scene::ViewState Scene::StateOf(const Model& model, ViewId view) const {
   s.projection = vp.projection;
   s.wireframe = model.view.wireframe;
   s.flat = model.view.flat;
-  s.side = SideOf(model, view);
-  if (s.side < 0) {
-    s.source_key = source_key_;
+  const ImageContent content = ContentOf(model, view);
+  s.kind = int(content.kind) | (content.diff_on_source ? 16 : 0);
+  s.side = content.side;
+  const int worst_side = std::max(0, content.side);
+  s.worst_key = model.view.show_worst && sides_[worst_side].has_worst ? sides_[worst_side].worst_key : 0;
+  switch (content.kind) {
+    case ImageKind::kNone: return s;
+    case ImageKind::kSource: s.source_key = source_key_; return s;
+    case ImageKind::kDecoded: break;
+    case ImageKind::kErrorDecoded:
+    case ImageKind::kErrorSource:
+    case ImageKind::kDiff: {
+      const HeatRange r = CurrentHeatRange(model);
+      s.heat_min = r.min;
+      s.heat_max = r.max;
+      s.colormap = int(model.view.colormap);
+      break;
+    }
+  }
+  if (content.kind == ImageKind::kDiff) {
+    s.heat_key = diff_key_;
     return s;
   }
   const CodedSide& c = sides_[s.side];
   s.coded_key = c.key;
   s.mask_key = c.mask_key;
   s.highlighted = HighlightedNode(model, s.side);
-  if (view == ViewId::kDecoded || view == ViewId::kDecodedB) {
+  if (content.kind == ImageKind::kDecoded) {
     s.regions = model.view.show_regions;
     s.nodes = model.view.show_nodes;
     s.hidden_nodes = model.view.show_hidden_nodes;
     s.node_scale = model.view.node_scale;
+  } else if (content.kind == ImageKind::kErrorSource) {
+    s.heat_key = c.source_heat_key;
   } else {
-    const HeatRange r = CurrentHeatRange(model);
-    s.heat_min = r.min;
-    s.heat_max = r.max;
-    s.colormap = int(model.view.colormap);
     s.signed_error = c.signed_scalars;
     s.before_error = c.before_scalars;
   }
@@ -215,6 +282,30 @@ render::MeshStyle Scene::BaseStyle(const Model& model) const {
   return style;
 }
 
+// A heatmap: the shown range through the chosen colormap (A - B: cool-warm, symmetric).
+void Scene::DrawHeat(const Model& model, const render::GpuMesh& mesh, const render::ViewParams& vp, bool outline) {
+  const HeatRange r = CurrentHeatRange(model);
+  render::MeshStyle style = BaseStyle(model);
+  style.color_mode = render::ColorMode::kScalar;
+  style.scalar_min = r.min;
+  style.scalar_max = r.max;
+  style.colormap = model.view.colormap;
+  style.specular = 0.1f;  // highlights would read as error colours
+  // The selected region as an outline: a tint would change the error colours under it.
+  style.use_highlight_mask = outline;
+  style.highlight_outline = true;
+  renderer_.Draw(mesh, vp, style);
+}
+
+void Scene::DrawWorst(const Model& model, int side, const render::ViewParams& vp) {
+  const CodedSide& c = sides_[side];
+  if (!model.view.show_worst || !c.has_worst) return;
+  render::NodeStyle ns;
+  ns.radius_scale = 1.0f;
+  ns.occluded_alpha = 0.55f;  // the worst point is worth seeing through the surface
+  sides_[side].worst.Draw(vp, ns);
+}
+
 void Scene::Draw(const Model& model, ViewId view) {
   View& v = (*active_)[Index(view)];
   const render::ViewParams vp = render::MakeViewParams(model.camera, v.target.width(), v.target.height());
@@ -222,33 +313,53 @@ void Scene::Draw(const Model& model, ViewId view) {
   v.target.Clear({0, 0, 0, 1});
   background_.Draw();
   render::MeshStyle style = BaseStyle(model);
-  const int side = SideOf(model, view);
-  if (side < 0) {
-    renderer_.Draw(source_mesh_, vp, style);
-  } else if (view == ViewId::kDecoded || view == ViewId::kDecodedB) {
-    CodedSide& c = sides_[side];
-    style.color_mode = model.view.show_regions ? render::ColorMode::kTint : render::ColorMode::kUniform;
-    style.use_highlight_mask = c.mask_node >= 0;
-    renderer_.Draw(c.mesh, vp, style);
-    if (model.view.show_nodes && c.nodes_drawn > 0 && !c.mesh.empty()) {
-      render::NodeStyle ns;
-      ns.radius_scale = model.view.node_scale;
-      ns.highlighted = HighlightedNode(model, side);
-      ns.show_occluded = model.view.show_hidden_nodes;
-      c.glyphs.Draw(vp, ns);
+  const ImageContent content = ContentOf(model, view);
+  const int side = content.side;
+  switch (content.kind) {
+    case ImageKind::kNone: break;
+    case ImageKind::kSource:
+      renderer_.Draw(source_mesh_, vp, style);
+      DrawWorst(model, 0, vp);
+      break;
+    case ImageKind::kDecoded: {
+      CodedSide& c = sides_[side];
+      style.color_mode = model.view.show_regions ? render::ColorMode::kTint : render::ColorMode::kUniform;
+      style.use_highlight_mask = c.mask_node >= 0;
+      renderer_.Draw(c.mesh, vp, style);
+      if (model.view.show_nodes && c.nodes_drawn > 0 && !c.mesh.empty()) {
+        render::NodeStyle ns;
+        ns.radius_scale = model.view.node_scale;
+        ns.highlighted = HighlightedNode(model, side);
+        ns.show_occluded = model.view.show_hidden_nodes;
+        c.glyphs.Draw(vp, ns);
+      }
+      if (!c.mesh.empty()) DrawWorst(model, side, vp);
+      break;
     }
-  } else {
-    CodedSide& c = sides_[side];
-    const HeatRange r = CurrentHeatRange(model);
-    style.color_mode = render::ColorMode::kScalar;
-    style.scalar_min = r.min;
-    style.scalar_max = r.max;
-    style.colormap = model.view.colormap;
-    style.specular = 0.1f;  // highlights would read as error colours
-    // The selected region as an outline: a tint would change the error colours under it.
-    style.use_highlight_mask = c.mask_node >= 0;
-    style.highlight_outline = true;
-    if (ShownErrors(model, side)) renderer_.Draw(c.mesh, vp, style);
+    case ImageKind::kErrorDecoded:
+      if (ShownErrors(model, side)) {
+        DrawHeat(model, sides_[side].mesh, vp, sides_[side].mask_node >= 0);
+        DrawWorst(model, side, vp);
+      }
+      break;
+    case ImageKind::kErrorSource:
+      if (sides_[side].source_heat_key) {
+        DrawHeat(model, sides_[side].source_heat, vp, false);
+        DrawWorst(model, side, vp);
+      }
+      break;
+    case ImageKind::kDiff:
+      if (diff_key_) {
+        const float range = DiffRange(CurrentHeatRange(model).max);
+        style.color_mode = render::ColorMode::kScalar;
+        style.scalar_min = -range;
+        style.scalar_max = range;
+        style.colormap = render::Colormap::kCoolWarm;  // blue: A better, grey: equal, red: B better
+        style.specular = 0.1f;
+        renderer_.Draw(diff_mesh_, vp, style);
+        DrawWorst(model, 0, vp);
+      }
+      break;
   }
   v.target.Resolve();
   ++redraws_;
@@ -266,7 +377,10 @@ void Scene::Render(const Model& model) {
     if (c.before_scalars != before || c.signed_scalars != (model.view.signed_error && can_sign && !before))
       UploadScalars(model, side);
     UploadMask(model, side, HighlightedNode(model, side));
+    UploadSourceHeat(model, side);
+    UploadWorst(model, side);
   }
+  UploadDiff(model);
   for (int i = 0; i < kViewCount; ++i) {
     View& v = (*active_)[size_t(i)];
     const ViewState state = StateOf(model, ViewId(i));

@@ -2,9 +2,11 @@
 
 #include <imgui.h>
 
+#include <cfloat>
 #include <filesystem>
 
 #include "app/studio/controller.h"
+#include "app/studio/focus.h"
 #include "app/studio/frame_queries.h"
 #include "codec/core/file_util.h"
 #include "render/image_io.h"
@@ -33,9 +35,14 @@ StudioApp::StudioApp(const StudioOptions& options) : options_(options) {
   model_.turntable = options.turntable && options.video.empty();  // a video turns by its plan
   if (options.colormap >= 0) model_.view.colormap = render::Colormap(options.colormap);
   if (options.lock > 0) model_.view.lock_fraction = options.lock, model_.view.heat_lock = HeatLock::kOn;
+  if (options.lock > 0) model_.view.lock_typed = true;
+  if (options.error_side >= 0) model_.view.error_side = ErrorSide(options.error_side);
+  model_.view.ab_diff = options.diff;
+  model_.rd.fixed_structure = options.sweep_fixed;
   pending_encode_ = options.encode;
   pending_sweep_ = options.sweep;
-  pending_draco_ = options.present;
+  pending_equal_rate_ = options.compare_draco;
+  pending_focus_ = options.frame_worst || !options.focus.empty();
 }
 
 // --camera once there is something to look at (opening resets the camera).
@@ -51,7 +58,35 @@ StudioApp::~StudioApp() {
 }
 
 bool StudioApp::idle() const {
-  return !worker_.busy() && queue_.pending() == 0 && !pending_encode_ && !pending_sweep_ && !pending_draco_;
+  return !worker_.busy() && queue_.pending() == 0 && !pending_encode_ && !pending_sweep_ && !pending_equal_rate_ &&
+         !DracoReferenceWanted() && !pending_focus_;
+}
+
+// The presentation caption says how many times smaller than Draco at the same qp a run is: in
+// the presentation layout (and in videos, which use it) that Draco run is made when missing,
+// once per qp.
+int StudioApp::WantedDracoQp() const {
+  // Presenting, or about to record a video (which presents); never while recording.
+  const bool presenting = model_.present || !options_.video.empty() || deferred_video_ != 0;
+  if (!presenting || recording() || !model_.sequence) return -1;
+  for (int side = 0; side < (model_.comparing() ? 2 : 1); ++side) {
+    const Run* r = model_.runs.Find(side ? model_.runs.b : model_.runs.a);
+    if (!r || r->intra()) continue;
+    const int qp = r->settings.iframe.qp;
+    if (DracoRunAt(model_, qp) < 0 && !draco_tried_.count(qp)) return qp;
+  }
+  return -1;
+}
+
+bool StudioApp::DracoReferenceWanted() const { return WantedDracoQp() >= 0; }
+
+// --frame worst and --focus, once the startup jobs have made something to look at.
+void StudioApp::ApplyStartupFocus() {
+  pending_focus_ = false;
+  if (!model_.result) return;
+  if (options_.frame_worst) GoToWorstFrame(model_, false);
+  if (options_.focus == "worst") FocusWorstPoint(model_);
+  else if (options_.focus == "region") SelectNextWorseRegion(model_);
 }
 
 void StudioApp::RequestCapture(const std::string& path, int view) {
@@ -60,7 +95,7 @@ void StudioApp::RequestCapture(const std::string& path, int view) {
   capture_status_ = Status::Ok();
 }
 
-void StudioApp::StartSink(Expected<std::unique_ptr<FrameSink>> sink, bool turntable, int fps) {
+void StudioApp::StartSink(Expected<std::unique_ptr<FrameSink>> sink, bool turntable, int fps, bool video) {
   if (!sink.ok()) {
     record_status_ = sink.status();
     model_.Error("Recording failed: " + sink.status().message(), sink.status().code());
@@ -68,19 +103,28 @@ void StudioApp::StartSink(Expected<std::unique_ptr<FrameSink>> sink, bool turnta
   }
   sink_ = std::move(*sink);
   record_status_ = Status::Ok();
-  plan_ = VideoPlan::Make(model_.frame_count(), turntable, fps, model_.turntable_seconds, model_.camera.yaw());
+  plan_ = VideoPlan::Make(model_.frame_count(), turntable, fps, model_.turntable_seconds, model_.camera.yaw(),
+                          video ? options_.min_seconds : 0);
   record_index_ = 0;
   model_.playback.playing = false;
-  model_.Info("Recording " + std::to_string(plan_.total) + " frames to " + sink_->where());
+  // A clip shows the views and their caption only: no menu, sidebar, tooltips or hover.
+  if (video) {
+    saved_present_ = model_.present;
+    saved_tooltips_ = model_.view.tooltips;
+    model_.present = true;
+    model_.view.tooltips = false;
+  }
+  chrome_free_ = video;
+  model_.Info("Recording " + std::to_string(plan_.total) + " frames to " + fs::path(sink_->where()).filename().string());
 }
 
-void StudioApp::StartRecording(const std::string& dir) { StartSink(OpenPngSink(dir), false, 30); }
+void StudioApp::StartRecording(const std::string& dir) { StartSink(OpenPngSink(dir), false, 30, false); }
 
 void StudioApp::StartVideo(const std::string& path, bool turntable, int fps) {
   std::string note;
   Expected<std::unique_ptr<FrameSink>> sink = OpenVideoSink(path, fps, &note);
   if (!note.empty()) model_.Info(note), std::fprintf(stderr, "edmc-studio: %s\n", note.c_str());
-  StartSink(std::move(sink), turntable, fps);
+  StartSink(std::move(sink), turntable, fps, true);
 }
 
 // The sequence frame and camera of the next recorded frame (the plan, not the clock).
@@ -96,8 +140,13 @@ void StudioApp::BeforeFrame(Platform& platform) {
 }
 
 void StudioApp::Pump() {
+  worker_.Poll();  // the ETA sees every stage, and learns from every job that ends
   queue_.RunAll();
   ApplyStartupView();
+  // A against B at the same places (the A - B view, the per-region table): once per frame shown.
+  const bool ab = model_.comparing();
+  UpdateAbFrame(ab ? model_.result.get() : nullptr, ab ? model_.result_b.get() : nullptr, model_.frame(),
+                model_.result_generation, &model_.ab);
   if (model_.recent != recent_saved_) {
     recent_saved_ = model_.recent;
     if (on_recent_changed) on_recent_changed(model_.recent);
@@ -120,9 +169,23 @@ void StudioApp::Pump() {
     pending_sweep_ = false;
     if (model_.sequence) StartRdSweep(model_, worker_);
   }
-  if (pending_draco_ && !pending_encode_ && !pending_sweep_ && !worker_.busy() && queue_.pending() == 0) {
-    pending_draco_ = false;
-    (void)StartDracoReference(model_, worker_);  // false (nothing to do) when it exists or nothing is open
+  const bool free = !pending_encode_ && !pending_sweep_ && !worker_.busy() && queue_.pending() == 0;
+  if (pending_equal_rate_ && free) {
+    pending_equal_rate_ = false;
+    (void)StartEqualRateDraco(model_, worker_);  // false when there is no deformation run to match
+  }
+  if (const int qp = WantedDracoQp(); qp >= 0 && free && !pending_equal_rate_ && !worker_.busy()) {
+    draco_tried_.insert(qp);
+    (void)StartDracoReference(model_, worker_, qp);
+  }
+  if (pending_focus_ && free && !pending_equal_rate_ && !worker_.busy() && queue_.pending() == 0) ApplyStartupFocus();
+  // A video asked for in the window waits for the Draco reference its caption needs.
+  if (deferred_video_ && !worker_.busy() && queue_.pending() == 0 && !recording()) {
+    const bool turntable = deferred_video_ == 2;
+    deferred_video_ = 0;
+    std::string path = NewScreenshotPath(turntable ? "turntable" : "playback");
+    path.replace(path.size() - 4, 4, ".mp4");
+    StartVideo(path, turntable, 30);
   }
 }
 
@@ -130,7 +193,8 @@ void StudioApp::DrawUi() {
   const ImGuiIO& io = ImGui::GetIO();
   LayoutOptions lo;
   lo.sidebar = model_.sidebar;
-  lo.split = model_.comparing() && !model_.compare.flip;
+  lo.split = SplitDecoded(model_);
+  lo.split_error = SplitError(model_);
   lo.present = model_.present;
   lo.caption_line = LargeFont()->FontSize;
   const float menu = model_.present ? 0 : ImGui::GetFrameHeight();
@@ -168,8 +232,13 @@ void StudioApp::Frame(Platform& platform) {
   BeforeFrame(platform);
   if (recording()) PrepareRecordedFrame();
   platform.NewFrame();
+  // A clip never shows what the mouse hovers (it may rest on a node, a plot or a button).
+  if (chrome_free_) ImGui::GetIO().MousePos = {-FLT_MAX, -FLT_MAX};
   DrawUi();
   ImGui::Render();
+  const bool ab = model_.comparing();  // the frame may have moved on in DrawUi (playback)
+  UpdateAbFrame(ab ? model_.result.get() : nullptr, ab ? model_.result_b.get() : nullptr, model_.frame(),
+                model_.result_generation, &model_.ab);
   scene_->Render(model_);
   const glm::mat4 view = model_.camera.View();
   // Recording wants every frame anti-aliased, however the camera moves.
@@ -206,6 +275,8 @@ void StudioApp::Record(const render::Image& shot) {
   if (st.ok()) model_.Info("Recorded " + std::to_string(sink_->frames()) + " frames to " + sink_->where());
   else model_.Error("Recording failed: " + st.message(), st.code());
   sink_.reset();
+  if (chrome_free_) model_.present = saved_present_, model_.view.tooltips = saved_tooltips_;
+  chrome_free_ = false;
 }
 
 void StudioApp::AfterFrame(const render::Image& shot) {
@@ -230,14 +301,13 @@ void StudioApp::AfterFrame(const render::Image& shot) {
     dir.resize(dir.size() - 4);  // no ".png"
     StartRecording(dir);
   }
-  if ((r.video || r.turntable_video) && !recording()) {
-    std::string path = NewScreenshotPath(r.turntable_video ? "turntable" : "playback");
-    path.replace(path.size() - 4, 4, ".mp4");
-    StartVideo(path, r.turntable_video, 30);
-  }
+  if ((r.video || r.turntable_video) && !recording() && !deferred_video_)
+    deferred_video_ = r.turntable_video ? 2 : 1;  // started by Pump once the caption's Draco run exists
   if (r.export_runs) ExportRuns();
   if (r.export_nodes) ExportNodes();
   if (r.draco_reference && !worker_.busy()) StartDracoReference(model_, worker_);
+  if (r.equal_rate_draco && !worker_.busy()) StartEqualRateDraco(model_, worker_);
+  if (r.fixed_rerun && !worker_.busy()) StartFixedRerun(model_, worker_);
 }
 
 void StudioApp::ExportNodes() {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "app/studio/model.h"
@@ -70,7 +71,10 @@ class StudioApp {
   void WriteCapture(const render::Image& shot);
   void Record(const render::Image& shot);
   void PrepareRecordedFrame();
-  void StartSink(Expected<std::unique_ptr<FrameSink>> sink, bool turntable, int fps);
+  void StartSink(Expected<std::unique_ptr<FrameSink>> sink, bool turntable, int fps, bool video);
+  int WantedDracoQp() const;
+  bool DracoReferenceWanted() const;
+  void ApplyStartupFocus();
   void ApplyStartupView();
   std::string NewScreenshotPath(const std::string& what) const;
   void ExportRuns();
@@ -85,7 +89,12 @@ class StudioApp {
   UiRequests requests_;
   bool pending_encode_ = false;
   bool pending_sweep_ = false;
-  bool pending_draco_ = false;  // --present: the caption's Draco reference, after the startup jobs
+  bool pending_equal_rate_ = false;  // --compare-draco, after the startup jobs
+  bool pending_focus_ = false;       // --frame worst, --focus: once there is a result
+  std::set<int> draco_tried_;        // qps of the presentation's Draco references started
+  bool chrome_free_ = false;         // a video records: presentation layout, no tooltips or hover
+  int deferred_video_ = 0;           // 1 playback, 2 turntable: asked for, waiting for the Draco run
+  bool saved_present_ = false, saved_tooltips_ = true;  // restored when it ends
   uint64_t shown_gof_ = UINT64_MAX;  // (result, GoF) of the last frame: node ids are per GoF
   bool moving_ = false;         // the picture changed by itself last frame (drag, playback)
   glm::mat4 last_view_{0.0f};   // the camera at the end of the last frame

@@ -139,12 +139,23 @@ Expected<std::unique_ptr<FrameSink>> OpenVideoSink(const std::string& path, int 
   return OpenPngSink(frames);
 }
 
-VideoPlan VideoPlan::Make(int sequence_frames, bool turntable, int fps, float turn_seconds, float start_yaw) {
+VideoPlan VideoPlan::Make(int sequence_frames, bool turntable, int fps, float turn_seconds, float start_yaw,
+                          double min_seconds) {
   VideoPlan p;
   p.sequence_frames = std::max(1, sequence_frames);
   p.turntable = turntable;
   p.start_yaw = start_yaw;
-  p.total = turntable ? std::max(p.sequence_frames, int(std::lround(double(turn_seconds) * fps))) : p.sequence_frames;
+  if (turntable) {
+    p.total = std::max(p.sequence_frames, int(std::lround(double(turn_seconds) * fps)));
+    return p;
+  }
+  // A short capture would flash by (10 frames: 0.33 s at 30 fps): hold each frame (playing no
+  // slower than 10 frames a second), then loop whole passes until it lasts min_seconds.
+  const int wanted = int(std::ceil(std::max(0.0, min_seconds) * fps - 1e-9));
+  p.hold = std::clamp((wanted + p.sequence_frames - 1) / p.sequence_frames, 1, std::max(1, fps / 10));
+  const int pass = p.sequence_frames * p.hold;
+  p.loops = std::max(1, (wanted + pass - 1) / pass);
+  p.total = pass * p.loops;
   return p;
 }
 

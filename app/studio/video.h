@@ -3,6 +3,7 @@
 // here knows about GL or ImGui.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -41,10 +42,15 @@ struct VideoPlan {
   int sequence_frames = 0;
   bool turntable = false;
   float start_yaw = 0;
-  // Playback: every sequence frame once. Turntable: one whole turn of `turn_seconds` at `fps`
-  // (at least one pass of the sequence), the sequence looping meanwhile.
-  static VideoPlan Make(int sequence_frames, bool turntable, int fps, float turn_seconds, float start_yaw);
-  int FrameAt(int i) const { return sequence_frames > 0 ? i % sequence_frames : 0; }
+  int hold = 1;           // playback: video frames per sequence frame
+  int loops = 1;          // playback: whole passes of the sequence
+  // Playback: every sequence frame, held for `hold` video frames (a capture too short for
+  // `min_seconds` plays slower, down to 10 frames a second) and looped until the video lasts
+  // min_seconds. Turntable: one whole turn of `turn_seconds` at `fps` (at least one pass of the
+  // sequence), the sequence looping meanwhile.
+  static VideoPlan Make(int sequence_frames, bool turntable, int fps, float turn_seconds, float start_yaw,
+                        double min_seconds = 0);
+  int FrameAt(int i) const { return sequence_frames > 0 ? (i / std::max(1, hold)) % sequence_frames : 0; }
   float YawAt(int i) const;
 };
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <thread>
 
+#include "app/studio/eta.h"
 #include "app/studio/run_queue.h"
 #include "codec/core/progress.h"
 
@@ -27,7 +28,8 @@ class Worker {
 
   // Starts `job` unless one is running (then returns false and nothing happens). An exception
   // escaping the job is posted as `on_exception(what)`.
-  bool Start(std::string label, Job job, std::function<void(std::string)> on_exception = {});
+  // `plan` says which stages the job goes through, for its ETA (eta.h).
+  bool Start(std::string label, Job job, std::function<void(std::string)> on_exception = {}, JobPlan plan = {});
   // Asks the running job to stop (it ends at its next check, reporting kCancelled).
   void Cancel();
   // Blocks until the current job, if any, has finished (its posts are then in the queue).
@@ -42,16 +44,26 @@ class Worker {
   }
   int step() const { return step_.load(); }
   int steps() const { return steps_.load(); }
-  // Seconds since the current (or last) job started.
-  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count(); }
+  // Seconds since the current (or last) job started; for a finished job, its whole time.
+  double elapsed() const;
+  // UI thread, once a frame: feeds the job's progress to the ETA model (and, once it ended,
+  // lets the model learn from it).
+  void Poll();
+  // Seconds the running job has left by the ETA model, -1 while unknown; its share done.
+  double remaining() const { return eta_.Remaining(Now()); }
+  float fraction() const { return eta_.Fraction(Now()); }
+  const EtaModel& eta() const { return eta_; }
 
  private:
   RunQueue* queue_;
   Progress progress_;
   std::atomic<bool> busy_{false};
   std::atomic<int> step_{0}, steps_{0};
-  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  double started_at_ = 0;          // Now() when the current (or last) job started
+  std::atomic<double> ended_{-1};  // Now() when the last job ended (-1 while one runs)
   std::string label_;
+  EtaModel eta_;
+  double Now() const;
   std::thread thread_;
 };
 

@@ -109,7 +109,8 @@ TEST(StudioBinary, HeadlessVideoOfTenFramesIsAPlayableMp4) {
   if (!HasFfmpeg()) GTEST_SKIP() << "ffmpeg / ffprobe not installed (Debian: apt-get install ffmpeg): PNG frames only";
   const std::string dir = test::TempDir("studio_video");
   ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:10 --headless --size 320x180 --video " + dir + "/play.mp4"), 0);
-  EXPECT_EQ(Probe(dir + "/play.mp4"), "320,180,10");
+  // 10 frames would last 0.33 s: each is held 3 video frames and the pass loops, 3 s in all.
+  EXPECT_EQ(Probe(dir + "/play.mp4"), "320,180,90");
   EXPECT_FALSE(std::filesystem::exists(dir + "/play.mp4.part"));
   // A turntable: one whole turn of 12 s at 2 frames/s, the 3 frames of the sequence looping.
   ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:3 --headless --size 256x145 --video " + dir +

@@ -7,6 +7,7 @@
 
 #include "app/studio/camera_home.h"
 #include "app/studio/coding_result.h"
+#include "app/studio/eta.h"
 #include "app/studio/jobs.h"
 #include "app/studio/model_queries.h"
 #include "app/studio/options.h"
@@ -484,14 +485,56 @@ TEST(InputQueue, TapsAndDoubleClicksShorterThanAFrameAreNotLost) {
   ImGui::DestroyContext();
 }
 
-TEST(Progress, JobFractionAndEta) {
-  EXPECT_FLOAT_EQ(JobFraction(Stage::kPFrame, 15, 30, 0, 0, true), 0.425f);  // half the frames
-  EXPECT_FLOAT_EQ(JobFraction(Stage::kEvaluating, 0, 30, 0, 0, true), 0.90f);
-  EXPECT_FLOAT_EQ(JobFraction(Stage::kEvaluating, 0, 30, 0, 0, false), 0.4f);  // a stream: decode, measure
-  EXPECT_FLOAT_EQ(JobFraction(Stage::kDone, 0, 0, 1, 4, true), 0.5f);          // sweep point 2 of 4 done
-  EXPECT_LT(EtaSeconds(0.2, 0.5f), 0);   // too early to tell
-  EXPECT_LT(EtaSeconds(10, 0.01f), 0);
-  EXPECT_DOUBLE_EQ(EtaSeconds(10, 0.25f), 30);
+// The ETA counts every stage still to come: at "P-frame 9 of 10" of a dancer-sized encode the
+// METRO and heatmap passes are most of what is left (they were 6 of 9 s).
+TEST(Progress, EtaCoversEveryStageOfTheJob) {
+  EtaModel eta;
+  JobPlan plan = JobPlan::Of({JobPart::kCode, JobPart::kDecode, JobPart::kMeasure, JobPart::kHeatmaps});
+  plan.frames = 10;
+  plan.kvertices = 20;
+  const PartRates r = DefaultPartRates();
+  eta.Start(plan, 0.0);
+  EXPECT_LT(eta.Remaining(0.2), 0) << "too early to tell";
+  eta.Observe(Stage::kIFrame, 0, 0, 10, 0, 0.1);
+  eta.Observe(Stage::kPFrame, 0, 8, 10, 0, 2.0);  // 8 frames in the 1.9 s since coding began
+  const double later = 10 * 20 * (r[size_t(JobPart::kDecode)] + r[size_t(JobPart::kMeasure)] + r[size_t(JobPart::kHeatmaps)]);
+  EXPECT_NEAR(eta.Remaining(2.0), 2 * 1.9 / 8 + later, 1e-9);
+  EXPECT_GT(eta.Remaining(2.0), 5.0) << "measuring is most of what is left";
+  // Measuring half done at its own pace: the rest of it and the heatmaps at this job's pace.
+  eta.Observe(Stage::kDecoding, 0, 0, 10, 0, 2.5);
+  eta.Observe(Stage::kEvaluating, 0, 0, 10, 0, 2.6);
+  eta.Observe(Stage::kEvaluating, 0, 5, 10, 0, 4.6);
+  const double heat = 10 * 20 * r[size_t(JobPart::kHeatmaps)];
+  // This job's pace: coding and decoding took 2.4 + 0.1 s where the model said 2.5 + 0.1.
+  const double pace = 2.5 / (10 * 20 * (r[size_t(JobPart::kCode)] + r[size_t(JobPart::kDecode)]));
+  EXPECT_NEAR(eta.Remaining(4.6), 2.0 + pace * heat, 1e-6);
+  eta.Observe(Stage::kEvaluating, kHeatmapPass, 0, 10, 0, 6.6);
+  eta.Observe(Stage::kEvaluating, kHeatmapPass, 9, 10, 0, 7.5);
+  EXPECT_NEAR(eta.Remaining(7.5), 0.1, 1e-6);
+  EXPECT_GT(eta.Fraction(7.5), 0.95f);
+  eta.Finish(7.6);
+  // It learnt: METRO took 4.0 s for 10 x 20k vertices, half-way from the prior.
+  EXPECT_NEAR(eta.rates()[size_t(JobPart::kMeasure)], 0.5 * r[size_t(JobPart::kMeasure)] + 0.5 * 4.0 / 200, 1e-12);
+  EXPECT_LT(eta.Remaining(8.0), 0) << "no job";
+}
+
+// A sweep's points each go through all their parts; the steps still to come count whole.
+TEST(Progress, EtaCountsTheStepsStillToCome) {
+  EtaModel eta;
+  JobPlan plan = JobPlan::Of({JobPart::kCodeIntra, JobPart::kMeasure}, 3);
+  plan.frames = 10;
+  plan.kvertices = 1;
+  PartRates rates{};
+  rates[size_t(JobPart::kCodeIntra)] = 0.1, rates[size_t(JobPart::kMeasure)] = 0.2;  // 1 s and 2 s a step
+  eta.set_rates(rates);
+  eta.Start(plan, 0);
+  eta.Observe(Stage::kIFrame, 0, 0, 10, 0, 0.0);
+  eta.Observe(Stage::kIFrame, 0, 5, 10, 0, 0.5);  // on the model's pace
+  EXPECT_NEAR(eta.Remaining(0.5), 0.5 + 2 + 2 * 3, 1e-9);
+  eta.Observe(Stage::kEvaluating, 0, 0, 10, 0, 1.0);
+  eta.Observe(Stage::kIFrame, 0, 0, 10, 1, 3.0);  // step 2 begins, step 1 took the model's 3 s
+  EXPECT_NEAR(eta.Remaining(3.0), 1 + 2 + 3, 1e-9);
+  EXPECT_NEAR(eta.Fraction(3.0), 3.0f / 9.0f, 1e-6);
 }
 
 TEST(Video, PlanCoversPlaybackOrOneWholeTurn) {
@@ -504,6 +547,27 @@ TEST(Video, PlanCoversPlaybackOrOneWholeTurn) {
   EXPECT_EQ(turn.FrameAt(23), 3);       // the sequence loops meanwhile
   EXPECT_NEAR(turn.YawAt(180), 3.14159f, 1e-4);
   EXPECT_EQ(VideoPlan::Make(500, true, 5, 12, 0).total, 500);  // at least one pass of the sequence
+}
+
+// A 10-frame capture lasts 3 s by default: each frame held for 3 video frames (10 fps), 3 loops.
+TEST(Video, ShortCapturesAreHeldAndLoopedToTheMinimumLength) {
+  const VideoPlan p = VideoPlan::Make(10, false, 30, 12, 0, 3.0);
+  EXPECT_EQ(p.hold, 3);
+  EXPECT_EQ(p.loops, 3);
+  EXPECT_EQ(p.total, 90);
+  EXPECT_EQ(p.FrameAt(0), 0);
+  EXPECT_EQ(p.FrameAt(2), 0);
+  EXPECT_EQ(p.FrameAt(3), 1);
+  EXPECT_EQ(p.FrameAt(29), 9);
+  EXPECT_EQ(p.FrameAt(30), 0);  // the second pass
+  EXPECT_GE(double(p.total) / 30, 3.0);
+  // Long enough already: played once at the capture's rate.
+  const VideoPlan longer = VideoPlan::Make(120, false, 30, 12, 0, 3.0);
+  EXPECT_EQ(longer.hold, 1);
+  EXPECT_EQ(longer.total, 120);
+  // 3 frames: held 3 each, looped 10 times; 200 frames for 7.5 s (225 wanted): held twice, once through
+  EXPECT_EQ(VideoPlan::Make(3, false, 30, 12, 0, 3.0).total, 90);
+  EXPECT_EQ(VideoPlan::Make(200, false, 30, 12, 0, 7.5).total, 400);  // held twice, once through
 }
 
 // Without ffmpeg on PATH a video becomes numbered PNG frames beside it, and says so.
@@ -568,7 +632,7 @@ TEST(Jobs, FrameFilesNumbers) {
 }
 
 TEST(Layout, SplitGivesBTheRightHalvesAndPresentationACaption) {
-  const Layout l = ComputeLayout(1600, 900, 22, 15, LayoutOptions{-1, /*split=*/true});
+  const Layout l = ComputeLayout(1600, 900, 22, 15, LayoutOptions{-1, /*split=*/true, /*split_error=*/true});
   EXPECT_TRUE(l.split);
   for (int i : {1, 2}) {
     const Rect &a = l.images[size_t(i)], &b = l.images[size_t(i + 2)];
@@ -577,6 +641,11 @@ TEST(Layout, SplitGivesBTheRightHalvesAndPresentationACaption) {
     EXPECT_GE(b.x, a.x + a.w);  // side by side, no overlap
     EXPECT_LE(b.x + b.w, l.views[size_t(i)].x + l.views[size_t(i)].w);
   }
+  // One run with both error directions: only the error column splits.
+  const Layout both = ComputeLayout(1600, 900, 22, 15, LayoutOptions{-1, false, /*split_error=*/true});
+  EXPECT_TRUE(both.images[3].empty());
+  EXPECT_FALSE(both.images[4].empty());
+  EXPECT_NEAR(both.images[2].w, both.images[4].w, 2);
   LayoutOptions present;
   present.present = true;
   present.caption_line = 30;

@@ -7,6 +7,7 @@ namespace edmc::studio::keys {
 
 inline constexpr int kSpace = 32;
 inline constexpr int kMinus = 45;
+inline constexpr int kPeriod = 46;
 inline constexpr int kEqual = 61;  // the '+' key without shift
 inline constexpr int kRightBracket = 93;
 inline constexpr int kEscape = 256;
@@ -24,6 +25,7 @@ inline constexpr int kHome = 268;
 inline constexpr int kEnd = 269;
 inline constexpr int kF1 = 290;
 inline constexpr int kF12 = 301;
+inline constexpr int kKeypadDecimal = 330;  // Blender's "frame selected" key
 inline constexpr int kKeypadSubtract = 333;
 inline constexpr int kKeypadAdd = 334;
 inline constexpr int kLeftShift = 340, kLeftControl = 341, kLeftAlt = 342;

@@ -7,9 +7,11 @@ namespace edmc::studio {
 
 namespace {
 
-// Comparing side by side: the decoded and error images each give their right half to B.
-void SplitColumns(Layout& l) {
+// Comparing side by side: the decoded and error images each give their right half to B (the
+// error image also when it shows both directions of one run).
+void SplitColumns(Layout& l, const LayoutOptions& o) {
   for (int i : {1, 2}) {
+    if (!(i == 1 ? o.split : o.split_error)) continue;
     Rect& a = l.images[size_t(i)];
     const float half = std::floor((a.w - 2) / 2);
     l.images[size_t(i + 2)] = {a.x + half + 2, a.y, std::max(1.0f, a.w - half - 2), a.h};
@@ -30,7 +32,7 @@ Layout PresentationLayout(Layout l, float width, float top, float avail_h, float
     l.images[size_t(i)] = {x + 1, top + title_h, std::max(1.0f, std::floor(w - 2)), std::max(1.0f, views_h - title_h - 1)};
   }
   l.caption = {0, top + views_h, width, caption_h};
-  if (o.split) SplitColumns(l);
+  SplitColumns(l, o);
   return l;
 }
 
@@ -39,6 +41,7 @@ Layout PresentationLayout(Layout l, float width, float top, float avail_h, float
 Layout ComputeLayout(float width, float height, float menu_height, float line, const LayoutOptions& o) {
   Layout l;
   l.split = o.split;
+  l.split_error = o.split_error;
   const float top = menu_height;
   const float avail_h = std::max(1.0f, height - top);
   if (o.present) return PresentationLayout(l, width, top, avail_h, line, o);
@@ -68,7 +71,7 @@ Layout ComputeLayout(float width, float height, float menu_height, float line, c
     if (footer_h > 0) l.footers[size_t(i)] = {x, top + title_h + image_h, w, footer_h};
     if (plots) l.plots[size_t(i)] = {x, top + views_h + timeline_h, w, plots_h};
   }
-  if (o.split) SplitColumns(l);
+  SplitColumns(l, o);
   return l;
 }
 

@@ -27,12 +27,14 @@ struct Layout {
   std::array<Rect, 3> plots;   // drift, bits per frame, rate-distortion; empty when hidden
   Rect caption;                // the presentation layout's caption; empty otherwise
   bool sidebar_over_views = false;  // a sidebar shown on a small window floats over the views
-  bool split = false;          // decoded and error columns show A | B
+  bool split = false;          // the decoded column shows A | B
+  bool split_error = false;    // the error column shows two images (A | B, or both directions)
 };
 
 struct LayoutOptions {
   int sidebar = -1;       // -1 automatic (by width), 0 hidden, 1 shown
-  bool split = false;     // comparing two runs side by side
+  bool split = false;     // comparing two runs side by side: the decoded column splits
+  bool split_error = false;  // the error column splits (A | B, A | A - B, or both directions)
   bool present = false;   // presentation: views and a caption, no sidebar, timeline or plots
   float caption_line = 0; // presentation: the caption font's line height
 };

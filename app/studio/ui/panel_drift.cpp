@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/studio/focus.h"
 #include "app/studio/model_queries.h"
 #include "app/studio/ui/format.h"
 #include "app/studio/ui/panels.h"
@@ -40,6 +41,12 @@ void SortRows(std::vector<RegionError>& rows, const ImGuiTableSortSpecs* specs) 
   });
 }
 
+// A button of `width` with the longest label that fits.
+bool HalfButton(const std::vector<std::string>& labels, float width) {
+  const std::string label = FitText(labels, width - 2 * ImGui::GetStyle().FramePadding.x);
+  return ImGui::Button(label.c_str(), {width, 0});
+}
+
 }  // namespace
 
 void GoToWorstFrame(Model& m, bool gof_only) {
@@ -57,6 +64,7 @@ void SelectNextWorseRegion(Model& m) {
   if (next < 0) return;
   m.selected_node = next;
   m.selected_side = side;
+  FrameRegion(m, side, next);  // from home the worst region is often under an arm
 }
 
 void DrawDriftPanel(PanelContext& c) {
@@ -70,23 +78,38 @@ void DrawDriftPanel(PanelContext& c) {
     return;
   }
   const float w = 0.5f * (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x);
-  if (ImGui::Button("Worst frame (G)", {w, 0})) GoToWorstFrame(m, false);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The frame of the sequence with the largest RMS error");
+  if (HalfButton({"Worst frame (G)", "Worst frame", "Worst"}, w)) GoToWorstFrame(m, false);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The frame of the sequence with the largest RMS error (G)");
   ImGui::SameLine();
-  if (ImGui::Button("Worst in GoF (Shift+G)", {-1, 0})) GoToWorstFrame(m, true);
+  if (HalfButton({"Worst in GoF (Shift+G)", "Worst in GoF", "GoF worst"}, w)) GoToWorstFrame(m, true);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The worst frame of the current GoF (Shift+G)");
   std::vector<RegionError> rows = RegionErrors(m, side);
   ImGui::BeginDisabled(rows.empty());
-  if (ImGui::Button("Next worse region (])", {w, 0})) SelectNextWorseRegion(m);
+  if (HalfButton({"Next worse region (])", "Next worse (])", "Next (])"}, w)) SelectNextWorseRegion(m);
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("Selects the region with the largest error in this frame, then the next one down");
+    ImGui::SetTooltip("Selects the region with the largest error in this frame, then the next one down (]),\n"
+                      "and turns the camera to where it shows");
   ImGui::SameLine();
   const RegionError* sel = nullptr;
   for (const RegionError& e : rows)
     if (m.selected_side == side && e.node == m.selected_node) sel = &e;
   ImGui::BeginDisabled(!sel);
-  if (ImGui::Button("Its worst frame", {-1, 0}) && sel) SeekFrame(m.playback, sel->worst_frame, m.frame_count());
+  if (HalfButton({"Its worst frame", "Its worst"}, w) && sel) SeekFrame(m.playback, sel->worst_frame, m.frame_count());
   ImGui::EndDisabled();
+  ImGui::BeginDisabled(!CurrentWorstPoint(m, side));
+  if (HalfButton({"Worst point (Z)", "Worst pt (Z)", "Z"}, w)) FocusWorstPoint(m, side);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    const WorstPoint* p = CurrentWorstPoint(m, side);
+    ImGui::SetTooltip("The point of this frame farthest from the other surface, either direction (Z)%s",
+                      p ? (std::string("\n") + FormatValue(p->distance) + (p->on_source ? " units: source surface the decoded one misses"
+                                                                                          : " units: decoded surface off the source")).c_str()
+                        : "");
+  }
+  ImGui::SameLine();
+  if (HalfButton({"Frame it (.)", "Frame (.)", "."}, w)) FrameSelection(m);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Turn and zoom the camera to the selected region (or the worst point) (.)");
   if (rows.empty()) {
     ImGui::TextDisabled("No key nodes with errors in this frame");
     ImGui::Spacing();
@@ -116,6 +139,7 @@ void DrawDriftPanel(PanelContext& c) {
         if (ImGui::Selectable(id.c_str(), selected, ImGuiSelectableFlags_SpanAllColumns)) {
           m.selected_node = e.node;
           m.selected_side = side;
+          FrameRegion(m, side, e.node);
         }
         ImGui::TableNextColumn();
         ImGui::Text("%zu", e.vertices);

@@ -134,7 +134,7 @@ void Actions(PanelContext& c) {
     Hint("Encode at several key-node counts and Draco all-intra in the background; see the RD plot.");
     return;
   }
-  const std::string text = JobProgressText(c.worker);
+  const std::string text = FitText(JobProgressTexts(c.worker), w - 2 * ImGui::GetStyle().FramePadding.x - 8);
   ImGui::ProgressBar(JobFraction(c.worker), {-1, 0}, text.c_str());
   if (ImGui::Button("Cancel", {-1, 0})) c.requests.cancel = true;
 }

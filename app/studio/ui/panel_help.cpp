@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "app/studio/options.h"
+#include "app/studio/focus.h"
 #include "app/studio/frame_queries.h"
 #include "app/studio/ui/keys.h"
 #include "app/studio/ui/panels.h"
@@ -29,7 +30,11 @@ constexpr KeyHelp kKeys[] = {
     {"V", "compare runs A and B (decoded and error views split A | B)"},
     {"B", "flip: show A or B at full size, one key to switch"},
     {"G / Shift+G", "go to the worst frame of the sequence / of this GoF"},
-    {"]", "select the next worse control region (worst first)"},
+    {"]", "select the next worse control region (worst first) and turn the camera to it"},
+    {"Z", "go to the worst point of this frame (either direction), marked in every view"},
+    {". (or keypad .)", "frame the selection: the selected region, else the worst point"},
+    {"I", "error direction: on the decoded mesh / on the source / both side by side"},
+    {"M", "comparing: A - B error view instead of B's heatmap (blue: A better, red: B)"},
     {"1 2 3 4", "camera: front, side, top, three-quarter"},
     {"T", "turntable on / off"},
     {"D", "presentation layout (Esc leaves it)"},
@@ -50,9 +55,9 @@ constexpr KeyHelp kKeys[] = {
 };
 
 constexpr KeyHelp kMouse[] = {
-    {"left drag", "rotate (all three views share one camera)"},
+    {"left drag", "rotate (all views share one camera; a drag across a view turns half a turn)"},
     {"right / middle drag, Shift+left", "pan"},
-    {"wheel", "zoom"},
+    {"wheel", "zoom toward the cursor"},
     {"double click", "fit the camera"},
     {"hover a node", "its index and control region (decoded view)"},
     {"click a node / empty space", "select it / clear the selection"},
@@ -105,6 +110,10 @@ void CompareKeys(Model& m) {
   }
   if (Pressed('G')) GoToWorstFrame(m, ImGui::GetIO().KeyShift);
   if (Pressed(keys::kRightBracket, true)) SelectNextWorseRegion(m);
+  if (Pressed('Z')) FocusWorstPoint(m);
+  if (Pressed(keys::kPeriod) || Pressed(keys::kKeypadDecimal)) FrameSelection(m);
+  if (Pressed('M') && m.comparing()) m.view.ab_diff = !m.view.ab_diff;
+  if (Pressed('I')) m.view.error_side = ErrorSide((int(m.view.error_side) + 1) % 3);
   for (int p = 0; p < 4; ++p)
     if (Pressed('1' + p)) ApplyCameraPreset(m, CameraPreset(p));
   if (Pressed('T')) m.turntable = !m.turntable;

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <string>
 
+#include "app/studio/ab_compare.h"
 #include "app/studio/frame_queries.h"
+#include "app/studio/image_content.h"
 #include "app/studio/model_queries.h"
 #include "app/studio/ui/format.h"
 #include "app/studio/ui/panels.h"
@@ -61,7 +63,42 @@ void Ticks(ImDrawList* d, const HeatRange& r, float x0, float x1, float y) {
   }
 }
 
+// Which way the shown heatmap measures, longest wording first (the legend must say it).
+std::vector<std::string> DirectionText(const Model& m) {
+  const bool both = ContentOf(m, ViewId::kError).kind == ImageKind::kErrorSource &&
+                    ContentOf(m, ViewId::kErrorB).kind == ImageKind::kErrorDecoded;
+  if (both)
+    return {"left: source -> decoded (missing surface), right: decoded -> source", "left S->D, right D->S", "S->D | D->S"};
+  if (SingleErrorSide(m) == ErrorSide::kSource)
+    return {"source -> decoded: distance of M_t to M'_t (missing surface)", "source -> decoded", "S->D"};
+  return {"decoded -> source: distance of M'_t to M_t", "decoded -> source", "D->S"};
+}
+
 }  // namespace
+
+void DrawDiffLegend(PanelContext& c, const Rect& area, bool overlay) {
+  const float range = DiffRange(CurrentHeatRange(c.model).max);
+  const float line = ImGui::GetTextLineHeight();
+  ImDrawList* d = ImGui::GetWindowDrawList();
+  const float x0 = area.x + 12, x1 = area.x + area.w - 12;
+  const float y = overlay ? area.y + area.h - line - 14 : area.y + 6, bar_h = 8;
+  if (overlay) d->AddRectFilled({area.x + 4, y - 3}, {area.x + area.w - 4, area.y + area.h - 4}, theme::kOverlayBg, 3.0f);
+  Bar(d, render::Colormap::kCoolWarm, x0, x1, y, bar_h);
+  const std::string lo = "-" + FormatValue(range), hi = "+" + FormatValue(range);
+  d->PushClipRect({x0, area.y}, {x1, area.y + area.h}, true);
+  d->AddText({x0, y + bar_h + 2}, theme::kTextDim, lo.c_str());
+  d->AddText({x1 - ImGui::CalcTextSize(hi.c_str()).x, y + bar_h + 2}, theme::kTextDim, hi.c_str());
+  if (!overlay) {
+    const std::string mid_room = lo + hi;
+    const float room = x1 - x0 - ImGui::CalcTextSize(mid_room.c_str()).x - 24;
+    const std::string mid = FitText({"A - B, units: blue A better", "A better: blue", ""}, room);
+    d->AddText({0.5f * (x0 + x1) - 0.5f * ImGui::CalcTextSize(mid.c_str()).x, y + bar_h + 2}, theme::kTextDim, mid.c_str());
+    const std::string text = FitText({"A's error minus B's at the same place;  red where B is better", "red: B is better",
+                                      "red: B better"}, x1 - x0);
+    d->AddText({x0, y + bar_h + 4 + line}, theme::kTextDim, text.c_str());
+  }
+  d->PopClipRect();
+}
 
 void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
   const HeatRange r = CurrentHeatRange(c.model);
@@ -88,14 +125,18 @@ void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
   const bool locked = HeatLocked(c.model);
   const std::string what = std::string(ShowsBeforeResidual(c.model, 0, true) ? "before residual, " : "") +
                            (c.model.view.signed_error ? "signed, " : "");
-  const std::string text =
-      locked ? FitText({what + "scene units;  top locked at " + rel + " of the bbox diagonal (" + top + ")",
-                        "top locked at " + rel + " of bbox diagonal", "locked: " + rel + " of diag", "locked " + rel},
-                       x1 - x0)
-             : FitText({what + "scene units;  top " + top + " = " + rel + " of the bbox diagonal;  " + ModeText(c.model),
-                        "scene units;  top " + top + " = " + rel + " of bbox diagonal",
-                        "units;  top = " + rel + " of bbox diag", "top = " + rel + " of diag", rel},
-                       x1 - x0);
+  // The direction first: it says what the colours measure; the range's wording shrinks first.
+  const std::vector<std::string> dirs = DirectionText(c.model);
+  const std::vector<std::string> ranges =
+      locked ? std::vector<std::string>{what + "top locked at " + rel + " of the bbox diagonal (" + top + ")",
+                                        "top locked at " + rel + " of diag", "locked " + rel}
+             : std::vector<std::string>{what + "top " + top + " = " + rel + " of the bbox diagonal, " + ModeText(c.model),
+                                        "top " + top + " = " + rel + " of diag", "top " + rel};
+  std::vector<std::string> options;
+  for (const std::string& dir : dirs)
+    for (const std::string& range : ranges) options.push_back(dir + ";  " + range);
+  std::stable_sort(options.begin(), options.end(), [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
+  const std::string text = FitText(options, x1 - x0);
   d->PushClipRect({x0, area.y}, {x1, area.y + area.h}, true);
   d->AddText({x0, y + bar_h + 4 + line}, theme::kTextDim, text.c_str());
   d->PopClipRect();

@@ -101,12 +101,14 @@ void ViewMenu(PanelContext& c) {
 void StatusArea(PanelContext& c) {
   const float right = ImGui::GetWindowWidth() - 2 * ImGui::GetStyle().WindowPadding.x - 8;
   if (c.worker.busy()) {
-    // Longest first: the whole progress text, then without elapsed time and ETA, then the stage.
-    const std::string full = c.worker.label() + ": " + JobProgressText(c.worker);
-    const std::string stage = c.worker.label() + ": " + ProgressText(c.worker.progress());
+    // Longest first: the whole progress text, then shorter ones; the time left stays longest.
+    std::vector<std::string> texts = JobProgressTexts(c.worker);
+    texts.insert(texts.begin() + 1, JobStageText(c.worker));
+    texts.push_back(c.worker.label());
+    std::stable_sort(texts.begin(), texts.end(), [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
     const float bar = 180, cancel = ImGui::CalcTextSize("Cancel").x + 16;
     const float room = right - ImGui::GetCursorPosX() - 20 - bar - cancel - 24;
-    const std::string text = FitText({full, stage, c.worker.label()}, room);
+    const std::string text = FitText(texts, room);
     const float x = right - bar - cancel - ImGui::CalcTextSize(text.c_str()).x - 24;
     ImGui::SameLine(std::max(x, ImGui::GetCursorPosX() + 20));
     ImGui::TextUnformatted(text.c_str());

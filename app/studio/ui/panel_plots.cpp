@@ -43,8 +43,6 @@ void FrameMarks(const PlotArea& a, const CodingResult& r, int current) {
 
 // Polyline broken at every I-frame, so each GoF's drift reads as its own rising segment.
 void GofSeries(const PlotArea& a, const CodingResult& r, std::vector<double> y, ImU32 col) {
-  // Values above a locked axis are drawn at its top, so the line says "off the scale".
-  for (double& v : y) v = std::min(v, a.y1);
   std::vector<ImVec2> pts;
   auto flush = [&] {
     if (pts.size() > 1) a.draw->AddPolyline(pts.data(), int(pts.size()), col, 0, 2.0f);
@@ -92,11 +90,10 @@ void DrawDriftPlot(PanelContext& c) {
     const int n = m.frame_count();
     const DriftSeries da = DriftOf(r, !rb), db = DriftOf(rb, false);
     const double top = std::max(da.top, db.top);
-    // Locked, the axis is the heatmap's locked top: the same scale for every run.
-    const bool locked = HeatLocked(m);
-    const double y1 = locked ? LockedTop(m) : top > 0 ? 1.12 * top : 1;
-    PlotSpec spec{"Error per frame (drift)", "frame", locked ? "units, locked" : "scene units", -0.5,
-                  std::max(0.5, n - 0.5), 0, y1, true, {}};
+    // The axis follows the data (a locked heatmap top far above it would squeeze both curves
+    // into the bottom); the locked top is marked as a line when it is in range.
+    const double y1 = top > 0 ? 1.12 * top : 1;
+    PlotSpec spec{"Error per frame (drift)", "frame", "scene units", -0.5, std::max(0.5, n - 0.5), 0, y1, true, {}};
     if (rb) {
       spec.legend = {{"RMS A", theme::kPredicted}, {"RMS B", theme::kRunB}};
     } else {
@@ -108,6 +105,10 @@ void DrawDriftPlot(PanelContext& c) {
       PlotEmptyText(a, r ? "no source to compare with" : "encode to see the drift");
     } else {
       FrameMarks(a, *r, m.frame());
+      if (HeatLocked(m) && LockedTop(m) < a.y1) {  // where the heatmap's colours saturate
+        const float y = a.Map(0, LockedTop(m)).y;
+        for (float x = a.min.x; x < a.max.x; x += 8) a.draw->AddLine({x, y}, {std::min(x + 4, a.max.x), y}, theme::kTextDim);
+      }
       if (da.mean.size() == size_t(r->frame_count())) GofSeries(a, *r, da.mean, kMeanColor);
       if (da.rms.size() == size_t(r->frame_count())) GofSeries(a, *r, da.rms, theme::kPredicted);
       if (rb && db.rms.size() == size_t(rb->frame_count())) GofSeries(a, *rb, db.rms, theme::kRunB);

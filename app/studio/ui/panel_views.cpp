@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "app/studio/focus.h"
 #include "app/studio/frame_queries.h"
+#include "app/studio/image_content.h"
 #include "app/studio/model_queries.h"
 #include "app/studio/scene.h"
 #include "app/studio/ui/format.h"
@@ -42,42 +44,58 @@ std::string FrameLabel(const Model& m) {
   return "frame " + std::to_string(t);
 }
 
-Titles TitlesOf(const Model& m, ViewId v) {
-  const int side = std::max(0, Scene::SideOf(m, v));
+std::string MeanOf(const std::vector<float>* e) {
+  if (!e || e->empty()) return "";
+  double sum = 0;
+  size_t n = 0;
+  for (float v : *e)
+    if (std::isfinite(v)) sum += v, ++n;
+  return n ? "mean " + FormatValue(sum / double(n)) + " units" : "";
+}
+
+Titles DecodedTitles(const Model& m, int side) {
   const EncodedFrame* f = m.coded_frame(side);
+  if (!f) return {"Decoded  M'_t", "", "Decoded"};
+  std::string r = std::string(f->info.type == format::FrameType::kIntra ? "I-frame" : "P-frame") + "  |  GoF " +
+                  std::to_string(f->info.gof);
+  if (f->model) r += "  |  " + std::to_string(f->model->node_vertices.size()) + " nodes";
+  const bool intra = f->info.type == format::FrameType::kIntra;
+  if (ShowsBeforeResidual(m, side, false)) return {"Before residual  GT(M'_t-1)", r, "Before residual"};
+  return {intra ? "Decoded  M'_t" : "Predicted  M'_t", r, intra ? "Decoded" : "Predicted"};
+}
+
+Titles TitlesOf(const Model& m, ViewId v) {
+  const ImageContent content = ContentOf(m, v);
+  const int side = std::max(0, content.side);
+  const EncodedFrame* f = m.coded_frame(side);
+  const size_t t = size_t(m.frame());
+  const CodingResult* r = m.result_of(side);
   const std::string tag = RunTag(m, side);
-  if (!tag.empty() && v != ViewId::kSource) {
-    const bool error = v == ViewId::kError || v == ViewId::kErrorB;
-    std::string right = f ? std::string(f->info.type == format::FrameType::kIntra ? "I" : "P") : "";
-    if (f && f->model && !error) right += "  |  " + std::to_string(f->model->node_vertices.size()) + " nodes";
-    return {tag, right, tag.substr(0, tag.find(' ', 4))};
-  }
-  switch (v) {
-    case ViewId::kSource: {
+  switch (content.kind) {
+    case ImageKind::kNone: return {};
+    case ImageKind::kSource: {
       const Mesh* s = m.source_frame();
       return {"Source  M_t", s ? FrameLabel(m) + "  |  " + FormatCount(s->vertex_count()) + " verts" : "", "Source"};
     }
-    case ViewId::kDecoded:
-    case ViewId::kDecodedB: {
-      if (!f) return {"Decoded  M'_t", "", "Decoded"};
-      std::string r = std::string(f->info.type == format::FrameType::kIntra ? "I-frame" : "P-frame") + "  |  GoF " +
-                      std::to_string(f->info.gof);
-      if (f->model) r += "  |  " + std::to_string(f->model->node_vertices.size()) + " nodes";
-      const bool intra = f->info.type == format::FrameType::kIntra;
-      if (ShowsBeforeResidual(m, side, false)) return {"Before residual  GT(M'_t-1)", r, "Before residual"};
-      return {intra ? "Decoded  M'_t" : "Predicted  M'_t", r, intra ? "Decoded" : "Predicted"};
+    case ImageKind::kDecoded: {
+      if (tag.empty()) return DecodedTitles(m, side);
+      std::string right = f ? std::string(f->info.type == format::FrameType::kIntra ? "I" : "P") : "";
+      if (f && f->model) right += "  |  " + std::to_string(f->model->node_vertices.size()) + " nodes";
+      return {tag, right, tag.substr(0, tag.find(' ', 4))};
     }
-    case ViewId::kError:
-    case ViewId::kErrorB: {
-      std::string r;
-      if (const std::vector<float>* e = ShownErrors(m, side); e && !e->empty()) {
-        double sum = 0;
-        for (float v : *e) sum += std::isfinite(v) ? v : 0;
-        r = "mean " + FormatValue(sum / double(e->size())) + " units";
-      }
-      if (ShowsBeforeResidual(m, side, true)) return {"Error before residual", r, "Before res."};
-      return {"Error  |M'_t - M_t|", r, "Error"};
+    case ImageKind::kErrorDecoded: {
+      const std::string what = ShowsBeforeResidual(m, side, true) ? "Error before residual" : "decoded -> source";
+      if (!tag.empty()) return {tag.substr(0, tag.find(' ', 4)) + "  " + what, MeanOf(ShownErrors(m, side)), tag.substr(0, 1)};
+      return {"Error on M'_t:  " + what, MeanOf(ShownErrors(m, side)), "Decoded -> source"};
     }
+    case ImageKind::kErrorSource: {
+      const std::vector<float>* e = r && t < r->source_error.size() && !r->source_error[t].empty() ? &r->source_error[t] : nullptr;
+      if (!tag.empty()) return {tag.substr(0, tag.find(' ', 4)) + "  source -> decoded", MeanOf(e), tag.substr(0, 1)};
+      return {"Error on M_t:  source -> decoded", MeanOf(e), "Source -> decoded"};
+    }
+    case ImageKind::kDiff:
+      return {"A - B error" + std::string(content.diff_on_source ? " on M_t" : " on A's M'_t"), "blue: A better, red: B",
+              "A - B"};
   }
   return {};
 }
@@ -88,19 +106,28 @@ std::vector<std::string> EmptyReason(const PanelContext& c, ViewId v) {
   if (!m.sequence && !m.result)
     return c.worker.busy() ? std::vector<std::string>{"Loading..."}
                            : std::vector<std::string>{"Open a sequence (O) or drop it here", "Open (O)"};
-  if (v == ViewId::kSource) {
+  const ImageContent content = ContentOf(m, v);
+  if (content.kind == ImageKind::kSource) {
     if (m.source_frame()) return {};
     return {"No source sequence for this stream", "No source"};
   }
-  const int side = std::max(0, Scene::SideOf(m, v));
+  if (content.kind == ImageKind::kDiff) {
+    if (m.ab.valid() && m.ab.frame == m.frame()) return {};
+    return {"No errors to compare in this frame", "No errors"};
+  }
+  const int side = std::max(0, content.side);
   const EncodedFrame* f = m.coded_frame(side);
   if (!f) {
     if (side == 1 && m.result_b) return {"Run B has no frame " + std::to_string(m.frame()), "No frame"};
     if (c.worker.busy()) return {"Encoding..."};
     return {"Press Encode (E) to see the reconstruction", "Press Encode (E)", "Encode (E)"};
   }
-  if ((v == ViewId::kError || v == ViewId::kErrorB) && f->vertex_error.empty())
-    return {"No source to compare with", "No source"};
+  if (content.kind == ImageKind::kErrorDecoded && f->vertex_error.empty()) return {"No source to compare with", "No source"};
+  if (content.kind == ImageKind::kErrorSource) {
+    const CodingResult* r = m.result_of(side);
+    const size_t t = size_t(m.frame());
+    if (!r || t >= r->source_error.size() || r->source_error[t].empty()) return {"No source to compare with", "No source"};
+  }
   return {};
 }
 
@@ -157,7 +184,15 @@ void Footer(PanelContext& c, ViewId v, const Rect& r, bool any_error) {
       d->AddText({x, y + line + 2}, theme::kTextDim, "Draco I-frame: no key nodes");
     }
   } else if (any_error) {
-    DrawHeatLegend(c, r, /*overlay=*/false);
+    if (m.comparing() && m.view.ab_diff && !m.compare.flip) {  // B's half is the difference: two legends
+      const float half = std::floor(0.5f * r.w);
+      DrawHeatLegend(c, {r.x, r.y, half, r.h}, /*overlay=*/false);
+      DrawDiffLegend(c, {r.x + half, r.y, r.w - half, r.h}, /*overlay=*/false);
+    } else if (m.comparing() && m.view.ab_diff) {
+      DrawDiffLegend(c, r, /*overlay=*/false);
+    } else {
+      DrawHeatLegend(c, r, /*overlay=*/false);
+    }
   }
   d->PopClipRect();
 }
@@ -165,7 +200,8 @@ void Footer(PanelContext& c, ViewId v, const Rect& r, bool any_error) {
 // Rotate, pan, zoom and fit with the mouse over a view's image (the camera is shared).
 void CameraInput(Model& m, const Rect& img) {
   ImGuiIO& io = ImGui::GetIO();
-  if (ImGui::IsItemHovered() && io.MouseWheel != 0) m.camera.Zoom(std::pow(1.12f, io.MouseWheel));
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0)  // toward what is under the cursor
+    m.camera.ZoomToward(std::pow(1.12f, io.MouseWheel), io.MousePos.x - img.x, io.MousePos.y - img.y, int(img.w), int(img.h));
   if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) FitCamera(m);
   if (!ImGui::IsItemActive()) return;
   const ImVec2 d = io.MouseDelta;
@@ -173,7 +209,7 @@ void CameraInput(Model& m, const Rect& img) {
   const bool pan = io.MouseDown[ImGuiMouseButton_Right] || io.MouseDown[ImGuiMouseButton_Middle] ||
                    (io.MouseDown[ImGuiMouseButton_Left] && io.KeyShift);
   if (pan) m.camera.Pan(d.x, d.y, img.h);
-  else if (io.MouseDown[ImGuiMouseButton_Left]) m.camera.Rotate(d.x, d.y);
+  else if (io.MouseDown[ImGuiMouseButton_Left]) m.camera.RotateInView(d.x, d.y, img.h);
 }
 
 // Hover picks a node in the decoded view; a click (no drag) selects it or clears the selection.
@@ -188,12 +224,34 @@ void NodeInput(Model& m, const Rect& img, int side) {
     m.selected_node = m.hovered_side == side ? m.hovered_node : -1;
     m.selected_side = side;
   }
-  if (m.hovered_node >= 0 && m.hovered_side == side && !dragging && ImGui::IsItemHovered()) {
+  if (m.hovered_node >= 0 && m.hovered_side == side && !dragging && ImGui::IsItemHovered() && m.view.tooltips && !m.present) {
     const NodeInfo n = DescribeNode(m, m.hovered_node, side);
     const std::string cost = n.cost >= 0 ? "  |  removal cost " + FormatValue(n.cost) : "";
     ImGui::SetTooltip("node %d  |  %zu vertices%s%s", n.index, n.region_vertices, cost.c_str(),
                       m.selected_node == n.index && m.selected_side == side ? "  (selected)" : "\nclick to select");
   }
+}
+
+// The frame's worst point as a ring on the image (the glyph in 3D may be small or hidden), with
+// its distance when there is room.
+void WorstMarker(const Model& m, const Rect& img, int side) {
+  const WorstPoint* w = CurrentWorstPoint(m, side);
+  if (!m.view.show_worst || !w) return;
+  const glm::vec3 p = m.camera.WorldToPixel({w->position.x(), w->position.y(), w->position.z()}, int(img.w), int(img.h));
+  if (!(p.z > -1 && p.z < 1) || p.x < 0 || p.y < 0 || p.x > img.w || p.y > img.h) return;
+  ImDrawList* d = ImGui::GetWindowDrawList();
+  const ImVec2 c{img.x + p.x, img.y + p.y};
+  const ImU32 col = IM_COL32(255, 51, 217, 255);
+  d->PushClipRect({img.x, img.y}, {img.x + img.w, img.y + img.h}, true);
+  d->AddCircle(c, 11.0f, IM_COL32(0, 0, 0, 160), 0, 4.0f);
+  d->AddCircle(c, 11.0f, col, 0, 2.0f);
+  const std::string label = "worst " + FormatValue(w->distance);
+  const ImVec2 s = ImGui::CalcTextSize(label.c_str());
+  if (img.w > 4 * s.x && c.x + 15 + s.x < img.x + img.w && c.y - s.y > img.y) {
+    d->AddRectFilled({c.x + 13, c.y - s.y - 6}, {c.x + 17 + s.x, c.y - 4}, theme::kOverlayBg, 3.0f);
+    d->AddText({c.x + 15, c.y - s.y - 5}, col, label.c_str());
+  }
+  d->PopClipRect();
 }
 
 // One image of a column: its title, the picture, mouse input, and why it is empty if it is.
@@ -212,7 +270,9 @@ void DrawImage(PanelContext& c, ViewId v, const Rect& img, float title_y, bool* 
   d->AddImage(reinterpret_cast<ImTextureID>(static_cast<uintptr_t>(tex)), {img.x, img.y}, {img.x + img.w, img.y + img.h},
               {0, 1}, {1, 0});
   CameraInput(c.model, img);
-  if (v == ViewId::kDecoded || v == ViewId::kDecodedB) NodeInput(c.model, img, std::max(0, Scene::SideOf(c.model, v)));
+  const ImageContent content = ContentOf(c.model, v);
+  if (content.kind == ImageKind::kDecoded) NodeInput(c.model, img, content.side);
+  if (content.kind != ImageKind::kNone) WorstMarker(c.model, img, std::max(0, content.side));
   const std::vector<std::string> empty = EmptyReason(c, v);
   if (!empty.empty()) {
     const std::string text = FitText(empty, img.w - 16);
@@ -220,7 +280,7 @@ void DrawImage(PanelContext& c, ViewId v, const Rect& img, float title_y, bool* 
     d->PushClipRect({img.x, img.y}, {img.x + img.w, img.y + img.h}, true);
     d->AddText({img.x + std::max(4.0f, 0.5f * (img.w - s.x)), img.y + 0.5f * (img.h - s.y)}, theme::kTextDim, text.c_str());
     d->PopClipRect();
-  } else if (v == ViewId::kError || v == ViewId::kErrorB) {
+  } else if (content.error()) {
     *shows_error = true;
   }
 }
@@ -233,12 +293,17 @@ void DrawColumn(PanelContext& c, int column) {
   if (BeginFixedWindow(name.c_str(), r, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
     bool shows_error = false;
     DrawImage(c, ViewId(column), c.layout.images[size_t(column)], r.y, &shows_error);
-    if (column > 0 && c.layout.split) DrawImage(c, ViewId(column + 2), c.layout.images[size_t(column + 2)], r.y, &shows_error);
+    const Rect& second = c.layout.images[size_t(column + 2)];
+    if (column > 0 && !second.empty()) DrawImage(c, ViewId(column + 2), second, r.y, &shows_error);
     const Rect& footer = c.layout.footers[size_t(column)];
-    if (column == 2 && shows_error && footer.empty()) {
+    if (column == 2 && shows_error && footer.empty()) {  // small views: the legends as strips over them
       const Rect& a = c.layout.images[2];
-      const Rect& b = c.layout.split ? c.layout.images[4] : a;
-      DrawHeatLegend(c, {a.x, a.y, b.x + b.w - a.x, a.h}, /*overlay=*/true);
+      const Rect& b = c.layout.images[4];
+      const bool diff_a = ContentOf(c.model, ViewId::kError).kind == ImageKind::kDiff;
+      const bool diff_b = !b.empty() && ContentOf(c.model, ViewId::kErrorB).kind == ImageKind::kDiff;
+      if (diff_a) DrawDiffLegend(c, a, /*overlay=*/true);
+      else if (diff_b) DrawHeatLegend(c, a, /*overlay=*/true), DrawDiffLegend(c, b, /*overlay=*/true);
+      else DrawHeatLegend(c, b.empty() ? a : Rect{a.x, a.y, b.x + b.w - a.x, a.h}, /*overlay=*/true);
     }
     Footer(c, ViewId(column), footer, shows_error);
   }

@@ -28,6 +28,8 @@ struct UiRequests {
   bool export_runs = false;    // the run list as CSV
   bool export_nodes = false;   // the shown frame's key nodes as CSV (frame_queries.h NodesCsv)
   bool draco_reference = false;  // encode Draco all-intra at A's qp (the caption's ratio)
+  bool equal_rate_draco = false; // encode Draco all-intra at A's rate and compare the pair
+  bool fixed_rerun = false;      // re-encode A's and B's settings with fixed GoFs, compare them
   bool quit = false;
 };
 
@@ -51,6 +53,8 @@ void DrawStatsPanel(PanelContext& c);        // panel_stats.cpp
 void DrawViewsPanel(PanelContext& c);        // panel_views.cpp: three images, camera, picking
 // panel_legend.cpp: in the error view's footer, or (overlay) as a strip over its image.
 void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay);
+// panel_legend.cpp: the A - B view's diverging bar (blue: A better, red: B better), its range.
+void DrawDiffLegend(PanelContext& c, const Rect& area, bool overlay);
 // panel_legend.cpp: the node-cost colour bar (cheapest to dearest, log scale) at x, y on one
 // line of `width`; returns the x after it (x itself when there are no costs).
 float DrawNodeCostLegend(ImDrawList* d, float x, float y, float width, const std::vector<double>& costs);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/studio/coding_result.h"
 #include "app/studio/ui/format.h"
 
 namespace edmc::studio {
@@ -16,7 +17,7 @@ const char* StageLabel(Stage s) {
     case Stage::kPFrame: return "P-frame";
     case Stage::kEntropy: return "Entropy coding";
     case Stage::kDecoding: return "Decoding frame";
-    case Stage::kEvaluating: return "Measuring frame";
+    case Stage::kEvaluating: return "METRO, frame";
     case Stage::kIdle: return "Starting";
     case Stage::kDone: return "Finishing";
     case Stage::kKeyNodes: return "Optimising key nodes";
@@ -40,9 +41,10 @@ std::string ProgressText(const Progress& p) {
   }
   const bool per_frame = s != Stage::kEntropy && s != Stage::kIdle && s != Stage::kDone;
   if (!per_frame || total <= 0) return StageLabel(s);
+  const char* label = s == Stage::kEvaluating && p.iteration.load() == kHeatmapPass ? "Heatmaps, frame" : StageLabel(s);
   // snprintf rather than string concatenation: GCC 12 warns falsely (-Wrestrict) on the latter.
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%s %d of %d", StageLabel(s), std::min(done + 1, total), total);
+  std::snprintf(buf, sizeof buf, "%s %d of %d", label, std::min(done + 1, total), total);
   return buf;
 }
 
@@ -55,37 +57,7 @@ float ProgressFraction(const Progress& p) {
 
 namespace edmc::studio {
 
-float JobFraction(Stage s, int done, int total, int step, int steps, bool encodes) {
-  const float within = total > 0 ? std::clamp(float(done) / float(total), 0.0f, 1.0f) : 0.0f;
-  // [start, end) of each stage in the job; measured on CesiumMan and dancer, coding the frames
-  // takes ~85 % of an encode, METRO ~10 %.
-  float a = 0, b = 1;
-  switch (s) {
-    case Stage::kIFrame:
-    case Stage::kKeyNodes:
-    case Stage::kPFrame: a = 0, b = 0.85f; break;
-    case Stage::kEntropy: a = 0.85f, b = 0.86f; break;
-    case Stage::kDecoding: a = encodes ? 0.86f : 0.0f, b = encodes ? 0.90f : 0.4f; break;
-    case Stage::kEvaluating: a = encodes ? 0.90f : 0.4f, b = 1; break;
-    case Stage::kDone: a = b = 1; break;
-    case Stage::kIdle: a = b = 0; break;
-    case Stage::kLoading: break;
-  }
-  const float job = a + (b - a) * within;
-  return steps > 0 ? std::clamp((float(step) + job) / float(steps), 0.0f, 1.0f) : job;
-}
-
-float JobFraction(const Worker& w) {
-  const Progress& p = w.progress();
-  const std::string& l = w.label();
-  const bool encodes = l == "Encoding" || l == "RD sweep" || l == "Draco reference";
-  return JobFraction(Stage(p.stage.load()), p.done.load(), p.total.load(), w.step(), w.steps(), encodes);
-}
-
-double EtaSeconds(double elapsed, float fraction) {
-  if (!(fraction >= 0.03f) || elapsed < 0.5 || fraction >= 1) return -1;
-  return elapsed * (1 - fraction) / fraction;
-}
+float JobFraction(const Worker& w) { return w.fraction(); }
 
 namespace {
 std::string Rounded(double s) {
@@ -97,13 +69,31 @@ std::string Rounded(double s) {
 }
 }  // namespace
 
-std::string JobProgressText(const Worker& w) {
-  std::string text = ProgressText(w.progress());
-  if (w.steps() > 0) text += " (point " + std::to_string(std::min(w.step() + 1, w.steps())) + " of " + std::to_string(w.steps()) + ")";
-  const double elapsed = w.elapsed(), eta = EtaSeconds(elapsed, JobFraction(w));
-  text += "  |  " + Rounded(elapsed);
-  if (eta >= 0) text += ", about " + Rounded(eta) + " left";
+std::string JobStageText(const Worker& w) {
+  const std::string stage = ProgressText(w.progress());
+  const std::string& label = w.label();
+  // "Loading frame 3 of 10", not "Loading: Loading frame 3 of 10".
+  const bool says_it = stage.compare(0, label.find(' '), label, 0, label.find(' ')) == 0;
+  std::string text = says_it ? stage : label + ": " + stage;
+  if (w.steps() > 1) text += " (" + std::to_string(std::min(w.step() + 1, w.steps())) + " of " + std::to_string(w.steps()) + ")";
   return text;
 }
+
+std::string JobProgressText(const Worker& w) {
+  std::string text = JobStageText(w) + "  |  " + Rounded(w.elapsed());
+  if (const double eta = w.remaining(); eta >= 0) text += ", about " + Rounded(eta) + " left";
+  return text;
+}
+
+std::vector<std::string> JobProgressTexts(const Worker& w) {
+  const double eta = w.remaining();
+  const std::string left = eta >= 0 ? "about " + Rounded(eta) + " left" : Rounded(w.elapsed());
+  const std::string stage = ProgressText(w.progress());
+  char percent[16];
+  std::snprintf(percent, sizeof percent, "%.0f %%", 100 * w.fraction());
+  return {JobProgressText(w), stage + "  |  " + left, left, percent};
+}
+
+std::string RoundedSeconds(double s) { return Rounded(s); }
 
 }  // namespace edmc::studio

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "app/studio/worker.h"
 #include "codec/core/progress.h"
@@ -12,14 +13,17 @@ namespace edmc::studio {
 std::string ProgressText(const Progress& p);
 float ProgressFraction(const Progress& p);  // 0..1 within the stage
 
-// The share of a whole job done, 0..1: the stages of an encode (coding the frames, entropy,
-// decoding, measuring) weighted by their usual share of its time, a stream's decode and
-// measurement likewise, and a sweep's points (step i of n) each as one such job.
-float JobFraction(Stage stage, int done, int total, int step, int steps, bool encodes);
+// The share of the whole job done, 0..1, by its ETA model (eta.h: every stage it will still go
+// through, at learnt costs).
 float JobFraction(const Worker& worker);
-// Seconds left at this pace, -1 while too little is done to tell (under 3 % or half a second).
-double EtaSeconds(double elapsed, float fraction);
-// "P-frame 4 of 10 (point 2 of 8)  |  12 s, about 30 s left".
+// "Encoding: P-frame 4 of 10", "Loading frame 3 of 10", "RD sweep: METRO, frame 2 of 10 (3 of 13)".
+std::string JobStageText(const Worker& worker);
+// The same and "  |  12 s, about 30 s left" (the ETA over every stage still to come).
 std::string JobProgressText(const Worker& worker);
+// Longest first, for the room there is: JobProgressText, then the stage and the time left, the
+// time left alone, the share done.
+std::vector<std::string> JobProgressTexts(const Worker& worker);
+// "4.1 s", "12 s", "2 min 05 s".
+std::string RoundedSeconds(double s);
 
 }  // namespace edmc::studio

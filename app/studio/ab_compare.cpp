@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/studio/model.h"
 #include "codec/core/parallel.h"
 #include "codec/geometry/bvh.h"
 
@@ -23,7 +24,38 @@ std::vector<float> ErrorAtClosestPoints(const Mesh& at, const Mesh& b_mesh, cons
   return out;
 }
 
-void UpdateAbFrame(const CodingResult* a, const CodingResult* b, int t, uint64_t generation, AbFrame* ab) {
+std::vector<float> SmoothOverRings(const Mesh& mesh, std::vector<float> values, int rings) {
+  if (values.size() != mesh.vertex_count() || rings <= 0) return values;
+  // Each vertex's one-ring, once: the edges of the faces (a vertex counts each neighbour once
+  // per face it shares, which weighs the neighbours along more faces a little more).
+  std::vector<std::vector<uint32_t>> ring(values.size());
+  for (const Face& f : mesh.faces)
+    for (int k = 0; k < 3; ++k)
+      if (f[k] < ring.size() && f[(k + 1) % 3] < ring.size()) ring[f[k]].push_back(f[(k + 1) % 3]), ring[f[(k + 1) % 3]].push_back(f[k]);
+  std::vector<float> next(values.size());
+  for (int it = 0; it < rings; ++it) {
+    for (size_t v = 0; v < values.size(); ++v) {
+      double sum = std::isfinite(values[v]) ? values[v] : 0;
+      int n = std::isfinite(values[v]) ? 1 : 0;
+      for (uint32_t u : ring[v])
+        if (std::isfinite(values[u])) sum += values[u], ++n;
+      next[v] = n ? float(sum / n) : values[v];
+    }
+    values.swap(next);
+  }
+  return values;
+}
+
+float DiffRange(const std::vector<float>& diff) {
+  std::vector<float> mag;
+  mag.reserve(diff.size());
+  for (float d : diff)
+    if (std::isfinite(d)) mag.push_back(std::abs(d));
+  return float(NiceNearest(RobustMax(mag)));
+}
+
+void UpdateAbFrame(const CodingResult* a, const CodingResult* b, int t, uint64_t generation, const Mesh* source,
+                   AbFrame* ab) {
   if (ab->generation == generation && ab->a == a && ab->b == b && (ab->frame == t || (ab->frame < 0 && ab->tried == t))) return;
   *ab = AbFrame{};
   ab->generation = generation, ab->a = a, ab->b = b, ab->tried = t;
@@ -33,12 +65,17 @@ void UpdateAbFrame(const CodingResult* a, const CodingResult* b, int t, uint64_t
   if (fa.vertex_error.size() != fa.mesh.vertex_count() || fb.vertex_error.size() != fb.mesh.vertex_count()) return;
   ab->frame = t;
   ab->b_on_a = ErrorAtClosestPoints(fa.mesh, fb.mesh, fb.vertex_error);
-  ab->diff_decoded.resize(ab->b_on_a.size());
-  for (size_t v = 0; v < ab->b_on_a.size(); ++v) ab->diff_decoded[v] = fa.vertex_error[v] - ab->b_on_a[v];
+  std::vector<float> diff(ab->b_on_a.size());
+  for (size_t v = 0; v < diff.size(); ++v) diff[v] = fa.vertex_error[v] - ab->b_on_a[v];
+  ab->diff_decoded = SmoothOverRings(fa.mesh, std::move(diff), kDiffRings);
+  ab->range_decoded = DiffRange(ab->diff_decoded);
   const size_t u = size_t(t);
-  if (u < a->source_error.size() && u < b->source_error.size() && a->source_error[u].size() == b->source_error[u].size()) {
-    ab->diff_source.resize(a->source_error[u].size());
-    for (size_t v = 0; v < ab->diff_source.size(); ++v) ab->diff_source[v] = a->source_error[u][v] - b->source_error[u][v];
+  if (source && u < a->source_error.size() && u < b->source_error.size() &&
+      a->source_error[u].size() == b->source_error[u].size() && a->source_error[u].size() == source->vertex_count()) {
+    std::vector<float> d(a->source_error[u].size());
+    for (size_t v = 0; v < d.size(); ++v) d[v] = a->source_error[u][v] - b->source_error[u][v];
+    ab->diff_source = SmoothOverRings(*source, std::move(d), kDiffRings);
+    ab->range_source = DiffRange(ab->diff_source);
   }
 }
 

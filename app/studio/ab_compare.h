@@ -21,8 +21,9 @@ struct AbFrame {
   int frame = -1;             // the frame compared, -1 when it could not be (no errors)
   int tried = -1;             // the frame last asked for
   std::vector<float> b_on_a;        // per vertex of A's M'_t: B's decoded_to_source error there
-  std::vector<float> diff_decoded;  // per vertex of A's M'_t: A's error - B's (< 0: A is better)
-  std::vector<float> diff_source;   // per source vertex: A's source_to_decoded - B's
+  std::vector<float> diff_decoded;  // per vertex of A's M'_t: A's error - B's (< 0: A is better), smoothed
+  std::vector<float> diff_source;   // per source vertex: A's source_to_decoded - B's, smoothed
+  float range_decoded = 0, range_source = 0;  // DiffRange of each
   bool valid() const { return frame >= 0; }
 };
 
@@ -30,12 +31,22 @@ struct AbFrame {
 // (barycentric over the closest triangle's corners).
 std::vector<float> ErrorAtClosestPoints(const Mesh& at, const Mesh& b_mesh, const std::vector<float>& b_error);
 
-// Brings `ab` up to date for frame t of the pair (a, b); clears it when either has no errors.
-void UpdateAbFrame(const CodingResult* a, const CodingResult* b, int t, uint64_t generation, AbFrame* ab);
+// Each value replaced by the mean over its neighbours, `rings` times (about that many rings of
+// neighbours deep): per-vertex errors at quantisation level are noise, their difference more so;
+// smoothed, the regions where one run is better show.
+std::vector<float> SmoothOverRings(const Mesh& mesh, std::vector<float> values, int rings);
+inline constexpr int kDiffRings = 4;
 
-// The symmetric range the A - B view uses: half the heatmap's top, so a difference of half the
-// scale is full colour.
-inline float DiffRange(float heat_top) { return 0.5f * heat_top; }
+// Brings `ab` up to date for frame t of the pair (a, b) (source: the source frame, for the
+// difference on it); clears it when either has no errors. The differences are smoothed over
+// kDiffRings rings; b_on_a is not.
+void UpdateAbFrame(const CodingResult* a, const CodingResult* b, int t, uint64_t generation, const Mesh* source,
+                   AbFrame* ab);
+
+// The symmetric range the A - B view uses: the 98th percentile of |A - B| in the frame, to the
+// nearest 1-2-5 step (differences are a fraction of the errors: the heatmap's top would leave
+// them grey). 0 without values.
+float DiffRange(const std::vector<float>& diff);
 
 struct Versus {
   std::string name;       // "node 12" or "arms"

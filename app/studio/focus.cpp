@@ -58,7 +58,7 @@ bool FocusWorstPoint(Model& m, int side) {
   std::vector<uint32_t> part;
   for (size_t v = 0; v < mesh->vertex_count(); ++v)
     if ((mesh->positions[v] - w->position).norm() <= near) part.push_back(uint32_t(v));
-  if (!LookAtPart(m, mesh->positions, mesh->faces, part, float(0.08 * m.diag()))) return false;
+  if (!LookAtPart(m, mesh->positions, mesh->faces, part, float(0.12 * m.diag()))) return false;
   // The control region the point lies in: that of the decoded vertex nearest to it.
   if (const GofOverlay* o = m.overlay(side); o && f) {
     size_t best = SIZE_MAX;

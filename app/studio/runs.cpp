@@ -110,9 +110,9 @@ std::string RunSeriesKey(const Run& run) {
   }
   // What every deformation curve shares; then its free axis is left out of the key: the step
   // for a fixed-step residual run (a residual curve), else the node count (a node-count curve).
-  std::snprintf(buf, sizeof buf, "g%d q%d l%d rt%d b%d d%g %s k%d lam%g e%g", s.gof_size, s.iframe.qp, s.iframe.level,
-                int(s.rt_coding), s.binding_q, double(s.max_drift_over_diag), NodeLayoutName(s.node_layout),
-                int(s.key_frame), s.lambda, double(s.max_error_over_diag));
+  std::snprintf(buf, sizeof buf, "g%d q%d l%d rt%d b%d d%g %s k%d lam%g e%g md%d", s.gof_size, s.iframe.qp,
+                s.iframe.level, int(s.rt_coding), s.binding_q, double(s.max_drift_over_diag), NodeLayoutName(s.node_layout),
+                int(s.key_frame), s.lambda, double(s.max_error_over_diag), int(s.mode_decision));
   if (ResidualStepRun(run)) return "res " + std::string(buf) + " n" + std::to_string(s.nodes);
   return "ed " + std::string(buf) + " r" + ResidualName(s);
 }

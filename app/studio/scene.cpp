@@ -222,7 +222,7 @@ void Scene::UploadWorst(const Model& model, int side) {
   const uint64_t key = w ? Key(model.result_generation * 2 + uint64_t(side), model.frame()) ^ uint64_t(model.view.node_scale * 1000) : 0;
   if (key == c.worst_key) return;
   c.worst_key = key;
-  c.has_worst = w && c.worst.Update(w->position.data(), 1, nullptr, 2.2f * NodeRadius(model), nullptr, render::palette::kWorst).ok();
+  c.has_worst = w && c.worst.Update(w->position.data(), 1, nullptr, 1.3f * NodeRadius(model), nullptr, render::palette::kWorst).ok();
 }
 
 Scene::ViewState Scene::StateOf(const Model& model, ViewId view) const {
@@ -254,6 +254,7 @@ Scene::ViewState Scene::StateOf(const Model& model, ViewId view) const {
   }
   if (content.kind == ImageKind::kDiff) {
     s.heat_key = diff_key_;
+    s.heat_max = content.diff_on_source ? model.ab.range_source : model.ab.range_decoded;
     return s;
   }
   const CodedSide& c = sides_[s.side];
@@ -350,7 +351,8 @@ void Scene::Draw(const Model& model, ViewId view) {
       break;
     case ImageKind::kDiff:
       if (diff_key_) {
-        const float range = DiffRange(CurrentHeatRange(model).max);
+        const float r = content.diff_on_source ? model.ab.range_source : model.ab.range_decoded;
+        const float range = r > 0 ? r : 1e-6f;
         style.color_mode = render::ColorMode::kScalar;
         style.scalar_min = -range;
         style.scalar_max = range;

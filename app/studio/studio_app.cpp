@@ -139,6 +139,11 @@ void StudioApp::BeforeFrame(Platform& platform) {
   Pump();
 }
 
+uint64_t StudioApp::ShownGof() const {
+  const EncodedFrame* f = model_.coded_frame();
+  return f ? (model_.result_generation << 32) | f->info.gof : UINT64_MAX;
+}
+
 void StudioApp::Pump() {
   worker_.Poll();  // the ETA sees every stage, and learns from every job that ends
   queue_.RunAll();
@@ -146,16 +151,14 @@ void StudioApp::Pump() {
   // A against B at the same places (the A - B view, the per-region table): once per frame shown.
   const bool ab = model_.comparing();
   UpdateAbFrame(ab ? model_.result.get() : nullptr, ab ? model_.result_b.get() : nullptr, model_.frame(),
-                model_.result_generation, &model_.ab);
+                model_.result_generation, model_.source_frame(), &model_.ab);
   if (model_.recent != recent_saved_) {
     recent_saved_ = model_.recent;
     if (on_recent_changed) on_recent_changed(model_.recent);
   }
   // Key nodes are numbered per GoF: a selection does not carry over to the next GoF's nodes.
-  const EncodedFrame* f = model_.coded_frame();
-  const uint64_t gof = f ? (model_.result_generation << 32) | f->info.gof : UINT64_MAX;
-  if (gof != shown_gof_) model_.selected_node = -1;
-  shown_gof_ = gof;
+  if (ShownGof() != shown_gof_) model_.selected_node = -1;
+  shown_gof_ = ShownGof();
   if (!requests_.open.empty() && !worker_.busy()) {
     StartOpen(model_, worker_, requests_.open, FrameRange{});
     requests_.open.clear();
@@ -178,7 +181,10 @@ void StudioApp::Pump() {
     draco_tried_.insert(qp);
     (void)StartDracoReference(model_, worker_, qp);
   }
-  if (pending_focus_ && free && !pending_equal_rate_ && !worker_.busy() && queue_.pending() == 0) ApplyStartupFocus();
+  if (pending_focus_ && free && !pending_equal_rate_ && !worker_.busy() && queue_.pending() == 0) {
+    ApplyStartupFocus();
+    shown_gof_ = ShownGof();  // the selection it made belongs to the frame it went to
+  }
   // A video asked for in the window waits for the Draco reference its caption needs.
   if (deferred_video_ && !worker_.busy() && queue_.pending() == 0 && !recording()) {
     const bool turntable = deferred_video_ == 2;
@@ -238,7 +244,7 @@ void StudioApp::Frame(Platform& platform) {
   ImGui::Render();
   const bool ab = model_.comparing();  // the frame may have moved on in DrawUi (playback)
   UpdateAbFrame(ab ? model_.result.get() : nullptr, ab ? model_.result_b.get() : nullptr, model_.frame(),
-                model_.result_generation, &model_.ab);
+                model_.result_generation, model_.source_frame(), &model_.ab);
   scene_->Render(model_);
   const glm::mat4 view = model_.camera.View();
   // Recording wants every frame anti-aliased, however the camera moves.

@@ -75,6 +75,7 @@ class StudioApp {
   int WantedDracoQp() const;
   bool DracoReferenceWanted() const;
   void ApplyStartupFocus();
+  uint64_t ShownGof() const;  // (result, GoF) of the frame shown
   void ApplyStartupView();
   std::string NewScreenshotPath(const std::string& what) const;
   void ExportRuns();

@@ -77,7 +77,9 @@ inline std::shared_ptr<const LoadedSequence> GeneratedFigure(int frames) {
 // A coding result made up in code (no encoder run), so the golden images depend on the studio and
 // the renderer only, not on how well the solver of the day predicts: every GoF of `gof` frames
 // starts with the exact source frame (I), and each P-frame is the source pushed off along a
-// fixed pattern that grows with its place in the GoF (drift). 24 key nodes per GoF.
+// fixed pattern that grows with its place in the GoF (drift). 24 key nodes per GoF. The source
+// side (source_to_decoded) is the same distances on the source's vertices, doubled on its
+// left half (x < 0): missing surface where the two directions differ.
 inline std::shared_ptr<const CodingResult> SyntheticResult(const LoadedSequence& seq, int gof) {
   auto r = std::make_shared<CodingResult>();
   std::shared_ptr<const GofModel> model;
@@ -103,6 +105,9 @@ inline std::shared_ptr<const CodingResult> SyntheticResult(const LoadedSequence&
       f.vertex_error.push_back(d.norm());
       sq += d.squaredNorm(), worst = std::max(worst, double(d.norm()));
     }
+    std::vector<float> on_source = f.vertex_error;
+    for (size_t v = 0; v < on_source.size(); ++v) on_source[v] *= seq.frames[t].positions[v].x() < 0 ? 2.0f : 1.0f;
+    r->source_error.push_back(std::move(on_source));
     FrameError e;
     e.rms_source_to_decoded = e.rms_decoded_to_source = e.rms_sym = std::sqrt(sq / double(f.mesh.vertex_count()));
     e.hausdorff = worst;
@@ -122,7 +127,7 @@ inline std::shared_ptr<const CodingResult> SyntheticResult(const LoadedSequence&
   r->summary.rmse_seq = rms_sum / double(seq.frames.size());
   r->summary.rmse_seq_over_diag = r->summary.rmse_seq / seq.diag;
   r->summary.hausdorff_over_diag = r->summary.hausdorff / seq.diag;
-  PrepareDerivedData(r.get());
+  PrepareDerivedData(r.get(), &seq.frames);
   return r;
 }
 
@@ -185,6 +190,87 @@ inline void ExpectGolden(const render::Image& actual, const std::string& name) {
 
 namespace edmc::studio {
 
+// Calls f(top_left, bottom_right, clip) for every quad of the font atlas's texture in the last
+// rendered frame: two triangles (v, v+1, v+2), (v, v+2, v+3), as ImGui writes glyphs and
+// rectangles. Walking the indices by that pattern keeps step over triangles, lines and fringes
+// that share the texture (a header's arrow is one triangle).
+template <typename F>
+void ForEachAtlasQuad(F f) {
+  ImDrawData* data = ImGui::GetDrawData();
+  ImFontAtlas* atlas = ImGui::GetIO().Fonts;
+  for (int l = 0; data && l < data->CmdListsCount; ++l) {
+    const ImDrawList* dl = data->CmdLists[l];
+    int quad = 0;
+    for (const ImDrawCmd& cmd : dl->CmdBuffer) {
+      if (cmd.UserCallback || cmd.TextureId != atlas->TexID) continue;
+      const ImDrawIdx* idx = &dl->IdxBuffer[int(cmd.IdxOffset)];
+      for (unsigned k = 0; k + 3 <= cmd.ElemCount;) {
+        const bool is_quad = k + 6 <= cmd.ElemCount && idx[k + 1] == idx[k] + 1 && idx[k + 2] == idx[k] + 2 &&
+                             idx[k + 3] == idx[k] && idx[k + 4] == idx[k + 2] && idx[k + 5] == idx[k] + 3;
+        if (!is_quad) {
+          k += 3;
+          continue;
+        }
+        f(dl->VtxBuffer[int(cmd.VtxOffset + idx[k])], dl->VtxBuffer[int(cmd.VtxOffset + idx[k + 2])], cmd.ClipRect, l, quad++);
+        k += 6;
+      }
+    }
+  }
+}
+
+// Text cut short sideways in the last rendered frame: a glyph whose quad the GPU clip rectangle
+// crosses, or that ImGui trimmed on the CPU (its texture rectangle is part of a glyph's, as
+// ImFont::RenderText leaves a glyph cut by a fine clip rectangle: buttons, table cells, the
+// progress bar). Returns a description of the first few ("'G' at 120,40 cut at 124"), empty
+// when all text fits. Vertical cuts are not counted: scrolled panels clip rows on purpose.
+inline std::vector<std::string> CutText() {
+  if (!ImGui::GetDrawData()) return {"no draw data"};
+  std::vector<const ImFontGlyph*> glyphs;
+  for (ImFont* f : ImGui::GetIO().Fonts->Fonts)
+    for (const ImFontGlyph& g : f->Glyphs)
+      if (g.Visible) glyphs.push_back(&g);
+  // The glyph whose texture rectangle holds (u, v) on its top row, and whether u is its left edge.
+  auto glyph_of = [&](float u, float v, bool* exact) -> const ImFontGlyph* {
+    const ImFontGlyph* inside = nullptr;
+    for (const ImFontGlyph* g : glyphs) {
+      if (std::abs(g->V0 - v) > 1e-6f || u < g->U0 - 1e-6f || u > g->U1 + 1e-6f) continue;
+      if (std::abs(g->U0 - u) < 1e-6f) return *exact = true, g;
+      if (u < g->U1 - 1e-6f) inside = g;
+    }
+    *exact = false;
+    return inside;
+  };
+  // Every glyph (to name the string a cut one belongs to), and the cut ones.
+  struct Seen {
+    int list, quad;
+    float y;
+    unsigned ch;
+  };
+  std::vector<Seen> all, cut;
+  std::vector<ImVec4> cut_clip;
+  ForEachAtlasQuad([&](const ImDrawVert& a, const ImDrawVert& c, const ImVec4& clip, int list, int quad) {
+    bool exact = false;
+    const ImFontGlyph* g = glyph_of(a.uv.x, a.uv.y, &exact);
+    if (!g) return;
+    all.push_back({list, quad, a.pos.y, g->Codepoint});
+    if (c.pos.y <= clip.y || a.pos.y >= clip.w) return;  // scrolled away
+    const bool trimmed = !exact || c.uv.x < g->U1 - 1e-6f;
+    const bool outside = c.pos.x > clip.x + 0.5f && a.pos.x < clip.z - 0.5f && (a.pos.x < clip.x - 0.5f || c.pos.x > clip.z + 0.5f);
+    if (trimmed || outside) cut.push_back(all.back()), cut_clip.push_back(clip);
+  });
+  std::vector<std::string> out;
+  for (size_t i = 0; i < cut.size() && out.size() < 8; ++i) {
+    std::string text;
+    for (const Seen& s : all)
+      if (s.list == cut[i].list && std::abs(s.quad - cut[i].quad) <= 24 && std::abs(s.y - cut[i].y) < 6) text += char(s.ch);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "'%c' of \"%s\" cut at x %.0f..%.0f (y %.0f)", char(cut[i].ch), text.c_str(), cut_clip[i].x,
+                  cut_clip[i].z, cut[i].y);
+    if (out.empty() || out.back() != buf) out.push_back(buf);
+  }
+  return out;
+}
+
 // Text drawn over other text in the last rendered frame: every glyph quad of the font atlas
 // (from ImGui's draw data, clipped as the GPU clips it) that overlaps another glyph of a
 // different string by more than a pixel each way. Returns a description of the first few
@@ -196,34 +282,19 @@ inline std::vector<std::string> OverlappingText() {
     unsigned ch;
   };
   std::vector<Glyph> glyphs;
-  ImDrawData* data = ImGui::GetDrawData();
-  ImFontAtlas* atlas = ImGui::GetIO().Fonts;
-  if (!data) return {"no draw data"};
+  if (!ImGui::GetDrawData()) return {"no draw data"};
   // The top-left UV of every glyph of every font: a quad starting there is that glyph.
   std::map<std::pair<float, float>, unsigned> glyph_uv;
-  for (ImFont* f : atlas->Fonts)
+  for (ImFont* f : ImGui::GetIO().Fonts->Fonts)
     for (const ImFontGlyph& g : f->Glyphs)
       if (g.Visible) glyph_uv[{g.U0, g.V0}] = g.Codepoint;
-  for (int l = 0; l < data->CmdListsCount; ++l) {
-    const ImDrawList* dl = data->CmdLists[l];
-    int quad = 0;
-    for (const ImDrawCmd& cmd : dl->CmdBuffer) {
-      if (cmd.UserCallback || cmd.TextureId != atlas->TexID) {
-        quad += int(cmd.ElemCount / 6);
-        continue;
-      }
-      for (unsigned i = 0; i + 6 <= cmd.ElemCount; i += 6, ++quad) {
-        const ImDrawIdx* idx = &dl->IdxBuffer[int(cmd.IdxOffset + i)];
-        const ImDrawVert& a = dl->VtxBuffer[int(cmd.VtxOffset + idx[0])];
-        const ImDrawVert& c = dl->VtxBuffer[int(cmd.VtxOffset + idx[2])];
-        auto it = glyph_uv.find({a.uv.x, a.uv.y});
-        if (it == glyph_uv.end()) continue;
-        Glyph g{std::max(a.pos.x, cmd.ClipRect.x), std::max(a.pos.y, cmd.ClipRect.y), std::min(c.pos.x, cmd.ClipRect.z),
-                std::min(c.pos.y, cmd.ClipRect.w), l, quad, it->second};
-        if (g.x1 - g.x0 > 1 && g.y1 - g.y0 > 1) glyphs.push_back(g);
-      }
-    }
-  }
+  ForEachAtlasQuad([&](const ImDrawVert& a, const ImDrawVert& c, const ImVec4& clip, int list, int quad) {
+    auto it = glyph_uv.find({a.uv.x, a.uv.y});
+    if (it == glyph_uv.end()) return;
+    Glyph g{std::max(a.pos.x, clip.x), std::max(a.pos.y, clip.y), std::min(c.pos.x, clip.z), std::min(c.pos.y, clip.w), list,
+            quad, it->second};
+    if (g.x1 - g.x0 > 1 && g.y1 - g.y0 > 1) glyphs.push_back(g);
+  });
   std::vector<std::string> out;
   for (size_t i = 0; i < glyphs.size() && out.size() < 8; ++i)
     for (size_t j = i + 1; j < glyphs.size() && out.size() < 8; ++j) {

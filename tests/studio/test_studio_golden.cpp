@@ -7,6 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "app/studio/frame_queries.h"
+#include "app/studio/eta.h"
+
+#include <atomic>
+#include <thread>
 #include "tests/studio/studio_env.h"
 
 namespace edmc::studio {
@@ -233,9 +237,26 @@ TEST(StudioText, DetectorFindsTextOverText) {
   }
 }
 
-// No text is drawn over other text at any window size from 1024x600 up, single run or compared,
-// with the built-in font (the goldens') and with the UI's TrueType font.
-TEST(StudioText, NeverOverlapsFrom1024x600Up) {
+// A job that holds the worker at "P-frame 9 of 10" until released: the progress texts of the
+// menu bar and the encoder panel at their longest.
+struct HeldJob {
+  std::atomic<bool> release{false};
+  void Start(Worker& w, const char* label, Stage stage) {
+    JobPlan plan = JobPlan::Of({JobPart::kCode, JobPart::kDecode, JobPart::kMeasure, JobPart::kHeatmaps});
+    plan.frames = 10;
+    w.Start(label, [this, stage](Progress& p, RunQueue&) {
+      p.Set(stage, 8, 10);
+      while (!release.load()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }, {}, plan);
+  }
+  ~HeldJob() { release.store(true); }
+};
+
+// No text is drawn over other text, and no label is cut short, at any window size from
+// 1024x600 up, single run or compared (with A - B and a region selected), with the built-in
+// font (the goldens') and with the UI's TrueType font; at 1024x600 and 1600x900 also while a
+// job runs (its progress and ETA texts) and while a sequence loads.
+TEST(StudioText, NeverOverlapsNorCutFrom1024x600Up) {
   for (bool ttf : {false, true})
     for (auto [w, h] : {std::pair{1024, 600}, {1280, 720}, {1600, 900}, {1920, 1080}}) {
       StudioEnv env;
@@ -248,14 +269,55 @@ TEST(StudioText, NeverOverlapsFrom1024x600Up) {
       auto app = StudioApp::Create(o);
       ASSERT_TRUE(app.ok());
       env.app = std::move(*app);
+      const std::string where = std::to_string(w) + "x" + std::to_string(h) + (ttf ? " DejaVu" : " built-in font");
       for (bool compare : {false, true}) {
         CompareTwoRuns(env, 3);
-        env.app->model().SetCompare(compare);
-        env.Frames(3);
-        EXPECT_EQ(OverlappingText(), std::vector<std::string>{})
-            << w << "x" << h << (ttf ? " DejaVu" : " built-in font") << (compare ? ", A/B" : "");
+        Model& m = env.app->model();
+        m.SetCompare(compare);
+        m.view.ab_diff = compare;
+        env.Frames(1);
+        if (compare) SelectNextWorseRegion(m);
+        env.Frames(2);
+        EXPECT_EQ(OverlappingText(), std::vector<std::string>{}) << where << (compare ? ", A/B" : "");
+        EXPECT_EQ(CutText(), std::vector<std::string>{}) << where << (compare ? ", A/B" : "");
       }
+      if (w != 1024 && w != 1600) continue;
+      {
+        HeldJob job;
+        job.Start(env.app->worker(), "Encoding", Stage::kPFrame);
+        std::this_thread::sleep_for(std::chrono::milliseconds(600));  // long enough for an ETA
+        env.Frames(3);
+        EXPECT_EQ(CutText(), std::vector<std::string>{}) << where << ", encoding";
+        EXPECT_EQ(OverlappingText(), std::vector<std::string>{}) << where << ", encoding";
+      }
+      env.app->worker().Wait();
+      env.app->model().SetSequence(nullptr);
+      {
+        HeldJob job;
+        job.Start(env.app->worker(), "Loading", Stage::kLoading);
+        env.Frames(3);
+        EXPECT_EQ(CutText(), std::vector<std::string>{}) << where << ", loading";
+      }
+      env.app->worker().Wait();
+      env.RunUntilIdle();
     }
+}
+
+// The cut-text check itself: a label wider than its button is found, one that fits is not.
+TEST(StudioText, DetectorFindsCutLabels) {
+  if (!render::HeadlessContext::DisplayAvailable()) GTEST_SKIP() << "no EGL display on this machine";
+  auto p = HeadlessPlatform::Create(PlatformOptions{320, 200, false});
+  ASSERT_TRUE(p.ok()) << p.error();
+  for (float width : {240.0f, 60.0f}) {
+    (*p)->NewFrame();
+    ImGui::SetNextWindowPos({0, 0});
+    ImGui::SetNextWindowSize({320, 200});
+    ImGui::Begin("t");
+    ImGui::Button("Worst in GoF (Shift+G)", {width, 0});
+    ImGui::End();
+    ImGui::Render();
+    EXPECT_EQ(CutText().empty(), width > 100) << width;
+  }
 }
 
 }  // namespace

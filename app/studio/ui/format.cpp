@@ -57,4 +57,16 @@ std::string FormatPercent(double fraction) {
   return buf;
 }
 
+int ColumnExponent(double largest) {
+  if (!(largest > 0) || !std::isfinite(largest)) return 0;
+  return int(std::floor(std::log10(largest))) - 1;
+}
+
+std::string FormatInUnits(double v, int exponent) {
+  char buf[32];
+  if (!std::isfinite(v)) return v > 0 ? "inf" : "-";
+  std::snprintf(buf, sizeof buf, "%.3g", v / std::pow(10.0, exponent));
+  return buf;
+}
+
 }  // namespace edmc::studio

@@ -10,6 +10,15 @@ std::string FitText(const std::vector<std::string>& longest_first, float width) 
   return longest_first.empty() ? std::string() : longest_first.back();
 }
 
+void SameLineIfFits(float width) {
+  ImGui::SameLine();
+  if (ImGui::GetContentRegionAvail().x < width) ImGui::NewLine();
+}
+
+float CheckboxWidth(const char* label) {
+  return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label).x;
+}
+
 bool BeginFixedWindow(const char* name, const Rect& r, int extra_flags) {
   ImGui::SetNextWindowPos({r.x, r.y});
   ImGui::SetNextWindowSize({r.w, r.h});

@@ -18,8 +18,7 @@ void LockControls(Model& m) {
   bool locked = HeatLocked(m);
   if (ImGui::Checkbox("Lock top at", &locked)) {
     v.heat_lock = locked ? HeatLock::kOn : HeatLock::kOff;
-    if (locked && v.lock_fraction <= 0 && m.result && m.diag() > 0)
-      v.lock_fraction = std::max(1e-6, double(m.result->sequence_error_scale) / m.diag());
+    if (locked && v.lock_fraction <= 0) RefitLock(m);
   }
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("The same colour scale for every run (and the drift plot's axis).\n"
@@ -30,8 +29,20 @@ void LockControls(Model& m) {
   if (ImGui::InputDouble("% diag", &percent, 0, 0, "%.4g", ImGuiInputTextFlags_EnterReturnsTrue) && percent > 0) {
     v.lock_fraction = std::min(percent, 100.0) / 100;
     v.heat_lock = HeatLock::kOn;
+    v.lock_typed = true;
   }
-  if (v.heat_lock == HeatLock::kAuto) ImGui::TextDisabled("auto: locked while comparing");
+  if (v.heat_lock == HeatLock::kAuto) {
+    ImGui::TextDisabled("%s", FitText({"auto: locked while comparing", "auto: comparing"},
+                                      ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("Fit to data").x - 24).c_str());
+    ImGui::SameLine();
+  }
+  if (ImGui::SmallButton("Fit to data")) {
+    v.lock_typed = false;
+    RefitLock(m);
+  }
+  if (ImGui::IsItemHovered() && v.tooltips)
+    ImGui::SetTooltip("The 98th percentile of the shown run's (and B's) vertex errors, both directions,\n"
+                      "to the nearest 1-2-5 step of the bbox diagonal");
 }
 
 void ColourControls(Model& m) {
@@ -47,10 +58,27 @@ void ColourControls(Model& m) {
                       "bulges out (+, red) or sinks in (-, blue)");
 }
 
+// Which way the heatmap measures: the brief's two directions, or both side by side (I).
+void DirectionControls(Model& m) {
+  ViewSettings& v = m.view;
+  int side = int(v.error_side);
+  const char* names[] = {"On M'_t: decoded -> source", "On M_t: source -> decoded", "Both, side by side"};
+  ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Error (I)").x - 12);
+  if (ImGui::Combo("Error (I)", &side, names, 3)) v.error_side = ErrorSide(side);
+  if (ImGui::IsItemHovered() && v.tooltips)
+    ImGui::SetTooltip("decoded -> source: each decoded vertex's distance to the source surface (surface that\n"
+                      "should not be there). source -> decoded: each source vertex's distance to the decoded\n"
+                      "surface (surface that is missing). Comparing two runs shows one direction.");
+  ImGui::Checkbox("Worst point", &v.show_worst);
+  if (ImGui::IsItemHovered() && v.tooltips)
+    ImGui::SetTooltip("Mark the point of the frame farthest from the other surface, either direction (Z goes there)");
+}
+
 void HeatRangeControls(Model& m) {
   ViewSettings& v = m.view;
   int mode = int(v.heat_mode);
-  ImGui::TextUnformatted("Heatmap range");
+  ImGui::TextUnformatted("Heatmap");
+  DirectionControls(m);
   LockControls(m);
   ColourControls(m);
   ImGui::BeginDisabled(HeatLocked(m));
@@ -92,7 +120,7 @@ void ResidualControls(ViewSettings& v) {
 }  // namespace
 
 void DrawDisplayPanel(PanelContext& c) {
-  if (!ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!ImGui::CollapsingHeader("Display")) return;
   ViewSettings& v = c.model.view;
   if (ImGui::BeginTable("##toggles", 2)) {
     ImGui::TableNextColumn();

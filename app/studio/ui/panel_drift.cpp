@@ -5,6 +5,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,7 @@
 #include "app/studio/model_queries.h"
 #include "app/studio/ui/format.h"
 #include "app/studio/ui/panels.h"
+#include "app/studio/ui/theme.h"
 
 namespace edmc::studio {
 
@@ -67,6 +70,79 @@ void SelectNextWorseRegion(Model& m) {
   FrameRegion(m, side, next);  // from home the worst region is often under an arm
 }
 
+namespace {
+
+void VersusRow(Model& m, const Versus& v, bool selectable, int exponent) {
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  const bool selected = selectable && m.selected_side == 0 && m.selected_node == v.node;
+  if (selectable) {
+    if (ImGui::Selectable(v.name.c_str(), selected, ImGuiSelectableFlags_SpanAllColumns)) {
+      m.selected_node = v.node;
+      m.selected_side = 0;
+      FrameRegion(m, 0, v.node);
+    }
+  } else {
+    ImGui::TextUnformatted(v.name.c_str());
+  }
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(FormatInUnits(v.rms_a, exponent).c_str());
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(FormatInUnits(v.rms_b, exponent).c_str());
+  ImGui::TableNextColumn();
+  const char w = v.winner();
+  char buf[32];
+  if (w == '=') std::snprintf(buf, sizeof buf, "=");
+  else std::snprintf(buf, sizeof buf, "%c %.0f%%", w, 100 * v.margin());
+  const ImVec4 col = w == 'A' ? ImVec4{0.45f, 0.62f, 1.0f, 1} : w == 'B' ? ImVec4{1.0f, 0.5f, 0.45f, 1} : theme::kDimText;
+  ImGui::TextColored(col, "%s", buf);
+}
+
+// Comparing: which run wins in each body part and in each of A's control regions this frame
+// (B's error taken at the same places on A's surface), the regions where they differ most first.
+void DrawVersus(PanelContext& c) {
+  Model& m = c.model;
+  if (!m.comparing()) return;
+  const EncodedFrame* f = m.coded_frame(0);
+  if (!m.ab.valid() || m.ab.frame != m.frame() || !f) {
+    ImGui::TextDisabled("A vs B: no errors to compare in this frame");
+    return;
+  }
+  std::vector<Versus> rows = BodyPartsVersus(f->mesh, f->vertex_error, m.ab.b_on_a);
+  std::vector<Versus> regions;
+  if (const GofOverlay* o = m.overlay(0)) regions = RegionsVersus(o->regions, f->vertex_error, m.ab.b_on_a);
+  std::stable_sort(regions.begin(), regions.end(), [](const Versus& x, const Versus& y) {
+    return std::abs(x.rms_a - x.rms_b) > std::abs(y.rms_a - y.rms_b);
+  });
+  float largest = 0;
+  for (const auto* list : {&rows, &regions})
+    for (const Versus& v : *list) largest = std::max({largest, v.rms_a, v.rms_b});
+  const int exponent = ColumnExponent(largest);
+  ImGui::TextUnformatted(FitText({"A vs B in this frame (RMS, 1e" + std::to_string(exponent) + " units)", "A vs B, this frame", "A vs B"},
+                                 ImGui::GetContentRegionAvail().x).c_str());
+  int a_wins = 0, b_wins = 0;
+  for (const Versus& v : regions) a_wins += v.winner() == 'A', b_wins += v.winner() == 'B';
+  if (!regions.empty())
+    ImGui::TextDisabled("%s", FitText({"A's regions: A better in " + std::to_string(a_wins) + ", B in " + std::to_string(b_wins) +
+                                           " of " + std::to_string(regions.size()),
+                                       "A " + std::to_string(a_wins) + ", B " + std::to_string(b_wins)},
+                                      ImGui::GetContentRegionAvail().x)
+                                  .c_str());
+  const int flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_BordersInnerV;
+  const float height = std::min(8.0f, float(rows.size() + regions.size()) + 1.5f) * ImGui::GetTextLineHeightWithSpacing();
+  if (!ImGui::BeginTable("##versus", 4, flags, {0, height})) return;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableSetupColumn("part", ImGuiTableColumnFlags_WidthStretch);
+  for (const char* h : {"A", "B"}) ImGui::TableSetupColumn(h, ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("00.0").x);
+  ImGui::TableSetupColumn("better", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("A 100%").x);
+  ImGui::TableHeadersRow();
+  for (const Versus& v : rows) VersusRow(m, v, false, exponent);
+  for (const Versus& v : regions) VersusRow(m, v, true, exponent);
+  ImGui::EndTable();
+}
+
+}  // namespace
+
 void DrawDriftPanel(PanelContext& c) {
   if (!ImGui::CollapsingHeader("Drift inspection", ImGuiTreeNodeFlags_DefaultOpen)) return;
   Model& m = c.model;
@@ -115,16 +191,24 @@ void DrawDriftPanel(PanelContext& c) {
     ImGui::Spacing();
     return;
   }
-  const int flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
-                    ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_BordersInnerV;
+  const int flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV;
+  // One unit for the column (1e-4 on a person): "23.2" fits where "0.00232" was cut.
+  float largest = 0;
+  for (const RegionError& e : rows) largest = std::max({largest, e.rms, e.worst_rms});
+  const int exponent = ColumnExponent(largest);
+  const float num = ImGui::CalcTextSize("00.0").x + 4;
+  // A sortable header needs room for its label and the sort arrow.
+  auto header = [](const char* label) { return ImGui::CalcTextSize(label).x + ImGui::GetFontSize() + 6; };
   const float height = std::min(9.0f, float(rows.size()) + 1.5f) * ImGui::GetTextLineHeightWithSpacing();
   if (ImGui::BeginTable("##regions", 5, flags, {0, height})) {
     ImGui::TableSetupScrollFreeze(0, 1);
-    ImGui::TableSetupColumn("node");
-    ImGui::TableSetupColumn("verts");
-    ImGui::TableSetupColumn("RMS", ImGuiTableColumnFlags_DefaultSort | ImGuiTableColumnFlags_PreferSortDescending);
-    ImGui::TableSetupColumn("worst");
-    ImGui::TableSetupColumn("its RMS", ImGuiTableColumnFlags_PreferSortDescending);
+    ImGui::TableSetupColumn("node", ImGuiTableColumnFlags_WidthStretch);
+    ImGui::TableSetupColumn("verts", ImGuiTableColumnFlags_WidthFixed, std::max(ImGui::CalcTextSize("99999").x, header("verts")));
+    ImGui::TableSetupColumn("RMS", ImGuiTableColumnFlags_DefaultSort | ImGuiTableColumnFlags_PreferSortDescending |
+                                       ImGuiTableColumnFlags_WidthFixed, std::max(num, header("RMS")));
+    ImGui::TableSetupColumn("worst", ImGuiTableColumnFlags_WidthFixed, header("worst"));
+    ImGui::TableSetupColumn("its", ImGuiTableColumnFlags_PreferSortDescending | ImGuiTableColumnFlags_WidthFixed,
+                            std::max(num, header("its")));
     ImGui::TableHeadersRow();
     SortRows(rows, ImGui::TableGetSortSpecs());
     ImGuiListClipper clipper;
@@ -144,15 +228,19 @@ void DrawDriftPanel(PanelContext& c) {
         ImGui::TableNextColumn();
         ImGui::Text("%zu", e.vertices);
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(FormatValue(e.rms).c_str());
+        ImGui::TextUnformatted(FormatInUnits(e.rms, exponent).c_str());
         ImGui::TableNextColumn();
         ImGui::Text("%d", e.worst_frame);
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(FormatValue(e.worst_rms).c_str());
+        ImGui::TextUnformatted(FormatInUnits(e.worst_rms, exponent).c_str());
       }
     ImGui::EndTable();
   }
-  ImGui::TextDisabled("RMS of the region's vertex errors, scene units");
+  const std::string unit = "1e" + std::to_string(exponent);
+  ImGui::TextDisabled("%s", FitText({"RMS of the region's vertex errors, in " + unit + " scene units; its: in its worst frame",
+                                     "RMS of the region, " + unit + " units", "RMS in " + unit + " units", ""},
+                                    ImGui::GetContentRegionAvail().x).c_str());
+  DrawVersus(c);
   ImGui::Spacing();
 }
 

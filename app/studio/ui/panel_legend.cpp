@@ -77,7 +77,8 @@ std::vector<std::string> DirectionText(const Model& m) {
 }  // namespace
 
 void DrawDiffLegend(PanelContext& c, const Rect& area, bool overlay) {
-  const float range = DiffRange(CurrentHeatRange(c.model).max);
+  const ImageContent content = ContentOf(c.model, c.model.compare.flip ? ViewId::kError : ViewId::kErrorB);
+  const float range = content.diff_on_source ? c.model.ab.range_source : c.model.ab.range_decoded;
   const float line = ImGui::GetTextLineHeight();
   ImDrawList* d = ImGui::GetWindowDrawList();
   const float x0 = area.x + 12, x1 = area.x + area.w - 12;
@@ -86,15 +87,14 @@ void DrawDiffLegend(PanelContext& c, const Rect& area, bool overlay) {
   Bar(d, render::Colormap::kCoolWarm, x0, x1, y, bar_h);
   const std::string lo = "-" + FormatValue(range), hi = "+" + FormatValue(range);
   d->PushClipRect({x0, area.y}, {x1, area.y + area.h}, true);
-  d->AddText({x0, y + bar_h + 2}, theme::kTextDim, lo.c_str());
-  d->AddText({x1 - ImGui::CalcTextSize(hi.c_str()).x, y + bar_h + 2}, theme::kTextDim, hi.c_str());
+  if (ImGui::CalcTextSize((lo + hi).c_str()).x + 12 < x1 - x0) {
+    d->AddText({x0, y + bar_h + 2}, theme::kTextDim, lo.c_str());
+    d->AddText({x1 - ImGui::CalcTextSize(hi.c_str()).x, y + bar_h + 2}, theme::kTextDim, hi.c_str());
+  }
   if (!overlay) {
-    const std::string mid_room = lo + hi;
-    const float room = x1 - x0 - ImGui::CalcTextSize(mid_room.c_str()).x - 24;
-    const std::string mid = FitText({"A - B, units: blue A better", "A better: blue", ""}, room);
-    d->AddText({0.5f * (x0 + x1) - 0.5f * ImGui::CalcTextSize(mid.c_str()).x, y + bar_h + 2}, theme::kTextDim, mid.c_str());
-    const std::string text = FitText({"A's error minus B's at the same place;  red where B is better", "red: B is better",
-                                      "red: B better"}, x1 - x0);
+    const std::string text = FitText({"A - B at the same place, units: blue where A is better, red where B is",
+                                      "A - B: blue A better, red B better", "blue: A better", "A better: blue", ""},
+                                     x1 - x0);
     d->AddText({x0, y + bar_h + 4 + line}, theme::kTextDim, text.c_str());
   }
   d->PopClipRect();
@@ -136,6 +136,7 @@ void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
   for (const std::string& dir : dirs)
     for (const std::string& range : ranges) options.push_back(dir + ";  " + range);
   std::stable_sort(options.begin(), options.end(), [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
+  options.insert(options.end(), {ranges.back(), dirs.back(), ""});  // a narrow legend: the range, or nothing
   const std::string text = FitText(options, x1 - x0);
   d->PushClipRect({x0, area.y}, {x1, area.y + area.h}, true);
   d->AddText({x0, y + bar_h + 4 + line}, theme::kTextDim, text.c_str());

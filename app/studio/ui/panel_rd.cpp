@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/studio/jobs.h"
 #include "app/studio/ui/format.h"
 #include "app/studio/ui/panels.h"
 #include "app/studio/ui/plot.h"
@@ -43,60 +44,97 @@ std::map<std::string, std::vector<const Run*>> Curves(const RunList& list, Bound
   return curves;
 }
 
-// Draws one curve; returns the run under the mouse, if any.
-const Run* Curve(const PlotArea& a, const std::vector<const Run*>& runs, std::vector<ImVec4>* taken) {
-  const bool draco = runs.front()->intra(), residual = ResidualStepRun(*runs.front());
-  const ImU32 col = draco ? theme::kIntraRd : residual ? theme::kResidualRd : theme::kPredicted;
-  std::vector<ImVec2> line;
-  for (const Run* r : runs) line.push_back(a.Map(r->bpvf, r->rmse));
-  if (line.size() > 1) a.draw->AddPolyline(line.data(), int(line.size()), col, 0, 2.0f);
-  const Run* hovered = nullptr;
-  const ImVec2 mouse = ImGui::GetIO().MousePos;
-  const float lh = ImGui::GetTextLineHeight();
-  for (size_t i = 0; i < runs.size(); ++i) {
-    const ImVec2 p = line[i];
-    if (draco) a.draw->AddRectFilled({p.x - 3.5f, p.y - 3.5f}, {p.x + 3.5f, p.y + 3.5f}, col);
-    else if (residual) a.draw->AddTriangleFilled({p.x, p.y - 4.5f}, {p.x + 4.5f, p.y + 3.5f}, {p.x - 4.5f, p.y + 3.5f}, col);
-    else a.draw->AddCircleFilled(p, 3.5f, col);
-    taken->push_back({p.x - 4, p.y - 4, p.x + 4, p.y + 4});  // no label (nor the legend) over a point
-    if (a.hovered && std::abs(mouse.x - p.x) < 6 && std::abs(mouse.y - p.y) < 6) hovered = runs[i];
-    // A label only where it covers no other label (sweeps put points close together).
-    const std::string label = RunPointLabel(*runs[i]);
-    const float w = ImGui::CalcTextSize(label.c_str()).x;
-    const float x = p.x + 5 + w < a.max.x ? p.x + 5 : p.x - 5 - w;  // stay inside
-    const float y = p.y - lh - 1 < a.min.y ? p.y + 3 : p.y - lh - 1;  // below the point at the top
-    const ImVec4 box{x, y, x + w, y + lh};
-    const bool free = std::none_of(taken->begin(), taken->end(), [&](const ImVec4& t) {
-      return box.x < t.z && t.x < box.z && box.y < t.w && t.y < box.w;
-    });
-    if (!free) continue;
-    taken->push_back(box);
-    a.draw->AddText({box.x, box.y}, theme::kTextDim, label.c_str());
-  }
-  return hovered;
+// A point of the plot: one marker for runs that land on the same pixels (an encode repeated,
+// or a sweep point equal to an encode), which a polyline through both would draw as a spike.
+struct Point {
+  ImVec2 at;
+  std::vector<const Run*> runs;
+  std::string label;
+  ImU32 col;
+  int shape;  // 0 circle, 1 triangle, 2 square
+  bool hollow;
+};
+
+ImU32 CurveColor(const Run& r) {
+  return r.intra() ? theme::kIntraRd : ResidualStepRun(r) ? theme::kResidualRd : theme::kPredicted;
 }
 
-// The inner legend goes to the corner that covers the fewest point labels.
-void PlaceLegend(PlotArea& a, const std::vector<ImVec4>& labels) {
-  if (a.inner_legend.empty()) return;
-  const ImVec2 size = LegendSize(a.inner_legend);
-  int best = 0, fewest = 1 << 30;
-  for (int corner : {0, 2, 1, 3}) {
-    const auto [lo, hi] = LegendBox(a, size, corner);
-    int n = 0;
-    for (const ImVec4& t : labels) n += t.x < hi.x + 8 && lo.x - 8 < t.z && t.y < hi.y + 8 && lo.y - 8 < t.w;
-    if (n < fewest) fewest = n, best = corner;
+// Draws one curve's line and markers; its points go to `points`.
+void Curve(const PlotArea& a, const std::vector<const Run*>& runs, std::vector<Point>* points) {
+  const Run& first = *runs.front();
+  const ImU32 col = CurveColor(first);
+  const int shape = first.intra() ? 2 : ResidualStepRun(first) ? 1 : 0;
+  const bool hollow = FixedGofs(first.settings);  // fixed GoFs: hollow markers, a curve of their own
+  std::vector<Point> mine;
+  for (const Run* r : runs) {
+    const ImVec2 p = a.Map(r->bpvf, r->rmse);
+    if (!mine.empty() && std::abs(mine.back().at.x - p.x) < 1.5f && std::abs(mine.back().at.y - p.y) < 1.5f) {
+      mine.back().runs.push_back(r);
+      continue;
+    }
+    mine.push_back({p, {r}, RunPointLabel(*r), col, shape, hollow});
   }
-  a.legend_corner = best;
+  std::vector<ImVec2> line;
+  for (const Point& p : mine) line.push_back(p.at);
+  if (line.size() > 1) a.draw->AddPolyline(line.data(), int(line.size()), col, 0, 2.0f);
+  for (const Point& q : mine) {
+    const ImVec2 p = q.at;
+    if (shape == 2) a.draw->AddRectFilled({p.x - 3.5f, p.y - 3.5f}, {p.x + 3.5f, p.y + 3.5f}, col);
+    else if (shape == 1) a.draw->AddTriangleFilled({p.x, p.y - 4.5f}, {p.x + 4.5f, p.y + 3.5f}, {p.x - 4.5f, p.y + 3.5f}, col);
+    else if (hollow) a.draw->AddCircleFilled(p, 4.0f, theme::kPlotBg), a.draw->AddCircle(p, 4.0f, col, 0, 1.8f);
+    else a.draw->AddCircleFilled(p, 3.5f, col);
+    points->push_back(q);
+  }
+}
+
+bool Overlaps(const ImVec4& b, const std::vector<ImVec4>& taken) {
+  return std::any_of(taken.begin(), taken.end(), [&](const ImVec4& t) { return b.x < t.z && t.x < b.z && b.y < t.w && t.y < b.w; });
+}
+
+// Labels where they cover no other label or point, the shown runs' first: beside the point if
+// there is room, else up to three lines away with a leader line; the rest on hover.
+void Labels(const PlotArea& a, std::vector<Point> points, const RunList& list) {
+  const float lh = ImGui::GetTextLineHeight();
+  std::vector<ImVec4> taken;
+  for (const Point& p : points) taken.push_back({p.at.x - 5, p.at.y - 5, p.at.x + 5, p.at.y + 5});
+  auto shown = [&](const Point& p) {
+    return std::any_of(p.runs.begin(), p.runs.end(), [&](const Run* r) { return r->id == list.a || r->id == list.b; });
+  };
+  std::stable_sort(points.begin(), points.end(), [&](const Point& x, const Point& y) { return shown(x) && !shown(y); });
+  for (const Point& p : points) {
+    const float w = ImGui::CalcTextSize(p.label.c_str()).x;
+    bool placed = false;
+    for (float reach : {0.0f, 1.2f, 2.4f, 3.6f}) {
+      const float r = reach * lh;
+      // Upper right first (as before), then the other corners, then straight up and down.
+      const ImVec2 offsets[] = {{5 + r, -lh - 1 - r}, {5 + r, 3 + r}, {-5 - w - r, -lh - 1 - r}, {-5 - w - r, 3 + r},
+                                {-0.5f * w, -lh - 6 - r}, {-0.5f * w, 6 + r}};
+      for (const ImVec2& o : offsets) {
+        const ImVec4 box{p.at.x + o.x, p.at.y + o.y, p.at.x + o.x + w, p.at.y + o.y + lh};
+        if (box.x < a.min.x || box.z > a.max.x || box.y < a.min.y || box.w > a.max.y || Overlaps(box, taken)) continue;
+        taken.push_back(box);
+        if (reach > 0) {  // a leader line from the point to the label's nearest corner
+          const ImVec2 end{std::clamp(p.at.x, box.x, box.z), std::clamp(p.at.y, box.y, box.w)};
+          a.draw->AddLine(p.at, end, theme::kTextDim, 1.0f);
+        }
+        a.draw->AddText({box.x, box.y}, theme::kTextDim, p.label.c_str());
+        placed = true;
+        break;
+      }
+      if (placed) break;
+    }
+  }
 }
 
 void Ring(const PlotArea& a, const Run* r, const char* tag, ImU32 col) {
   if (!r || !r->evaluated || !(r->bpvf > 0)) return;
   const ImVec2 p = a.Map(r->bpvf, r->rmse);
   a.draw->AddCircle(p, 7.5f, col, 0, 2.0f);
-  // Left of the ring: the point's own label sits to its upper right, and the bottom edge is near.
+  // Left of the ring (the point's own label sits to its upper right), else right, else none.
   const ImVec2 s = ImGui::CalcTextSize(tag);
-  if (tag[0]) a.draw->AddText({p.x - 11 - s.x, p.y - 0.5f * s.y}, col, tag);
+  if (!tag[0]) return;
+  if (p.x - 11 - s.x >= a.min.x) a.draw->AddText({p.x - 11 - s.x, p.y - 0.5f * s.y}, col, tag);
+  else if (p.x + 11 + s.x <= a.max.x) a.draw->AddText({p.x + 11, p.y - 0.5f * s.y}, col, tag);
 }
 
 }  // namespace
@@ -109,6 +147,7 @@ void DrawRdPanel(PanelContext& c) {
     const bool any = b.any();
     const bool log = m.rd.log_axes && any && b.y0 > 0 && b.y0 < 1e300;
     PlotSpec spec{"Rate-distortion", "bpvf", "RMSE, scene units", 0, 20, 0, 1, false, {}};
+    spec.legend_outside = true;  // a corner legend covered the low-rate points
     if (log) {
       spec.x0 = b.x0 / 1.25, spec.x1 = b.x1 * 1.25, spec.y0 = b.y0 / 1.4, spec.y1 = b.y1 * 1.4;
       spec.log_x = spec.log_y = true;
@@ -119,6 +158,8 @@ void DrawRdPanel(PanelContext& c) {
       spec.legend = {{"key nodes", theme::kPredicted}, {"Draco", theme::kIntraRd}};
       if (std::any_of(m.runs.runs.begin(), m.runs.runs.end(), [](const Run& r) { return r.evaluated && ResidualStepRun(r); }))
         spec.legend.insert(spec.legend.begin() + 1, {"residual step", theme::kResidualRd});
+      if (std::any_of(m.runs.runs.begin(), m.runs.runs.end(), [](const Run& r) { return r.evaluated && FixedGofs(r.settings); }))
+        spec.legend.insert(spec.legend.begin() + 1, {"fixed GoFs (o)", theme::kPredicted});
       spec.legend.push_back({m.comparing() ? "A / B" : "shown", theme::kHighlight});
     }
     const ImGuiStyle& st = ImGui::GetStyle();
@@ -138,19 +179,23 @@ void DrawRdPanel(PanelContext& c) {
     if (!any) {
       PlotEmptyText(a, "Encode or Sweep to compare rates");
     } else {
-      std::vector<ImVec4> taken;
-      for (const auto& [key, runs] : curves)
-        if (const Run* h = Curve(a, runs, &taken)) hovered = h;
-      PlaceLegend(a, taken);
+      std::vector<Point> points;
+      for (const auto& [key, runs] : curves) Curve(a, runs, &points);
+      Labels(a, points, m.runs);
+      const ImVec2 mouse = ImGui::GetIO().MousePos;
+      for (const Point& p : points)
+        if (a.hovered && std::abs(mouse.x - p.at.x) < 6 && std::abs(mouse.y - p.at.y) < 6) hovered = p.runs.back();
       Ring(a, m.runs.Find(m.runs.a), m.comparing() ? "A" : "", theme::kHighlight);
       if (m.comparing()) Ring(a, m.runs.Find(m.runs.b), "B", theme::kRunB);
     }
     EndPlot(a);
-    if (hovered) {
+    if (hovered && m.view.tooltips) {
       ImGui::SetTooltip("#%d %s (%s)\n%s bpvf, RMSE %s (%s diag)\nclick: show it%s", hovered->id, hovered->name.c_str(),
                         RunOriginName(hovered->origin), FormatValue(hovered->bpvf).c_str(),
                         FormatValue(hovered->rmse).c_str(), FormatPercent(hovered->rmse_over_diag).c_str(),
                         m.comparing() ? " as B" : "");
+    }
+    if (hovered) {
       if (ImGui::IsMouseClicked(0) && hovered->result) {
         if (m.comparing()) m.SetPair(m.runs.a, hovered->id);
         else m.SetPair(hovered->id, m.runs.a);

@@ -127,19 +127,21 @@ void DrawRunsPanel(PanelContext& c) {
   const std::string header = "Runs (" + std::to_string(m.runs.runs.size()) + ")###runs";
   if (!ImGui::CollapsingHeader(header.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
   if (m.runs.runs.empty()) {
-    ImGui::TextDisabled("Every encode and sweep point is kept here");
+    ImGui::PushStyleColor(ImGuiCol_Text, theme::kDimText);
+    ImGui::TextWrapped("Every encode and sweep point is kept here");
+    ImGui::PopStyleColor();
     ImGui::Spacing();
     return;
   }
   bool compare = m.compare.on;
   if (ImGui::Checkbox("Compare A/B (V)", &compare)) m.SetCompare(compare);
-  ImGui::SameLine();
+  SameLineIfFits(CheckboxWidth("Flip (B)"));
   ImGui::BeginDisabled(!m.comparing());
   ImGui::Checkbox("Flip (B)", &m.compare.flip);
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled) && m.view.tooltips)
     ImGui::SetTooltip("One run at a time at full size; B switches between A and B");
-  ImGui::SameLine();
+  SameLineIfFits(CheckboxWidth("A - B (M)"));
   ImGui::BeginDisabled(!m.comparing());
   ImGui::Checkbox("A - B (M)", &m.view.ab_diff);
   ImGui::EndDisabled();
@@ -173,15 +175,15 @@ void DrawRunsPanel(PanelContext& c) {
   }
   if (ImGui::SmallButton("Export CSV")) c.requests.export_runs = true;
   if (ImGui::IsItemHovered() && m.view.tooltips) ImGui::SetTooltip("edmc-studio_<sequence>_runs.csv in the current folder");
-  ImGui::SameLine();
+  SameLineIfFits(ImGui::CalcTextSize("Clear unkept").x + 2 * ImGui::GetStyle().FramePadding.x);
   if (ImGui::SmallButton("Clear unkept")) {
     ClearUnkept(m.runs);
     m.SyncShown();
   }
-  ImGui::SameLine();
   const Run* a = m.runs.Find(m.runs.a);
+  SameLineIfFits(ImGui::CalcTextSize("Draco at A's rate").x + 2 * ImGui::GetStyle().FramePadding.x);
   ImGui::BeginDisabled(c.worker.busy() || !m.sequence || !a || a->intra());
-  if (ImGui::SmallButton(FitText({"Draco at A's rate", "Draco"}, ImGui::GetContentRegionAvail().x - 8).c_str()))
+  if (ImGui::SmallButton("Draco at A's rate"))
     c.requests.equal_rate_draco = true;
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled) && m.view.tooltips)

@@ -25,12 +25,14 @@ void Messages(PanelContext& c) {
 
 void DrawSidebar(PanelContext& c) {
   if (BeginFixedWindow("##sidebar", c.layout.sidebar)) {
+    // The drift section above the fold at 1600x900: it is where "where does the error come
+    // from" is answered; display options are set once and then closed.
     DrawEncoderPanel(c);
     DrawRunsPanel(c);
+    DrawDriftPanel(c);
     DrawStatsPanel(c);
     DrawDisplayPanel(c);
     DrawNodePanel(c);
-    DrawDriftPanel(c);
     Messages(c);
   }
   ImGui::End();

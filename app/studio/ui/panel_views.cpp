@@ -26,6 +26,7 @@ namespace {
 struct Titles {
   std::string left, right;
   std::string short_left;  // when the view is too narrow for `left`
+  std::string shortest;    // narrower still (empty: short_left is the last)
 };
 
 // "A  #3" and the run's name: which run a view of a comparison shows.
@@ -85,17 +86,17 @@ Titles TitlesOf(const Model& m, ViewId v) {
     }
     case ImageKind::kErrorDecoded: {
       const std::string what = ShowsBeforeResidual(m, side, true) ? "Error before residual" : "decoded -> source";
-      if (!tag.empty()) return {tag.substr(0, tag.find(' ', 4)) + "  " + what, MeanOf(ShownErrors(m, side)), tag.substr(0, 1)};
-      return {"Error on M'_t:  " + what, MeanOf(ShownErrors(m, side)), "Decoded -> source"};
+      if (!tag.empty()) return {tag.substr(0, tag.find(' ', 4)) + "  " + what, MeanOf(ShownErrors(m, side)), tag.substr(0, 1) + "  D -> S", tag.substr(0, 1)};
+      return {"Error on M'_t:  " + what, MeanOf(ShownErrors(m, side)), "Decoded -> source", "D -> S"};
     }
     case ImageKind::kErrorSource: {
       const std::vector<float>* e = r && t < r->source_error.size() && !r->source_error[t].empty() ? &r->source_error[t] : nullptr;
-      if (!tag.empty()) return {tag.substr(0, tag.find(' ', 4)) + "  source -> decoded", MeanOf(e), tag.substr(0, 1)};
-      return {"Error on M_t:  source -> decoded", MeanOf(e), "Source -> decoded"};
+      if (!tag.empty()) return {tag.substr(0, tag.find(' ', 4)) + "  source -> decoded", MeanOf(e), tag.substr(0, 1) + "  S -> D"};
+      return {"Error on M_t:  source -> decoded", MeanOf(e), "Source -> decoded", "S -> D"};
     }
     case ImageKind::kDiff:
       return {"A - B error" + std::string(content.diff_on_source ? " on M_t" : " on A's M'_t"), "blue: A better, red: B",
-              "A - B"};
+              "A - B error", "A - B"};
   }
   return {};
 }
@@ -135,7 +136,10 @@ void Title(ImDrawList* d, const Rect& r, const Titles& t, float line) {
   const float h = std::floor(line + 10);
   d->AddRectFilled({r.x, r.y}, {r.x + r.w, r.y + h}, IM_COL32(27, 28, 32, 255));
   d->PushClipRect({r.x, r.y}, {r.x + r.w - 4, r.y + h}, true);
-  const std::string& left = ImGui::CalcTextSize(t.left.c_str()).x + 20 < r.w ? t.left : t.short_left;
+  std::vector<std::string> lefts = {t.left, t.short_left};
+  if (!t.shortest.empty()) lefts.push_back(t.shortest);
+  lefts.push_back("");
+  const std::string left = FitText(lefts, r.w - 20);
   d->AddText({r.x + 10, r.y + 5}, theme::kText, left.c_str());
   const float w = ImGui::CalcTextSize(t.right.c_str()).x;
   if (w + ImGui::CalcTextSize(left.c_str()).x + 40 < r.w)
@@ -245,9 +249,11 @@ void WorstMarker(const Model& m, const Rect& img, int side) {
   d->PushClipRect({img.x, img.y}, {img.x + img.w, img.y + img.h}, true);
   d->AddCircle(c, 11.0f, IM_COL32(0, 0, 0, 160), 0, 4.0f);
   d->AddCircle(c, 11.0f, col, 0, 2.0f);
-  const std::string label = "worst " + FormatValue(w->distance);
+  const std::string value = "worst " + FormatValue(w->distance);
+  const std::string label = FitText({value + (w->on_source ? ": missing surface" : ": surface off the source"), value},
+                                    std::min(0.45f * img.w, img.x + img.w - c.x - 20));
   const ImVec2 s = ImGui::CalcTextSize(label.c_str());
-  if (img.w > 4 * s.x && c.x + 15 + s.x < img.x + img.w && c.y - s.y > img.y) {
+  if (img.w > 3 * s.x && c.x + 15 + s.x < img.x + img.w && c.y - s.y > img.y) {
     d->AddRectFilled({c.x + 13, c.y - s.y - 6}, {c.x + 17 + s.x, c.y - 4}, theme::kOverlayBg, 3.0f);
     d->AddText({c.x + 15, c.y - s.y - 5}, col, label.c_str());
   }

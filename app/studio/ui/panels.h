@@ -82,6 +82,11 @@ void ApplyCameraPreset(Model& m, CameraPreset preset);
 // The first of `longest_first` that fits in `width` pixels (else the last).
 std::string FitText(const std::vector<std::string>& longest_first, float width);
 
+// SameLine, or a new line when the next item (`width` pixels) would not fit beside.
+void SameLineIfFits(float width);
+// The width of ImGui::Checkbox(label).
+float CheckboxWidth(const char* label);
+
 // Fixed-place window helper: no move, resize, collapse or saved state.
 bool BeginFixedWindow(const char* name, const Rect& r, int extra_flags = 0);
 

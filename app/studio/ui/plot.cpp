@@ -127,14 +127,27 @@ void XAxis(const PlotArea& a, const PlotSpec& spec) {
 // Title row: the title, the y title after it, the legend right-aligned. ImGui cannot draw rotated
 // text, so when the row is too full the y title moves to the bottom-left corner, and the legend
 // into the data area (EndPlot).
+float TitleLegendWidth(const PlotSpec& spec) {
+  float legend_w = 0;
+  for (const auto& e : spec.legend) legend_w += Width(e.first.c_str()) + 28;
+  return legend_w;
+}
+
+bool LegendInTitle(const PlotSpec& spec, float width) {
+  return Width(spec.title) + spec.title_gap + TitleLegendWidth(spec) + 16 <= width;
+}
+
 void TitleRow(PlotArea& a, const PlotSpec& spec, ImVec2 origin, float width) {
   const float line = ImGui::GetTextLineHeight();
   a.draw->AddText({origin.x + 2, origin.y + 2}, theme::kText, spec.title);
-  float legend_w = 0;
-  for (const auto& e : spec.legend) legend_w += Width(e.first.c_str()) + 28;
+  float legend_w = TitleLegendWidth(spec);
   const float tw = Width(spec.title) + spec.title_gap, yw = Width(spec.y_label);
-  const bool legend_in_title = tw + legend_w + 16 <= width;
-  if (!legend_in_title) legend_w = 0, a.inner_legend = spec.legend;
+  const bool legend_in_title = LegendInTitle(spec, width);
+  if (!legend_in_title) {
+    legend_w = 0;
+    if (spec.legend_outside) a.side_legend = spec.legend;
+    else a.inner_legend = spec.legend;
+  }
   const float bottom_free = 0.5f * (a.min.x + a.max.x - Width(spec.x_label)) - origin.x;
   if (tw + yw + legend_w + 24 <= width)
     a.draw->AddText({origin.x + tw + 12, origin.y + 2}, theme::kTextDim, spec.y_label);
@@ -174,6 +187,13 @@ PlotArea BeginPlot(const char* id, const PlotSpec& spec, ImVec2 size) {
 
   a.min = {origin.x + label_w + 12, origin.y + line + 8};
   a.max = {origin.x + size.x - 8, origin.y + size.y - 2 * line - 6};
+  int legend_place = 0;  // 0: title row or inside, 1: a column on the right, 2: a row under the title
+  if (spec.legend_outside && !spec.legend.empty() && !LegendInTitle(spec, size.x)) {
+    const float column = LegendSize(spec.legend).x + 6;
+    legend_place = a.max.x - a.min.x - column >= 0.6f * (a.max.x - a.min.x) ? 1 : 2;
+    if (legend_place == 1) a.max.x -= column;
+    else a.row_legend_at = {a.min.x, a.min.y}, a.min.y += line + 4;
+  }
   a.max.y = std::max(a.max.y, a.min.y + 10);
   a.x0 = spec.x0, a.x1 = spec.x1, a.y0 = spec.y0, a.y1 = spec.y1;
   a.log_x = spec.log_x, a.log_y = spec.log_y;
@@ -184,6 +204,7 @@ PlotArea BeginPlot(const char* id, const PlotSpec& spec, ImVec2 size) {
   YAxis(a, yt);
   XAxis(a, spec);
   TitleRow(a, spec, origin, size.x);
+  if (legend_place == 2) a.row_legend = std::move(a.side_legend), a.side_legend.clear();
   a.draw->PushClipRect(a.min, a.max, true);
   return a;
 }
@@ -193,6 +214,26 @@ void EndPlot(const PlotArea& area) {
   const bool room = area.max.x - area.min.x > 240 && area.max.y - area.min.y > 90;
   if (!area.inner_legend.empty() && room) PlotLegend(area, area.inner_legend, area.legend_corner);
   area.draw->PopClipRect();
+  if (!area.row_legend.empty()) {  // under the title: swatches and names, as many as fit
+    const float line = ImGui::GetTextLineHeight();
+    float x = area.row_legend_at.x;
+    for (const auto& e : area.row_legend) {
+      const float w = 14 + ImGui::CalcTextSize(e.first.c_str()).x;
+      if (x + w > area.max.x) break;
+      area.draw->AddRectFilled({x, area.row_legend_at.y + 0.3f * line}, {x + 10, area.row_legend_at.y + 0.7f * line}, e.second, 1.5f);
+      area.draw->AddText({x + 14, area.row_legend_at.y}, theme::kTextDim, e.first.c_str());
+      x += w + 12;
+    }
+  }
+  if (!area.side_legend.empty()) {  // right of the data, top-aligned
+    const float line = ImGui::GetTextLineHeight();
+    float y = area.min.y;
+    for (const auto& e : area.side_legend) {
+      area.draw->AddRectFilled({area.max.x + 8, y + 0.3f * line}, {area.max.x + 20, y + 0.7f * line}, e.second, 1.5f);
+      area.draw->AddText({area.max.x + 25, y}, theme::kTextDim, e.first.c_str());
+      y += line + 2;
+    }
+  }
 }
 
 ImVec2 LegendSize(const std::vector<std::pair<std::string, ImU32>>& entries) {
@@ -221,6 +262,12 @@ void PlotLegend(const PlotArea& a, const std::vector<std::pair<std::string, ImU3
 }
 
 void PlotEmptyText(const PlotArea& a, const char* text) {
+  // Only what fits: a narrow plot keeps the first words, or nothing.
+  std::string t = text;
+  while (!t.empty() && ImGui::CalcTextSize(t.c_str()).x > a.max.x - a.min.x - 8)
+    t.resize(t.rfind(' ') == std::string::npos ? 0 : t.rfind(' '));
+  if (t.empty()) return;
+  text = t.c_str();
   const ImVec2 s = ImGui::CalcTextSize(text);
   a.draw->AddText({0.5f * (a.min.x + a.max.x - s.x), 0.5f * (a.min.y + a.max.y - s.y)}, theme::kTextDim, text);
 }

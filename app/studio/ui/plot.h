@@ -29,6 +29,10 @@ struct PlotArea {
   // panel may move to where its data is not (LegendSize tells how big it is).
   std::vector<std::pair<std::string, ImU32>> inner_legend;
   int legend_corner = 0;
+  // PlotSpec::legend_outside and no room in the title row: the legend's column right of the data,
+  // or (a narrow plot) a row under the title.
+  std::vector<std::pair<std::string, ImU32>> side_legend, row_legend;
+  ImVec2 row_legend_at;
   ImVec2 Map(double x, double y) const;
   double XAt(float px) const;
 };
@@ -43,6 +47,9 @@ struct PlotSpec {
   std::vector<std::pair<std::string, ImU32>> legend;
   float title_gap = 0;  // room kept after the title for a widget (a button)
   bool log_x = false, log_y = false;  // logarithmic axes (their range must be > 0)
+  // Without room in the title row, the legend goes to a column right of the data area (never
+  // over the data) instead of a corner inside it.
+  bool legend_outside = false;
 };
 
 // Reserves `size` at the cursor and draws the frame; draw series on the returned area, then call

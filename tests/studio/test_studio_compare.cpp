@@ -1,0 +1,259 @@
+// Runs that compare (no GL): the heatmap lock from the pair's own data, B's error carried onto
+// A's surface and A - B, which run wins per region and body part, what each image shows, the
+// GoF structure of a run, fixed GoFs, and the equal-rate search's probes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "app/studio/ab_compare.h"
+#include "app/studio/image_content.h"
+#include "app/studio/jobs.h"
+#include "app/studio/model.h"
+#include "app/studio/model_queries.h"
+#include "app/studio/runs.h"
+#include "tests/studio/studio_env.h"
+#include "tests/support/mesh_generators.h"
+
+namespace edmc::studio {
+namespace {
+
+std::shared_ptr<const LoadedSequence> StillFigure(int frames) {
+  return std::make_shared<const LoadedSequence>(
+      MakeLoadedSequence(test::MakeFigureSequence(frames, /*changing_topology=*/false), "generated", "figure"));
+}
+
+// A result whose vertex errors are `scale` times SyntheticResult's.
+std::shared_ptr<const CodingResult> Scaled(const LoadedSequence& seq, int gof, float scale) {
+  auto r = std::make_shared<CodingResult>(*SyntheticResult(seq, gof));
+  for (EncodedFrame& f : r->frames)
+    for (float& e : f.vertex_error) e *= scale;
+  for (auto& e : r->source_error)
+    for (float& v : e) v *= scale;
+  PrepareDerivedData(r.get(), &seq.frames);
+  return r;
+}
+
+TEST(Lock, NearestOneTwoFiveStep) {
+  EXPECT_DOUBLE_EQ(NiceNearest(0.0011), 0.001);   // not rounded up to 0.002
+  EXPECT_DOUBLE_EQ(NiceNearest(0.0015), 0.002);
+  EXPECT_DOUBLE_EQ(NiceNearest(0.0034), 0.005);
+  EXPECT_DOUBLE_EQ(NiceNearest(0.0031), 0.002);   // log-nearest: 3.1 is nearer 2 than 5
+  EXPECT_DOUBLE_EQ(NiceNearest(0.008), 0.01);
+  EXPECT_EQ(NiceNearest(0), 0);
+  EXPECT_EQ(NiceNearest(-1), 0);
+}
+
+// The lock of a comparison comes from the pair's own errors and stays while A or B change.
+TEST(Lock, ChosenFromThePairWhenComparingStarts) {
+  auto seq = StillFigure(8);
+  Model m;
+  m.SetSequence(seq);
+  m.AddResult(Scaled(*seq, 4, 1.0f));
+  m.AddResult(Scaled(*seq, 2, 1.0f));
+  const double first = m.view.lock_fraction;
+  ASSERT_GT(first, 0);
+  m.SetCompare(true);
+  std::vector<float> all;
+  for (const CodingResult* r : {m.result.get(), m.result_b.get()}) {
+    for (const EncodedFrame& f : r->frames) all.insert(all.end(), f.vertex_error.begin(), f.vertex_error.end());
+    for (const auto& e : r->source_error) all.insert(all.end(), e.begin(), e.end());
+  }
+  const double expected = NiceNearest(RobustMax(all) / m.diag());
+  EXPECT_DOUBLE_EQ(m.view.lock_fraction, expected);
+  EXPECT_LE(m.view.lock_fraction, 1.6 * RobustMax(all) / m.diag()) << "not far above the data";
+  EXPECT_GE(m.view.lock_fraction, RobustMax(all) / m.diag() / 1.6);
+  // A third run much worse: switching B to it keeps the scale (the runs compare by colour).
+  m.AddResult(Scaled(*seq, 4, 8.0f));
+  EXPECT_DOUBLE_EQ(m.view.lock_fraction, expected);
+  // Starting the comparison again fits the new pair.
+  m.SetCompare(false);
+  m.SetCompare(true);
+  EXPECT_GT(m.view.lock_fraction, expected);
+  // A typed lock is never re-chosen.
+  m.view.lock_typed = true;
+  m.view.lock_fraction = 0.0123;
+  m.SetCompare(false);
+  m.SetCompare(true);
+  EXPECT_DOUBLE_EQ(m.view.lock_fraction, 0.0123);
+}
+
+TEST(AbCompare, ErrorAtClosestPointsInterpolatesOnTheOtherSurface) {
+  const Mesh a = test::MakeIcosphere(2, 1.0f);
+  std::vector<float> err(a.vertex_count());
+  for (size_t v = 0; v < err.size(); ++v) err[v] = 1 + a.positions[v].y();  // linear in y
+  const std::vector<float> same = ErrorAtClosestPoints(a, a, err);
+  for (size_t v = 0; v < err.size(); ++v) EXPECT_NEAR(same[v], err[v], 1e-5f);
+  // A finer sphere's vertices land inside the coarse triangles: the linear field interpolates.
+  const Mesh fine = test::MakeIcosphere(3, 1.0f);
+  const std::vector<float> on_fine = ErrorAtClosestPoints(fine, a, err);
+  for (size_t v = 0; v < fine.vertex_count(); ++v) EXPECT_NEAR(on_fine[v], 1 + fine.positions[v].y(), 0.05f) << v;
+}
+
+TEST(AbCompare, SmoothingKeepsAConstantAndSpreadsASpike) {
+  const Mesh m = test::MakeIcosphere(2, 1.0f);
+  const std::vector<float> flat = SmoothOverRings(m, std::vector<float>(m.vertex_count(), 0.3f), 4);
+  for (float v : flat) EXPECT_FLOAT_EQ(v, 0.3f);
+  std::vector<float> spike(m.vertex_count(), 0.0f);
+  spike[0] = 1;
+  const std::vector<float> spread = SmoothOverRings(m, spike, 2);
+  EXPECT_LT(spread[0], 1.0f);
+  EXPECT_GT(spread[0], 0.0f);
+  EXPECT_GT(std::count_if(spread.begin(), spread.end(), [](float v) { return v > 0; }), 6);
+}
+
+// A twice as good as B everywhere: the difference is negative (blue) on both surfaces and A
+// wins every region and part.
+TEST(AbCompare, ABetterEverywhereIsNegativeAndWinsEveryRegion) {
+  auto seq = StillFigure(8);
+  auto a = Scaled(*seq, 4, 0.5f), b = Scaled(*seq, 4, 1.0f);
+  AbFrame ab;
+  UpdateAbFrame(a.get(), b.get(), 3, 7, &seq->frames[3], &ab);
+  ASSERT_TRUE(ab.valid());
+  ASSERT_EQ(ab.diff_decoded.size(), a->frames[3].mesh.vertex_count());
+  ASSERT_EQ(ab.diff_source.size(), seq->frames[3].vertex_count());
+  for (float d : ab.diff_decoded) EXPECT_LE(d, 1e-7f);
+  for (float d : ab.diff_source) EXPECT_LE(d, 1e-7f);
+  EXPECT_GT(ab.range_decoded, 0);
+  const std::vector<Versus> regions = RegionsVersus(a->overlay[3]->regions, a->frames[3].vertex_error, ab.b_on_a);
+  ASSERT_EQ(regions.size(), 24u);
+  for (const Versus& v : regions)
+    if (v.rms_b > 0) EXPECT_EQ(v.winner(), 'A') << v.name;
+  const std::vector<Versus> parts = BodyPartsVersus(a->frames[3].mesh, a->frames[3].vertex_error, ab.b_on_a);
+  ASSERT_EQ(parts.size(), 3u);
+  for (const Versus& v : parts) {
+    EXPECT_EQ(v.winner(), 'A') << v.name;
+    EXPECT_NEAR(v.margin(), 0.5f, 0.02f) << v.name;  // half the error
+  }
+  // Cached: the same pair and frame is not recomputed; another frame is.
+  const float* before = ab.diff_decoded.data();
+  UpdateAbFrame(a.get(), b.get(), 3, 7, &seq->frames[3], &ab);
+  EXPECT_EQ(ab.diff_decoded.data(), before);
+  UpdateAbFrame(a.get(), b.get(), 2, 7, &seq->frames[2], &ab);
+  EXPECT_EQ(ab.frame, 2);
+  // An I-frame of the synthetic runs has no error: nothing to tell, no winner.
+  UpdateAbFrame(a.get(), b.get(), 0, 7, &seq->frames[0], &ab);
+  EXPECT_EQ(RegionsVersus(a->overlay[0]->regions, a->frames[0].vertex_error, ab.b_on_a)[0].winner(), '=');
+}
+
+TEST(AbCompare, BodyPartsOfTheWalkingFigure) {
+  const Mesh fig = test::MakeFigure(0.0f, 2);
+  const std::vector<uint8_t> part = BodyParts(fig);
+  const Aabb box = BoundingBox(fig);
+  const float h = box.max.y() - box.min.y();
+  size_t counts[3] = {};
+  for (size_t v = 0; v < part.size(); ++v) {
+    ++counts[part[v]];
+    const Vec3& p = fig.positions[v];
+    if (p.y() < box.min.y() + 0.4f * h) EXPECT_EQ(part[v], 2) << "legs below the hips";
+    if (p.y() > box.min.y() + 0.9f * h) EXPECT_EQ(part[v], 0) << "the head";
+    if (std::abs(p.x()) > 0.3f && p.y() > box.min.y() + 0.5f * h) EXPECT_EQ(part[v], 1) << "arms out at the side";
+  }
+  for (size_t k = 0; k < 3; ++k) EXPECT_GT(counts[k], 50u) << kBodyPartNames[k];
+}
+
+TEST(Images, WhatEachImageShows) {
+  auto seq = StillFigure(8);
+  Model m;
+  m.SetSequence(seq);
+  m.AddResult(SyntheticResult(*seq, 4));
+  // One run: both directions side by side, the missing surface (on the source) first.
+  ASSERT_EQ(m.view.error_side, ErrorSide::kBoth);
+  EXPECT_TRUE(SplitError(m));
+  EXPECT_FALSE(SplitDecoded(m));
+  EXPECT_EQ(ContentOf(m, ViewId::kError).kind, ImageKind::kErrorSource);
+  EXPECT_EQ(ContentOf(m, ViewId::kErrorB).kind, ImageKind::kErrorDecoded);
+  EXPECT_EQ(ContentOf(m, ViewId::kDecodedB).kind, ImageKind::kNone);
+  m.view.error_side = ErrorSide::kSource;
+  EXPECT_FALSE(SplitError(m));
+  EXPECT_EQ(ContentOf(m, ViewId::kError).kind, ImageKind::kErrorSource);
+  // Comparing: A | B in one direction, B's replaced by A - B on demand.
+  m.view.error_side = ErrorSide::kBoth;
+  m.AddResult(SyntheticResult(*seq, 2));
+  m.SetCompare(true);
+  EXPECT_TRUE(SplitDecoded(m));
+  EXPECT_EQ(ContentOf(m, ViewId::kError).kind, ImageKind::kErrorDecoded);
+  EXPECT_EQ(ContentOf(m, ViewId::kErrorB).side, 1);
+  m.view.ab_diff = true;
+  EXPECT_EQ(ContentOf(m, ViewId::kErrorB).kind, ImageKind::kDiff);
+  EXPECT_FALSE(ContentOf(m, ViewId::kErrorB).diff_on_source);
+  m.view.error_side = ErrorSide::kSource;
+  EXPECT_TRUE(ContentOf(m, ViewId::kErrorB).diff_on_source);
+  EXPECT_EQ(ContentOf(m, ViewId::kError).kind, ImageKind::kErrorSource);
+  // Flipped: one image, the difference when asked for.
+  m.compare.flip = true;
+  EXPECT_FALSE(SplitError(m));
+  EXPECT_EQ(ContentOf(m, ViewId::kError).kind, ImageKind::kDiff);
+  m.view.ab_diff = false;
+  m.compare.show_b = true;
+  EXPECT_EQ(ContentOf(m, ViewId::kError).side, 1);
+  EXPECT_EQ(ContentOf(m, ViewId::kDecoded).side, 1);
+}
+
+studio::Run RunOf(std::vector<uint8_t> intra) {
+  studio::Run r;
+  r.intra_frames = std::move(intra);
+  return r;
+}
+
+TEST(Runs, GofStructureAndFrameTypes) {
+  const studio::Run a = RunOf({1, 0, 0, 1, 0, 1, 0, 0, 0, 0});
+  EXPECT_EQ(a.iframes(), 3);
+  EXPECT_EQ(a.pframes(), 7);
+  EXPECT_EQ(FrameTypesText(a), "3 I, 7 P");
+  EXPECT_EQ(GofStructureText(a), "3+2+5");
+  EXPECT_EQ(GofStructureText(RunOf({1, 0, 0, 0})), "4");
+  EXPECT_TRUE(SameStructure(a, RunOf({1, 0, 0, 1, 0, 1, 0, 0, 0, 0})));
+  EXPECT_FALSE(SameStructure(a, RunOf({1, 0, 0, 0, 0, 1, 0, 0, 0, 0})));
+  // Filled from the result when a run is added, and in the CSV.
+  auto seq = StillFigure(8);
+  RunList list;
+  AddRun(list, SyntheticResult(*seq, 3), RunOrigin::kEncode);
+  EXPECT_EQ(GofStructureText(list.runs[0]), "3+3+2");
+  const std::string csv = RunsCsv(list);
+  EXPECT_NE(csv.find(",iframes,pframes,gof_lengths,mode_decision,job_s\n"), std::string::npos);
+  EXPECT_NE(csv.find(",3,5,3+3+2,"), std::string::npos) << csv;
+}
+
+TEST(Runs, FixedGofsHaveTheirOwnNameAndCurve) {
+  EncoderSettings s;
+  EXPECT_FALSE(FixedGofs(s));
+  const EncoderSettings f = WithFixedGofs(s);
+  EXPECT_TRUE(FixedGofs(f));
+  EXPECT_FALSE(f.mode_decision);
+  EXPECT_EQ(f.max_drift_over_diag, 0);
+  EXPECT_EQ(DescribeSettings(f), "GoF 10, 150 nodes, qp 11, fixed GoFs");
+  s.mode_decision = false;
+  EXPECT_EQ(DescribeSettings(s), "GoF 10, 150 nodes, qp 11, no I/P decision");
+  studio::Run a, b;
+  a.settings = EncoderSettings{};
+  b.settings = f;
+  EXPECT_NE(RunSeriesKey(a), RunSeriesKey(b));
+}
+
+// The equal-rate search on a made-up Draco whose rate is 1.2 + 0.9 qp bits per vertex: it ends
+// on the qp nearest the target in a few probes, starting where it is told.
+TEST(EqualRate, ProbesFindTheNearestQp) {
+  auto rate = [](int qp) { return 1.2 + 0.9 * qp; };
+  for (double target : {3.27, 7.68, 9.99, 14.0}) {
+    std::vector<std::pair<int, double>> probes;
+    for (int i = 0; i < 6; ++i) {
+      const int qp = NextRateProbe(probes, target, 8, 1, 20);
+      if (qp < 0) break;
+      probes.push_back({qp, rate(qp)});
+    }
+    EXPECT_LE(probes.size(), 5u) << target;
+    const auto best = *std::min_element(probes.begin(), probes.end(), [&](const auto& x, const auto& y) {
+      return std::abs(x.second - target) < std::abs(y.second - target);
+    });
+    int nearest = 1;
+    for (int q = 1; q <= 20; ++q)
+      if (std::abs(rate(q) - target) < std::abs(rate(nearest) - target)) nearest = q;
+    EXPECT_EQ(best.first, nearest) << "target " << target;
+  }
+  // Probes already made (listed Draco runs) are used: the first guess comes from them.
+  EXPECT_EQ(NextRateProbe({{11, 11.1}}, 11.1 - 2 * kDracoBpvfPerQp, 8, 1, 20), 9);
+  EXPECT_EQ(NextRateProbe({{1, 2.1}}, 1.0, 8, 1, 20), -1) << "at the lowest qp already";
+}
+
+}  // namespace
+}  // namespace edmc::studio

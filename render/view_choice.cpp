@@ -120,13 +120,16 @@ ViewChoice ChooseViewDirection(const ViewChoiceInput& in) {
     const float y = 1 - 2 * (float(i) + 0.5f) / kSphereDirections, r = std::sqrt(1 - y * y);
     dirs.push_back({r * std::cos(golden * float(i)), y, r * std::sin(golden * float(i))});
   }
-  float best_score = -1e9f;
+  float best_score = -1e9f, kept = 0;
   for (const glm::vec3& d : dirs) {
     const float visible = Score(in, p, d);
+    if (&d == &dirs.front()) kept = visible;
     // Near the current view and not from straight above or below, when the parts are equal.
     const float score = visible + 0.08f * glm::dot(d, preferred) - 0.08f * std::abs(glm::dot(d, up));
     if (score > best_score) best_score = score, best = {p.center, p.radius, d, visible, true};
   }
+  // The current direction shows the part about as well: no turn, only the zoom.
+  if (kept >= best.visible - 0.03f) best.direction = preferred, best.visible = kept;
   return best;
 }
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "render/camera.h"
 
@@ -134,6 +135,56 @@ TEST(Camera, UpAxisZKeepsZUpOnScreen) {
   // The default (yaw 0) view looks at a Z-up subject from its front, -Y.
   cam.set_orbit(0.0f, 0.0f, 5.0f);
   EXPECT_LT(cam.Eye().y, -4.9f);
+}
+
+// The wheel zooms toward the cursor: the point of the target's plane under it stays under it,
+// and the camera gets closer.
+TEST(Camera, ZoomTowardKeepsThePointUnderTheCursor) {
+  Camera cam = FittedCamera();
+  const float x = 480, y = 120;
+  const Ray before = cam.PixelRay(x, y, kW, kH);
+  const glm::vec3 forward = glm::normalize(cam.target() - cam.Eye());
+  const glm::vec3 p = before.origin + before.direction * (glm::dot(cam.target() - before.origin, forward) /
+                                                          glm::dot(before.direction, forward));
+  const float d0 = cam.distance();
+  cam.ZoomToward(1.5f, x, y, kW, kH);
+  EXPECT_NEAR(cam.distance(), d0 / 1.5f, 1e-4f);
+  const glm::vec3 px = cam.WorldToPixel(p, kW, kH);
+  EXPECT_NEAR(px.x, x, 0.05f);
+  EXPECT_NEAR(px.y, y, 0.05f);
+  // At the centre it is a plain zoom.
+  Camera c2 = FittedCamera();
+  c2.ZoomToward(2.0f, 0.5f * kW, 0.5f * kH, kW, kH);
+  EXPECT_NEAR(glm::length(c2.target() - FittedCamera().target()), 0.0f, 1e-5f);
+  // Bad input changes nothing.
+  Camera c3 = FittedCamera();
+  c3.ZoomToward(std::numeric_limits<float>::quiet_NaN(), x, y, kW, kH);
+  EXPECT_EQ(c3.distance(), FittedCamera().distance());
+}
+
+// A drag across the whole height of a view turns half a turn, whatever the view's size.
+TEST(Camera, OrbitSpeedFollowsTheViewSize) {
+  for (float h : {240.0f, 491.0f, 1000.0f}) {
+    Camera cam;
+    const float yaw = cam.yaw();
+    cam.RotateInView(0.25f * h, 0, h);  // a quarter of the height sideways: a quarter of half a turn
+    EXPECT_NEAR(std::remainder(yaw - cam.yaw(), 2 * std::numbers::pi_v<float>), 0.25f * std::numbers::pi_v<float>, 1e-4f) << h;
+  }
+}
+
+TEST(Camera, LookAtPutsTheEyeOnTheGivenSide) {
+  Camera cam = FittedCamera();
+  for (const glm::vec3 dir : {glm::vec3(1, 0, 0), glm::vec3(0, 0, -1), glm::vec3(0.3f, 0.5f, 0.8f)}) {
+    cam.LookAt({0.2f, 1.0f, 0.1f}, dir, 2.5f);
+    EXPECT_NEAR(glm::length(cam.target() - glm::vec3(0.2f, 1.0f, 0.1f)), 0.0f, 1e-6f);
+    EXPECT_NEAR(cam.distance(), 2.5f, 1e-6f);
+    EXPECT_NEAR(glm::dot(cam.EyeDirection(), glm::normalize(dir)), 1.0f, 1e-5f);
+  }
+  cam.LookAt({0, 1, 0}, {0, 1, 0}, 2);  // straight down: clamped to 89 degrees, not flipped
+  EXPECT_GT(glm::dot(cam.EyeDirection(), glm::vec3(0, 1, 0)), 0.99f);
+  const float d = cam.distance();
+  cam.LookAt({0, 1, 0}, {0, 0, 0}, 2);  // no direction: ignored
+  EXPECT_EQ(cam.distance(), d);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 // intended change with EDMC_UPDATE_GOLDEN=1 and look at tests/golden/studio_*.png.
 #include <gtest/gtest.h>
 
+#include "app/studio/focus.h"
 #include "app/studio/frame_queries.h"
 #include "app/studio/eta.h"
 
@@ -132,6 +133,52 @@ TEST(StudioGolden, Window1024x600) {
   EXPECT_FALSE(env.app->layout().footers[2].empty());
   ExpectGolden(CaptureUi(env, "1024"), "studio_ui_1024x600");
   EXPECT_EQ(OverlappingText(), std::vector<std::string>{});
+}
+
+// The error column of the A/B pair with A - B in B's place: A (GoF 4) drifts more than B (GoF 2)
+// at frame 3, so the difference is red where B is better; and the legends of both under it.
+// The "visible A/B difference".
+TEST(StudioGolden, AMinusBView) {
+  StudioEnv env;
+  MakeEnv(&env, 960, 540);
+  if (IsSkipped() || HasFatalFailure()) return;
+  CompareTwoRuns(env, 3);
+  env.app->model().view.ab_diff = true;
+  env.Frames(3);
+  const render::Image diff = env.app->scene().ReadView(ViewId::kErrorB);
+  ExpectGolden(diff, "studio_ab_diff");
+  // Mostly red: B is better nearly everywhere in this frame (A - B > 0).
+  size_t red = 0, blue = 0;
+  for (size_t i = 0; i + 3 < diff.rgba.size(); i += 4) {
+    const int r = diff.rgba[i], b = diff.rgba[i + 2];
+    red += r > b + 40, blue += b > r + 40;
+  }
+  EXPECT_GT(red, 4 * blue + 200) << red << " red, " << blue << " blue";
+  const render::Image ui = CaptureUi(env, "ab_diff");
+  ExpectGolden(Crop(ui, env.app->layout().footers[2]), "studio_legend_diff");
+}
+
+// One run with both directions side by side (source -> decoded on M_t, decoded -> source on
+// M'_t), the worst point marked, then the camera on it (Z, --focus worst).
+TEST(StudioGolden, BothDirectionsAndTheWorstPoint) {
+  StudioEnv env;
+  MakeEnv(&env, 960, 540);
+  if (IsSkipped() || HasFatalFailure()) return;
+  Model& m = env.app->model();
+  SmallEncoderSettings(m.settings);
+  m.SetSequence(StillFigure(8));
+  m.SetResult(SyntheticResult(*m.sequence, 4));
+  m.view.show_timings = false;
+  SeekFrame(m.playback, 3, m.frame_count());
+  env.Frames(2);
+  ASSERT_TRUE(env.app->layout().split_error);
+  const render::Image source_side = env.app->scene().ReadView(ViewId::kError);
+  ExpectGolden(source_side, "studio_error_source_side");
+  EXPECT_GT(render::CompareImages(source_side, env.app->scene().ReadView(ViewId::kErrorB), 10).pixels_over, 200)
+      << "the two directions differ on the figure's left";
+  ASSERT_TRUE(FocusWorstPoint(m));
+  env.Frames(2);
+  ExpectGolden(env.app->scene().ReadView(ViewId::kDecoded), "studio_focus_worst");
 }
 
 // SyntheticResult with what an ADMM layout and residuals add: a key frame in the middle of each

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "app/studio/controller.h"
+#include "app/studio/image_content.h"
 #include "app/studio/model_queries.h"
 #include "app/studio/platform/input_queue.h"
 #include "app/studio/ui/keys.h"
@@ -236,6 +237,93 @@ TEST_F(StudioSmoke, ComparesTwoRunsSideBySideAndFlips) {
   EXPECT_TRUE(m.compare.flip && m.compare.show_b);
   EXPECT_FALSE(app.layout().split);
   EXPECT_EQ(Scene::SideOf(m, ViewId::kDecoded), 1);
+}
+
+// A chord faster than a frame (ctrl down, q down and up, ctrl up within 1 ms) quits.
+TEST_F(StudioSmoke, KeyChordWithinOneFrameIsTaken) {
+  StudioApp& app = *env_.app;
+  HeadlessPlatform& p = *env_.platform;
+  env_.Frames(2);
+  const double t = p.time();
+  p.Push({InputEvent::kKey, t + 0.0001, keys::kLeftControl, true});
+  p.Push({InputEvent::kKey, t + 0.0003, 'Q', true});
+  p.Push({InputEvent::kKey, t + 0.0005, 'Q', false});
+  p.Push({InputEvent::kKey, t + 0.0008, keys::kLeftControl, false});
+  env_.Frames(3);
+  EXPECT_TRUE(app.quit_requested());
+}
+
+// The keys of going to the error and of comparing: Z frames the worst point, M shows A - B,
+// I cycles the error direction.
+TEST_F(StudioSmoke, WorstPointDiffAndDirectionKeys) {
+  StudioApp& app = *env_.app;
+  Model& m = app.model();
+  auto still = std::make_shared<const LoadedSequence>(
+      MakeLoadedSequence(test::MakeFigureSequence(8, /*changing_topology=*/false), "generated", "figure"));
+  m.SetSequence(still);
+  m.AddResult(SyntheticResult(*still, 2));
+  m.AddResult(SyntheticResult(*still, 4));
+  SeekFrame(m.playback, 3, m.frame_count());
+  env_.Frames(2);
+  const float home = m.camera.distance();
+  env_.platform->PressKey('Z');
+  env_.Frames(2);
+  EXPECT_LT(m.camera.distance(), 0.6f * home) << "Z: the camera went to the worst point";
+  EXPECT_GE(m.selected_node, 0);
+  env_.platform->PressKey('R');
+  env_.Frames(2);
+  EXPECT_FLOAT_EQ(m.camera.distance(), home);
+  env_.platform->PressKey(keys::kPeriod);  // the selection stays: the region is framed
+  env_.Frames(2);
+  EXPECT_LT(m.camera.distance(), home);
+  EXPECT_EQ(m.view.error_side, ErrorSide::kBoth);
+  env_.platform->PressKey('I');
+  env_.Frames(2);
+  EXPECT_EQ(m.view.error_side, ErrorSide::kDecoded);
+  EXPECT_TRUE(app.layout().images[size_t(ViewId::kErrorB)].empty()) << "one run, one direction: no split";
+  env_.platform->PressKey('V');
+  env_.platform->PressKey('M');
+  env_.Frames(4);
+  ASSERT_TRUE(m.comparing());
+  EXPECT_TRUE(m.view.ab_diff);
+  EXPECT_EQ(ContentOf(m, ViewId::kErrorB).kind, ImageKind::kDiff);
+  EXPECT_TRUE(m.ab.valid());
+  const render::Image diff = app.scene().ReadView(ViewId::kErrorB);
+  env_.platform->PressKey('M');
+  env_.Frames(2);
+  EXPECT_GT(render::CompareImages(diff, app.scene().ReadView(ViewId::kErrorB), 10).pixels_over, 100)
+      << "the A - B view is not B's heatmap";
+}
+
+// A video shows the views and their caption only (presentation layout, no tooltips, nothing
+// hovered), and a short capture lasts 3 s; afterwards the window is as it was.
+TEST_F(StudioSmoke, VideoIsChromeFreeAndAtLeastThreeSeconds) {
+  StudioApp& app = *env_.app;
+  Model& m = app.model();
+  m.SetResult(SyntheticResult(*m.sequence, 4));
+  env_.Frames(2);
+  const std::string dir = test::TempDir("studio_video_chrome");
+  const std::string old_path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  setenv("PATH", dir.c_str(), 1);  // no ffmpeg: PNG frames, counted here
+  env_.platform->SetMousePos(300, 100);  // over a view: a tooltip would show
+  app.StartVideo(dir + "/clip.mp4", false, 10);  // 10 fps: 30 video frames make the 3 s
+  setenv("PATH", old_path.c_str(), 1);
+  ASSERT_TRUE(app.recording());
+  env_.Frames(1);
+  EXPECT_TRUE(m.present);
+  EXPECT_FALSE(m.view.tooltips);
+  EXPECT_TRUE(app.layout().sidebar.empty());
+  EXPECT_TRUE(app.layout().timeline.empty());
+  EXPECT_FALSE(app.layout().caption.empty());
+  int frames = 1;
+  while (app.recording() && frames < 400) env_.Frames(1), ++frames;
+  EXPECT_FALSE(app.recording());
+  EXPECT_TRUE(app.record_status().ok()) << app.record_status().message();
+  EXPECT_GE(frames / 10.0, 3.0) << "8 frames at 10 fps would last 0.8 s";
+  EXPECT_TRUE(std::filesystem::exists(dir + "/clip_frames/frame_0031.png"));  // 4 loops of 8
+  EXPECT_FALSE(std::filesystem::exists(dir + "/clip_frames/frame_0032.png"));
+  EXPECT_FALSE(m.present);
+  EXPECT_TRUE(m.view.tooltips);
 }
 
 }  // namespace

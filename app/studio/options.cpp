@@ -217,6 +217,8 @@ Expected<StudioOptions> ParseStudioOptions(int argc, char** argv) {
   StudioOptions options;
   Status read = ReadOptions(*args, &options);
   if (!read.ok()) return UsageError(Rename(read.message()));
+  if (options.diff && compare_a.empty() && !options.compare_draco)
+    return UsageError("--diff needs two runs: --compare A.edm B.edm or --encode --compare-draco");
   if (!compare_a.empty()) {
     // SEQ --compare A B: SEQ is their source (as --source would say).
     if (!options.input.empty() && !options.source.empty())

@@ -12,6 +12,7 @@
 #include "codec/encoder.h"
 #include "codec/io/sequence.h"
 #include "render/headless.h"
+#include "render/image_diff.h"
 #include "render/image_io.h"
 #include "tests/support/test_data.h"
 
@@ -77,6 +78,11 @@ TEST(StudioBinary, ExitCodes) {
   EXPECT_EQ(RunCommand(Studio() + " --help"), 0);
   EXPECT_EQ(RunCommand(Studio() + " --no-such-flag"), 1);
   EXPECT_EQ(RunCommand(Studio() + " --size 12"), 1);
+  EXPECT_EQ(RunCommand(Studio() + " --frame best"), 1);
+  EXPECT_EQ(RunCommand(Studio() + " --focus somewhere"), 1);
+  EXPECT_EQ(RunCommand(Studio() + " --error both-ways"), 1);
+  EXPECT_EQ(RunCommand(Studio() + " --min-seconds -2"), 1);
+  EXPECT_EQ(RunCommand(Studio() + " --diff"), 1) << "--diff needs two runs";
   if (!render::HeadlessContext::DisplayAvailable()) GTEST_SKIP() << "no EGL display on this machine";
   const std::string dir = test::TempDir("studio_exit");
   EXPECT_EQ(RunCommand(Studio() + " /nonexistent/sequence --headless --screenshot " + dir + "/x.png"), 2);
@@ -140,7 +146,40 @@ TEST(StudioBinary, HeadlessCompareOfTwoStreams) {
   auto ab = render::ReadPng(dir + "/ab.png");
   ASSERT_TRUE(ab.ok()) << ab.error();
   EXPECT_TRUE(HasContent(*ab));
+  // --diff: B's heatmap becomes A - B (the command, on CesiumMan).
+  for (const char* diff : {"", " --diff"})
+    ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:4 --headless --size 960x540 --compare " + dir + "/n16.edm " +
+                         dir + "/n64.edm --frame 3 --view error-b --screenshot " + dir + "/eb" + (diff[0] ? "_diff" : "") +
+                         ".png" + diff),
+              0);
+  auto heat = render::ReadPng(dir + "/eb.png"), diff = render::ReadPng(dir + "/eb_diff.png");
+  ASSERT_TRUE(heat.ok() && diff.ok());
+  EXPECT_TRUE(HasContent(*diff));
+  EXPECT_GT(render::CompareImages(*heat, *diff, 10).pixels_over, 500);
   EXPECT_EQ(RunCommand(Studio() + " --headless --compare " + dir + "/n16.edm /nonexistent.edm --screenshot " + dir + "/x.png"), 2);
+}
+
+// The other commands on CesiumMan: the worst frame with the camera on its worst point,
+// and the equal-rate Draco pair.
+TEST(StudioBinary, HeadlessWorstFocusAndEqualRateDraco) {
+  if (!render::HeadlessContext::DisplayAvailable()) GTEST_SKIP() << "no EGL display on this machine";
+  const std::string dir = test::TempDir("studio_worst");
+  ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:4 --gof 4 --headless --size 640x360 --encode --frame worst" +
+                       " --focus worst --view decoded --screenshot " + dir + "/w.png"),
+            0);
+  ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:4 --gof 4 --headless --size 640x360 --encode --view decoded" +
+                       " --screenshot " + dir + "/home.png"),
+            0);
+  auto w = render::ReadPng(dir + "/w.png"), home = render::ReadPng(dir + "/home.png");
+  ASSERT_TRUE(w.ok() && home.ok());
+  EXPECT_TRUE(HasContent(*w));
+  EXPECT_GT(render::CompareImages(*w, *home, 10).pixels_over, 2000) << "the camera moved to the worst point";
+  ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:4 --gof 4 --headless --size 640x360 --encode --compare-draco" +
+                       " --diff --screenshot " + dir + "/draco.png"),
+            0);
+  auto pair = render::ReadPng(dir + "/draco.png");
+  ASSERT_TRUE(pair.ok());
+  EXPECT_TRUE(HasContent(*pair));
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "app/studio/jobs.h"
 #include "app/studio/model.h"
 #include "app/studio/worker.h"
+#include "codec/encoder.h"
 #include "tests/support/mesh_generators.h"
 #include "tests/support/test_data.h"
 
@@ -216,6 +217,78 @@ TEST(Worker, DestructionWhileBusyCancelsAndJoins) {
   }  // must not hang or crash
   queue.RunAll();
   EXPECT_EQ(model.result, nullptr);
+}
+
+void RunJob(Worker& w, RunQueue& q) {
+  PollUntilIdle(w);
+  w.Wait();
+  q.RunAll();
+}
+
+// The equal-rate demo: Draco all-intra at the qp whose rate is nearest run A's, shown as B.
+TEST(Worker, EqualRateDracoIsTheNearestRateAndBecomesB) {
+  RunQueue queue;
+  Model model;
+  Worker worker(&queue);
+  SmallSettings(model);
+  model.SetSequence(Figure(5));
+  ASSERT_TRUE(StartEncode(model, worker));
+  RunJob(worker, queue);
+  const studio::Run* a = model.runs.Find(model.runs.a);
+  ASSERT_NE(a, nullptr);
+  const int a_id = a->id;
+  const double target = a->bpvf;
+  ASSERT_TRUE(StartEqualRateDraco(model, worker));
+  RunJob(worker, queue);
+  ASSERT_TRUE(model.comparing()) << (model.messages.empty() ? "" : model.messages.back().text);
+  EXPECT_EQ(model.runs.a, a_id);
+  const studio::Run* b = model.runs.Find(model.runs.b);
+  ASSERT_NE(b, nullptr);
+  EXPECT_TRUE(b->intra());
+  EXPECT_TRUE(b->evaluated);
+  // Nearer the target than Draco one qp bit either side.
+  for (int dq : {-1, 1}) {
+    EncoderSettings s = b->settings;
+    s.iframe.qp += dq;
+    if (s.iframe.qp < 1 || s.iframe.qp > 20) continue;
+    s.vertex_errors = false;
+    Expected<EncodeResult> r = EncodeSequence(model.sequence->frames, s);
+    ASSERT_TRUE(r.ok());
+    EXPECT_LE(std::abs(b->bpvf - target), std::abs(r->bpvf() - target)) << "qp " << s.iframe.qp;
+  }
+  EXPECT_FALSE(StartEqualRateDraco(model, worker) && (RunJob(worker, queue), model.runs.runs.size() > 3))
+      << "the listed Draco run is reused, not encoded again";
+}
+
+// Runs whose GoFs differ are encoded again with fixed GoFs: the new pair shares its structure.
+TEST(Worker, FixedGofRerunGivesBothRunsOneStructure) {
+  RunQueue queue;
+  Model model;
+  Worker worker(&queue);
+  model.SetSequence(Figure(5));
+  model.settings.gof_size = 4;
+  model.settings.solver.reg_schedule = {4.0, 1.0};
+  model.settings.solver.icp_iterations = 2;
+  model.settings.max_drift_over_diag = 1e-6f;  // every P-frame cut: a structure of its own
+  model.settings.nodes = 8;
+  ASSERT_TRUE(StartEncode(model, worker));
+  RunJob(worker, queue);
+  model.settings = PaperSettings();
+  model.settings.gof_size = 4;
+  model.settings.nodes = 16;
+  ASSERT_TRUE(StartEncode(model, worker));
+  RunJob(worker, queue);
+  model.SetCompare(true);
+  ASSERT_FALSE(SameStructure(*model.runs.Find(model.runs.a), *model.runs.Find(model.runs.b)));
+  ASSERT_TRUE(StartFixedRerun(model, worker));
+  RunJob(worker, queue);
+  ASSERT_EQ(model.runs.runs.size(), 4u);
+  const studio::Run* a = model.runs.Find(model.runs.a);
+  const studio::Run* b = model.runs.Find(model.runs.b);
+  ASSERT_TRUE(a && b && model.comparing());
+  EXPECT_TRUE(SameStructure(*a, *b));
+  EXPECT_TRUE(FixedGofs(a->settings) && FixedGofs(b->settings));
+  EXPECT_EQ(GofStructureText(*a), "4+1");
 }
 
 }  // namespace

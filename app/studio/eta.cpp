@@ -35,6 +35,7 @@ void EtaModel::Start(const JobPlan& plan, double now) {
   step_ = 0;
   part_ = -1;
   done_ = total_ = 0;
+  saw_key_nodes_ = false;
   finished_.clear();
 }
 
@@ -69,6 +70,7 @@ void EtaModel::Observe(Stage stage, int pass, int done, int total, int step, dou
     part_ = -1;
     part_start_ = now;
   }
+  if (stage == Stage::kKeyNodes) saw_key_nodes_ = true;
   const int index = PartIndex(stage, pass);
   if (index < 0) return;
   // Parts only move forward within a step (a stage seen again late, as kDone's, is ignored).
@@ -107,12 +109,16 @@ double EtaModel::PartSeconds(JobPart part, int frames) const {
 double EtaModel::Remaining(double now) const {
   if (!active_ || plan_.empty()) return -1;
   if (now - start_ < 0.5) return -1;
-  // This machine's pace against the model, from what finished in this job (load varies).
+  // This machine's pace against the model (its load varies 4x with other jobs): from what
+  // finished in this job, else from the part running once a frame of it is done. Coding with
+  // the ADMM optimiser is slow by itself, not by the machine: it says nothing of the others.
+  const std::vector<JobPart>& parts = Parts(step_);
   double took = 0, model = 0;
   for (const Done& d : finished_) took += d.seconds, model += PartSeconds(d.part, d.frames);
-  const double pace = model > 0 ? std::clamp(took / model, 0.5, 2.0) : 1.0;
+  if (model <= 0 && part_ >= 0 && done_ > 0 && !saw_key_nodes_)
+    took = now - part_start_, model = PartSeconds(parts[size_t(part_)], done_);
+  const double pace = model > 0 && took > 0.2 ? std::clamp(took / model, 0.25, 4.0) : 1.0;
   double left = 0;
-  const std::vector<JobPart>& parts = Parts(step_);
   if (part_ >= 0) {
     const double in_part = now - part_start_;
     // The part running: its own pace once a frame is done, else the model's.

@@ -64,6 +64,7 @@ class EtaModel {
   int step_ = 0, part_ = -1;  // the part running (index into plan_.parts), -1 before the first
   double part_start_ = 0;
   int done_ = 0, total_ = 0;
+  bool saw_key_nodes_ = false;  // the ADMM optimiser ran: coding's pace is not the machine's
   // Parts finished in this job: what, seconds, frames (to learn from and to scale by).
   struct Done {
     JobPart part;

@@ -25,13 +25,13 @@ ImageContent Diff(const Model& m) { return {ImageKind::kDiff, -1, SingleErrorSid
 }  // namespace
 
 ImageContent ContentOf(const Model& m, ViewId view) {
-  const bool diff = m.comparing() && m.view.ab_diff;
+  // A - B takes B's heatmap beside A's; flipped, each run shows its own.
+  const bool diff = m.comparing() && m.view.ab_diff && !m.compare.flip;
   switch (view) {
     case ViewId::kSource: return {ImageKind::kSource, -1};
     case ViewId::kDecoded: return {ImageKind::kDecoded, ShownSide(m)};
     case ViewId::kDecodedB: return SplitDecoded(m) ? ImageContent{ImageKind::kDecoded, 1} : ImageContent{};
     case ViewId::kError:
-      if (m.comparing() && m.compare.flip && diff) return Diff(m);  // one image: the difference
       if (!m.comparing() && SplitError(m)) return {ImageKind::kErrorSource, 0};  // missing surface first
       return {ErrorKind(SingleErrorSide(m)), ShownSide(m)};
     case ViewId::kErrorB:

@@ -14,6 +14,15 @@ void RunQueue::Post(Task task) {
   if (wake) wake();
 }
 
+void RunQueue::Wake() {
+  std::function<void()> wake;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    wake = wake_;
+  }
+  if (wake) wake();
+}
+
 void RunQueue::SetWake(std::function<void()> wake) {
   std::lock_guard<std::mutex> lock(mutex_);
   wake_ = std::move(wake);

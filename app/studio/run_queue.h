@@ -15,6 +15,8 @@ class RunQueue {
 
   // Any thread. Calls the wake function afterwards (a sleeping UI loop wakes up for the result).
   void Post(Task task);
+  // Any thread: calls the wake function without a task (the worker, once a job has ended).
+  void Wake();
   // Called from the posting thread after each Post (any thread may set or clear it).
   void SetWake(std::function<void()> wake);
   // UI thread: runs the tasks posted so far, oldest first (tasks posted while running wait for

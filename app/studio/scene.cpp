@@ -195,7 +195,7 @@ void Scene::UploadSourceHeat(const Model& model, int side) {
 // A - B on A's M'_t (decoded side) or on M_t (source side), when an image shows it.
 void Scene::UploadDiff(const Model& model) {
   const AbFrame& ab = model.ab;
-  const ImageContent content = ContentOf(model, model.compare.flip ? ViewId::kError : ViewId::kErrorB);
+  const ImageContent content = ContentOf(model, ViewId::kErrorB);
   const bool on_source = content.diff_on_source;
   const std::vector<float>& values = on_source ? ab.diff_source : ab.diff_decoded;
   const Mesh* mesh = on_source ? model.source_frame() : model.coded_frame(0) ? &model.coded_frame(0)->mesh : nullptr;
@@ -222,7 +222,7 @@ void Scene::UploadWorst(const Model& model, int side) {
   const uint64_t key = w ? Key(model.result_generation * 2 + uint64_t(side), model.frame()) ^ uint64_t(model.view.node_scale * 1000) : 0;
   if (key == c.worst_key) return;
   c.worst_key = key;
-  c.has_worst = w && c.worst.Update(w->position.data(), 1, nullptr, 1.3f * NodeRadius(model), nullptr, render::palette::kWorst).ok();
+  c.has_worst = w && c.worst.Update(w->position.data(), 1, nullptr, 0.8f * NodeRadius(model), nullptr, render::palette::kWorst).ok();
 }
 
 Scene::ViewState Scene::StateOf(const Model& model, ViewId view) const {

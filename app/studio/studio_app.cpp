@@ -111,8 +111,10 @@ void StudioApp::StartSink(Expected<std::unique_ptr<FrameSink>> sink, bool turnta
   if (video) {
     saved_present_ = model_.present;
     saved_tooltips_ = model_.view.tooltips;
+    saved_worst_ = model_.view.show_worst;
     model_.present = true;
     model_.view.tooltips = false;
+    model_.view.show_worst = false;  // an inspection mark, not part of a demo
   }
   chrome_free_ = video;
   model_.Info("Recording " + std::to_string(plan_.total) + " frames to " + fs::path(sink_->where()).filename().string());
@@ -146,7 +148,7 @@ uint64_t StudioApp::ShownGof() const {
 
 void StudioApp::Pump() {
   worker_.Poll();  // the ETA sees every stage, and learns from every job that ends
-  queue_.RunAll();
+  if (queue_.RunAll() > 0) job_activity_ = true;
   ApplyStartupView();
   // A against B at the same places (the A - B view, the per-region table): once per frame shown.
   const bool ab = model_.comparing();
@@ -281,7 +283,7 @@ void StudioApp::Record(const render::Image& shot) {
   if (st.ok()) model_.Info("Recorded " + std::to_string(sink_->frames()) + " frames to " + sink_->where());
   else model_.Error("Recording failed: " + st.message(), st.code());
   sink_.reset();
-  if (chrome_free_) model_.present = saved_present_, model_.view.tooltips = saved_tooltips_;
+  if (chrome_free_) model_.present = saved_present_, model_.view.tooltips = saved_tooltips_, model_.view.show_worst = saved_worst_;
   chrome_free_ = false;
 }
 

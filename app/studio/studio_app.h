@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <set>
+#include <utility>
 #include <string>
 
 #include "app/studio/model.h"
@@ -37,6 +38,9 @@ class StudioApp {
   // No job running or queued and nothing pending: what the startup asked for is done.
   bool idle() const;
   bool quit_requested() const { return quit_; }
+  // Whether job results were applied since the last call (the window then draws a few more
+  // frames, as after input: tables and layouts settle over two or three frames).
+  bool TakeJobActivity() { return std::exchange(job_activity_, false); }
 
   // The next Frame writes a PNG of the window (view < 0) or of one view to `path`; the outcome
   // is in capture_status() after that frame.
@@ -95,11 +99,12 @@ class StudioApp {
   std::set<int> draco_tried_;        // qps of the presentation's Draco references started
   bool chrome_free_ = false;         // a video records: presentation layout, no tooltips or hover
   int deferred_video_ = 0;           // 1 playback, 2 turntable: asked for, waiting for the Draco run
-  bool saved_present_ = false, saved_tooltips_ = true;  // restored when it ends
+  bool saved_present_ = false, saved_tooltips_ = true, saved_worst_ = true;  // restored when it ends
   uint64_t shown_gof_ = UINT64_MAX;  // (result, GoF) of the last frame: node ids are per GoF
   bool moving_ = false;         // the picture changed by itself last frame (drag, playback)
   glm::mat4 last_view_{0.0f};   // the camera at the end of the last frame
   bool quit_ = false;
+  bool job_activity_ = false;
   std::string capture_path_;
   int capture_view_ = -1;
   Status capture_status_;

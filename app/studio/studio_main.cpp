@@ -78,6 +78,7 @@ double SleepBeforeNextFrame(StudioApp& app, Platform& platform, int* settle_fram
   const Model& m = app.model();
   if (platform.HasPendingInput() || app.recording() || m.turntable) return 0;
   if (platform.HadInput()) *settle_frames = 3;  // hover, popups and the MSAA redraw follow input
+  if (app.TakeJobActivity()) *settle_frames = std::max(*settle_frames, 3);  // a result: tables settle too
   if (*settle_frames > 0) return --*settle_frames, 0.0;
   if (m.playback.playing) {  // the next frame is due one playback period after this one began
     const double period = 1.0 / std::max(1e-3, double(m.playback.fps) * m.playback.speed);

@@ -52,6 +52,9 @@ bool Worker::Start(std::string label, Job job, std::function<void(std::string)> 
     progress_.Set(Stage::kDone, progress_.done.load(), progress_.total.load());
     ended_.store(Now());
     busy_.store(false);  // after the posts, so "not busy" implies the results are queued
+    // Wakes a sleeping window once more: the frame its last post woke may have seen the job
+    // still busy, and an idle window would then sleep with the progress bar on screen.
+    queue_->Wake();
   });
   return true;
 }

@@ -179,11 +179,10 @@ TEST(Images, WhatEachImageShows) {
   m.view.error_side = ErrorSide::kSource;
   EXPECT_TRUE(ContentOf(m, ViewId::kErrorB).diff_on_source);
   EXPECT_EQ(ContentOf(m, ViewId::kError).kind, ImageKind::kErrorSource);
-  // Flipped: one image, the difference when asked for.
+  // Flipped: one image, each run's own heatmap (A - B is a side-by-side view).
   m.compare.flip = true;
   EXPECT_FALSE(SplitError(m));
-  EXPECT_EQ(ContentOf(m, ViewId::kError).kind, ImageKind::kDiff);
-  m.view.ab_diff = false;
+  EXPECT_EQ(ContentOf(m, ViewId::kError).kind, ImageKind::kErrorSource);
   m.compare.show_b = true;
   EXPECT_EQ(ContentOf(m, ViewId::kError).side, 1);
   EXPECT_EQ(ContentOf(m, ViewId::kDecoded).side, 1);

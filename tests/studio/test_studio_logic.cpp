@@ -446,6 +446,28 @@ TEST(Drift, RegionErrorsWorstFrameAndNextWorseRegion) {
 
 // A key tap and a double click shorter than a frame: the queue hands ImGui the press and the
 // release in consecutive frames, and recognises the double click by the events' times.
+// A drag faster than a frame (press, 13 moves, release within 0.4 s): the moves reach ImGui with
+// the button still down, the release a frame later.
+TEST(InputQueue, AFastDragIsSeenWithTheButtonDown) {
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  InputQueue q;
+  q.Push({InputEvent::kMousePos, 0.00, 0, false, 500, 300});
+  q.Push({InputEvent::kMouseButton, 0.01, 0, true});
+  for (int i = 1; i <= 13; ++i) q.Push({InputEvent::kMousePos, 0.01 + 0.03 * i, 0, false, 500.0f + 10 * i, 300});
+  q.Push({InputEvent::kMouseButton, 0.45, 0, false});
+  q.Feed(io);
+  EXPECT_TRUE(io.MouseDown[0]);
+  EXPECT_FLOAT_EQ(io.MousePos.x, 500);  // pressed where it was
+  q.Feed(io);
+  EXPECT_TRUE(io.MouseDown[0]) << "the moves come with the button down";
+  EXPECT_FLOAT_EQ(io.MousePos.x, 630);
+  q.Feed(io);
+  EXPECT_FALSE(io.MouseDown[0]);
+  EXPECT_TRUE(q.empty());
+  ImGui::DestroyContext();
+}
+
 TEST(InputQueue, TapsAndDoubleClicksShorterThanAFrameAreNotLost) {
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
@@ -498,7 +520,9 @@ TEST(Progress, EtaCoversEveryStageOfTheJob) {
   eta.Observe(Stage::kIFrame, 0, 0, 10, 0, 0.1);
   eta.Observe(Stage::kPFrame, 0, 8, 10, 0, 2.0);  // 8 frames in the 1.9 s since coding began
   const double later = 10 * 20 * (r[size_t(JobPart::kDecode)] + r[size_t(JobPart::kMeasure)] + r[size_t(JobPart::kHeatmaps)]);
-  EXPECT_NEAR(eta.Remaining(2.0), 2 * 1.9 / 8 + later, 1e-9);
+  // The machine's pace from the coding so far (1.9 s where the model says 2.0) scales the rest.
+  const double code_model = 8 * 20 * r[size_t(JobPart::kCode)];
+  EXPECT_NEAR(eta.Remaining(2.0), 2 * 1.9 / 8 + later * 1.9 / code_model, 1e-9);
   EXPECT_GT(eta.Remaining(2.0), 5.0) << "measuring is most of what is left";
   // Measuring half done at its own pace: the rest of it and the heatmaps at this job's pace.
   eta.Observe(Stage::kDecoding, 0, 0, 10, 0, 2.5);
@@ -516,6 +540,26 @@ TEST(Progress, EtaCoversEveryStageOfTheJob) {
   // It learnt: METRO took 4.0 s for 10 x 20k vertices, half-way from the prior.
   EXPECT_NEAR(eta.rates()[size_t(JobPart::kMeasure)], 0.5 * r[size_t(JobPart::kMeasure)] + 0.5 * 4.0 / 200, 1e-12);
   EXPECT_LT(eta.Remaining(8.0), 0) << "no job";
+}
+
+// A loaded machine codes 3x slower than the model: measuring will be too. With the ADMM
+// optimiser coding is slow by itself: the other parts keep the model's pace.
+TEST(Progress, EtaFollowsTheMachinesPaceButNotTheOptimisers) {
+  JobPlan plan = JobPlan::Of({JobPart::kCode, JobPart::kMeasure});
+  plan.frames = 10;
+  plan.kvertices = 20;
+  const PartRates r = DefaultPartRates();
+  const double code = 10 * 20 * r[size_t(JobPart::kCode)], measure = 10 * 20 * r[size_t(JobPart::kMeasure)];
+  EtaModel slow;
+  slow.Start(plan, 0);
+  slow.Observe(Stage::kPFrame, 0, 0, 10, 0, 0.0);
+  slow.Observe(Stage::kPFrame, 0, 5, 10, 0, 1.5 * code);  // half the frames in 3x the time
+  EXPECT_NEAR(slow.Remaining(1.5 * code), 1.5 * code + 3 * measure, 1e-9);
+  EtaModel admm;
+  admm.Start(plan, 0);
+  admm.Observe(Stage::kKeyNodes, 0, 0, 10, 0, 0.0);
+  admm.Observe(Stage::kPFrame, 0, 5, 10, 0, 1.5 * code);
+  EXPECT_NEAR(admm.Remaining(1.5 * code), 1.5 * code + measure, 1e-9);
 }
 
 // A sweep's points each go through all their parts; the steps still to come count whole.

@@ -239,18 +239,26 @@ TEST_F(StudioSmoke, ComparesTwoRunsSideBySideAndFlips) {
   EXPECT_EQ(Scene::SideOf(m, ViewId::kDecoded), 1);
 }
 
-// A chord faster than a frame (ctrl down, q down and up, ctrl up within 1 ms) quits.
-TEST_F(StudioSmoke, KeyChordWithinOneFrameIsTaken) {
-  StudioApp& app = *env_.app;
-  HeadlessPlatform& p = *env_.platform;
-  env_.Frames(2);
-  const double t = p.time();
-  p.Push({InputEvent::kKey, t + 0.0001, keys::kLeftControl, true});
-  p.Push({InputEvent::kKey, t + 0.0003, 'Q', true});
-  p.Push({InputEvent::kKey, t + 0.0005, 'Q', false});
-  p.Push({InputEvent::kKey, t + 0.0008, keys::kLeftControl, false});
-  env_.Frames(3);
-  EXPECT_TRUE(app.quit_requested());
+// A chord faster than a frame quits: ctrl down, q down and up, ctrl up within 1 ms; and as
+// xdotool types it under Xvfb, ctrl down in one frame, then q down, ctrl up, q up within 0.1 ms
+// in the next (ctrl let go before q).
+TEST(StudioKeys, KeyChordWithinOneFrameIsTaken) {
+  for (bool ctrl_first_frame : {false, true}) {
+    StudioEnv env;
+    MakeEnv(&env, 320, 180);
+    if (IsSkipped() || HasFatalFailure()) return;
+    HeadlessPlatform& p = *env.platform;
+    env.Frames(2);
+    const double t = p.time();
+    p.Push({InputEvent::kKey, t + 0.0001, keys::kLeftControl, true});
+    if (ctrl_first_frame) env.Frames(1);
+    const double u = p.time();
+    p.Push({InputEvent::kKey, u + 0.0003, 'Q', true});
+    p.Push({InputEvent::kKey, u + 0.0004, keys::kLeftControl, false});
+    p.Push({InputEvent::kKey, u + 0.0005, 'Q', false});
+    env.Frames(3);
+    EXPECT_TRUE(env.app->quit_requested()) << (ctrl_first_frame ? "ctrl in the frame before" : "all in one frame");
+  }
 }
 
 // The keys of going to the error and of comparing: Z frames the worst point, M shows A - B,
@@ -312,6 +320,7 @@ TEST_F(StudioSmoke, VideoIsChromeFreeAndAtLeastThreeSeconds) {
   env_.Frames(1);
   EXPECT_TRUE(m.present);
   EXPECT_FALSE(m.view.tooltips);
+  EXPECT_FALSE(m.view.show_worst);
   EXPECT_TRUE(app.layout().sidebar.empty());
   EXPECT_TRUE(app.layout().timeline.empty());
   EXPECT_FALSE(app.layout().caption.empty());
@@ -324,6 +333,7 @@ TEST_F(StudioSmoke, VideoIsChromeFreeAndAtLeastThreeSeconds) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/clip_frames/frame_0032.png"));
   EXPECT_FALSE(m.present);
   EXPECT_TRUE(m.view.tooltips);
+  EXPECT_TRUE(m.view.show_worst);
 }
 
 }  // namespace

@@ -10,8 +10,18 @@
 
 namespace edmc::studio {
 
+namespace {
+
+bool IsModifier(int key) {
+  return key == keys::kLeftControl || key == keys::kRightControl || key == keys::kLeftShift || key == keys::kRightShift ||
+         key == keys::kLeftAlt || key == keys::kRightAlt;
+}
+
+}  // namespace
+
 int InputQueue::Feed(ImGuiIO& io) {
   std::set<int> changed_keys, changed_buttons;
+  bool moved = false, pressed_key = false;
   int applied = 0;
   // ImGui decides a double click from its own clock; with the events' times known, make its
   // window all-or-nothing for this frame's press: huge if the press was a double click, zero if
@@ -24,14 +34,20 @@ int InputQueue::Feed(ImGuiIO& io) {
         events_.pop_front();
         continue;
       }
-      if (io.KeysDown[e.code] != e.down && !changed_keys.insert(e.code).second) break;
+      // A modifier let go in the frame a key went down waits a frame: ctrl+q typed in 1 ms
+      // (ctrl up before q up) is seen as q with ctrl held, not as a bare q.
+      const bool modifier_up = !e.down && IsModifier(e.code);
+      if (io.KeysDown[e.code] != e.down && ((modifier_up && pressed_key) || !changed_keys.insert(e.code).second)) break;
       io.KeysDown[e.code] = e.down;
+      pressed_key = pressed_key || (e.down && !IsModifier(e.code));
     } else if (e.type == InputEvent::kMouseButton) {
       if (e.code < 0 || e.code >= int(IM_ARRAYSIZE(io.MouseDown))) {
         events_.pop_front();
         continue;
       }
-      if (io.MouseDown[e.code] != e.down && !changed_buttons.insert(e.code).second) break;
+      // A release after moves waits a frame: a drag faster than a frame is seen moving with the
+      // button down (and the camera turns), not as a click at its end.
+      if (io.MouseDown[e.code] != e.down && ((moved && !e.down) || !changed_buttons.insert(e.code).second)) break;
       if (e.down && !io.MouseDown[e.code] && e.code == 0) {
         const bool near = std::hypot(io.MousePos.x - last_press_x_, io.MousePos.y - last_press_y_) <= kDoubleClickPixels;
         if (e.time - last_press_time_ <= kDoubleClickSeconds && near) {
@@ -47,6 +63,7 @@ int InputQueue::Feed(ImGuiIO& io) {
       // A move after a button change waits: the press must be seen where it happened.
       if (!changed_buttons.empty()) break;
       io.MousePos = {e.x, e.y};
+      moved = true;
     } else if (e.type == InputEvent::kMouseLeave) {
       if (!changed_buttons.empty()) break;
       io.MousePos = {-FLT_MAX, -FLT_MAX};

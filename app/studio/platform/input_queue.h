@@ -34,7 +34,9 @@ class InputQueue {
   size_t size() const { return events_.size(); }
 
   // Applies events to `io` up to the first one that would change a key or button already
-  // changed in this frame (that one and the rest wait for the next frame). Sets the modifier
+  // changed in this frame, a mouse move after a button change, a button release after a move, or a modifier
+  // release after a key press
+  // (that one and the rest wait for the next frame: a fast drag is seen as a drag). Sets the modifier
   // flags from the keys held, and MouseDoubleClickTime so that ImGui reports a double click
   // exactly when the two presses were close in time. Call before ImGui::NewFrame. Returns how
   // many events were applied.

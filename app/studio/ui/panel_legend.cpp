@@ -77,7 +77,7 @@ std::vector<std::string> DirectionText(const Model& m) {
 }  // namespace
 
 void DrawDiffLegend(PanelContext& c, const Rect& area, bool overlay) {
-  const ImageContent content = ContentOf(c.model, c.model.compare.flip ? ViewId::kError : ViewId::kErrorB);
+  const ImageContent content = ContentOf(c.model, ViewId::kErrorB);
   const float range = content.diff_on_source ? c.model.ab.range_source : c.model.ab.range_decoded;
   const float line = ImGui::GetTextLineHeight();
   ImDrawList* d = ImGui::GetWindowDrawList();
@@ -111,9 +111,12 @@ void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
     d->AddRectFilled(p0, p1, theme::kOverlayBg, 3.0f);
     const float x0 = p0.x + 4, x1 = p1.x - 4, y = p0.y + 3;
     Bar(d, map, x0, x1, y, bar_h);
-    const std::string lo = FormatValue(r.min);
     const std::string hi = HeatLocked(c.model) ? "locked " + FormatPercent(r.max / c.model.diag()) + " diag"
                                                : FormatValue(r.max) + " units";
+    // The direction too: the strip is the only legend there is.
+    const float room = x1 - x0 - ImGui::CalcTextSize(hi.c_str()).x - 16;
+    const std::string lo = FitText({FormatValue(r.min) + "   " + DirectionText(c.model)[1], FormatValue(r.min) + "   " +
+                                    DirectionText(c.model).back(), FormatValue(r.min)}, room);
     d->AddText({x0, y + bar_h + 2}, theme::kTextDim, lo.c_str());
     d->AddText({x1 - ImGui::CalcTextSize(hi.c_str()).x, y + bar_h + 2}, theme::kTextDim, hi.c_str());
     return;

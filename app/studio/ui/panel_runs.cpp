@@ -73,7 +73,9 @@ int Row(Model& m, Run& r, bool timings) {
   ImGui::TableNextColumn();
   const float width = ImGui::GetContentRegionAvail().x;
   const std::string id = std::string(r.kept ? "* " : "") + "#" + std::to_string(r.id) + "  ";
-  const std::string name = FitText({id + r.name, id + r.name.substr(0, r.name.find(", qp")), id}, width);
+  // Shorter by whole parts: a stream's settings in brackets go first, then the qp.
+  const std::string bare = r.name.substr(0, r.name.find(" ("));
+  const std::string name = FitText({id + r.name, id + bare, id + bare.substr(0, bare.find(", qp")), id}, width);
   ImGui::Selectable(name.c_str(), false, ImGuiSelectableFlags_AllowItemOverlap);
   if (ImGui::IsItemHovered() && m.view.tooltips) RunTooltip(r);
   if (ImGui::BeginPopupContextItem("##run_menu")) {

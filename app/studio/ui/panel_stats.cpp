@@ -70,7 +70,9 @@ void ResultRows(const Model& m, const CodingResult& r) {
 
 // Comparing: the figures of A and B side by side.
 void CompareRows(const Model& m) {
-  if (!ImGui::BeginTable("##ab", 3, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) return;
+  // Equal stretch columns: proportional ones start at zero width before ImGui has measured them,
+  // and a window that sleeps until the next event would keep one-character columns.
+  if (!ImGui::BeginTable("##ab", 3, ImGuiTableFlags_SizingStretchSame | ImGuiTableFlags_RowBg)) return;
   ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("Hausdorff").x + 6);
   ImGui::TableSetupColumn("A");
   ImGui::TableSetupColumn("B");
@@ -108,7 +110,7 @@ void DrawStatsPanel(PanelContext& c) {
     ImGui::Spacing();
     return;
   }
-  if (ImGui::BeginTable("##stats", 2, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
+  if (ImGui::BeginTable("##stats", 2, ImGuiTableFlags_SizingStretchSame | ImGuiTableFlags_RowBg)) {
     ImGui::TableSetupColumn("k", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("verts/frame").x + 6);
     ImGui::TableSetupColumn("v", ImGuiTableColumnFlags_WidthStretch);
     SequenceRows(c.model);

@@ -192,8 +192,6 @@ void Footer(PanelContext& c, ViewId v, const Rect& r, bool any_error) {
       const float half = std::floor(0.5f * r.w);
       DrawHeatLegend(c, {r.x, r.y, half, r.h}, /*overlay=*/false);
       DrawDiffLegend(c, {r.x + half, r.y, r.w - half, r.h}, /*overlay=*/false);
-    } else if (m.comparing() && m.view.ab_diff) {
-      DrawDiffLegend(c, r, /*overlay=*/false);
     } else {
       DrawHeatLegend(c, r, /*overlay=*/false);
     }

@@ -2,25 +2,40 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "app/studio/model.h"
 #include "codec/core/parallel.h"
-#include "codec/geometry/bvh.h"
+#include "codec/geometry/point_index.h"
 
 namespace edmc::studio {
 
-std::vector<float> ErrorAtClosestPoints(const Mesh& at, const Mesh& b_mesh, const std::vector<float>& b_error) {
-  std::vector<float> out(at.vertex_count(), std::numeric_limits<float>::quiet_NaN());
-  if (b_mesh.faces.empty() || b_error.size() != b_mesh.vertex_count()) return out;
-  const TriangleBvh bvh(b_mesh);
+std::vector<uint32_t> NearestVertices(const Mesh& from, const Mesh& to) {
+  std::vector<uint32_t> out(from.vertex_count(), UINT32_MAX);
+  if (to.empty()) return out;
+  const PointIndex index(to.positions);
   ForEachChunk(out.size(), 2048, [&](size_t, size_t begin, size_t end) {
-    for (size_t v = begin; v < end; ++v) {
-      const ClosestHit h = bvh.Closest(at.positions[v]);
-      if (!h.found()) continue;
-      const Face& f = b_mesh.faces[h.face];
-      out[v] = h.barycentric.x() * b_error[f[0]] + h.barycentric.y() * b_error[f[1]] + h.barycentric.z() * b_error[f[2]];
-    }
+    for (size_t v = begin; v < end; ++v) out[v] = index.Nearest(from.positions[v]);
   });
+  return out;
+}
+
+std::vector<float> CarryOnto(const Mesh& a, const Mesh& b, const std::vector<uint32_t>& b_to_a, const std::vector<float>& b_values) {
+  std::vector<double> sum(a.vertex_count(), 0);
+  std::vector<int> count(a.vertex_count(), 0);
+  for (size_t u = 0; u < b_to_a.size() && u < b_values.size(); ++u)
+    if (b_to_a[u] < sum.size() && std::isfinite(b_values[u])) sum[b_to_a[u]] += double(b_values[u]) * b_values[u], ++count[b_to_a[u]];
+  std::vector<float> out(a.vertex_count(), std::numeric_limits<float>::quiet_NaN());
+  std::vector<uint32_t> none;  // A vertices no B vertex chose
+  for (size_t v = 0; v < out.size(); ++v) {
+    if (count[v]) out[v] = float(std::sqrt(sum[v] / count[v]));
+    else none.push_back(uint32_t(v));
+  }
+  if (!none.empty() && !b.empty() && b_values.size() == b.vertex_count()) {
+    const PointIndex index(b.positions);
+    for (uint32_t v : none)
+      if (const uint32_t n = index.Nearest(a.positions[v]); n < b_values.size()) out[v] = b_values[n];
+  }
   return out;
 }
 
@@ -64,12 +79,14 @@ void UpdateAbFrame(const CodingResult* a, const CodingResult* b, int t, uint64_t
   const EncodedFrame& fb = b->frames[size_t(t)];
   if (fa.vertex_error.size() != fa.mesh.vertex_count() || fb.vertex_error.size() != fb.mesh.vertex_count()) return;
   ab->frame = t;
-  ab->b_on_a = ErrorAtClosestPoints(fa.mesh, fb.mesh, fb.vertex_error);
+  ab->b_to_a = NearestVertices(fb.mesh, fa.mesh);
+  ab->b_on_a = CarryOnto(fa.mesh, fb.mesh, ab->b_to_a, fb.vertex_error);
   std::vector<float> diff(ab->b_on_a.size());
   for (size_t v = 0; v < diff.size(); ++v) diff[v] = fa.vertex_error[v] - ab->b_on_a[v];
   ab->diff_decoded = SmoothOverRings(fa.mesh, std::move(diff), kDiffRings);
   ab->range_decoded = DiffRange(ab->diff_decoded);
   const size_t u = size_t(t);
+  // On the source both runs are measured at the same vertices: source_to_decoded, exact.
   if (source && u < a->source_error.size() && u < b->source_error.size() &&
       a->source_error[u].size() == b->source_error[u].size() && a->source_error[u].size() == source->vertex_count()) {
     std::vector<float> d(a->source_error[u].size());
@@ -80,7 +97,7 @@ void UpdateAbFrame(const CodingResult* a, const CodingResult* b, int t, uint64_t
 }
 
 char Versus::winner() const {
-  if (!(rms_a >= 0) || !(rms_b >= 0) || std::max(rms_a, rms_b) <= 0) return '=';
+  if (!(rms_a >= 0) || !(rms_b >= 0) || std::max(rms_a, rms_b) <= 0 || !vertices_a || !vertices_b) return '=';
   if (rms_a < 0.95f * rms_b) return 'A';
   if (rms_b < 0.95f * rms_a) return 'B';
   return '=';
@@ -93,63 +110,75 @@ float Versus::margin() const {
 
 namespace {
 
-// RMS of A's and of B's error over a set of A's vertices (NaN values left out).
-void AddRms(const std::vector<uint32_t>& vertices, const std::vector<float>& a, const std::vector<float>& b, Versus* out) {
-  double sa = 0, sb = 0;
-  size_t n = 0;
-  for (uint32_t v : vertices)
-    if (v < a.size() && v < b.size() && std::isfinite(a[v]) && std::isfinite(b[v])) sa += double(a[v]) * a[v], sb += double(b[v]) * b[v], ++n;
-  out->vertices = n;
-  out->rms_a = n ? float(std::sqrt(sa / double(n))) : 0;
-  out->rms_b = n ? float(std::sqrt(sb / double(n))) : 0;
+// RMS of the finite values of each group.
+void GroupRms(const std::vector<int>& group, const std::vector<float>& error, int count, std::vector<float>* rms,
+              std::vector<size_t>* n) {
+  std::vector<double> sq(size_t(count), 0);
+  n->assign(size_t(count), 0);
+  for (size_t v = 0; v < group.size() && v < error.size(); ++v)
+    if (group[v] >= 0 && group[v] < count && std::isfinite(error[v])) sq[size_t(group[v])] += double(error[v]) * error[v], ++(*n)[size_t(group[v])];
+  rms->assign(size_t(count), 0);
+  for (size_t g = 0; g < sq.size(); ++g) (*rms)[g] = (*n)[g] ? float(std::sqrt(sq[g] / double((*n)[g]))) : 0;
 }
 
 }  // namespace
 
-std::vector<Versus> RegionsVersus(const std::vector<std::vector<uint32_t>>& regions, const std::vector<float>& a_error,
-                                  const std::vector<float>& b_on_a) {
-  std::vector<Versus> out;
-  for (size_t j = 0; j < regions.size(); ++j) {
-    Versus v;
-    v.name = "node " + std::to_string(j);
-    v.node = int(j);
-    AddRms(regions[j], a_error, b_on_a, &v);
-    out.push_back(std::move(v));
-  }
+std::vector<Versus> GroupsVersus(const std::vector<int>& a_group, const std::vector<float>& a_error,
+                                 const std::vector<int>& b_group, const std::vector<float>& b_error, int count) {
+  std::vector<float> ra, rb;
+  std::vector<size_t> na, nb;
+  GroupRms(a_group, a_error, count, &ra, &na);
+  GroupRms(b_group, b_error, count, &rb, &nb);
+  std::vector<Versus> out(size_t(std::max(0, count)));
+  for (size_t g = 0; g < out.size(); ++g) out[g].vertices_a = na[g], out[g].vertices_b = nb[g], out[g].rms_a = ra[g], out[g].rms_b = rb[g];
   return out;
 }
 
-std::vector<uint8_t> BodyParts(const Mesh& mesh) {
-  std::vector<uint8_t> part(mesh.vertex_count(), 0);
-  if (mesh.empty()) return part;
-  const Aabb box = BoundingBox(mesh);
-  const float y0 = box.min.y(), h = box.max.y() - box.min.y();
+std::vector<Versus> RegionsVersus(const std::vector<int32_t>& a_dominant, int nodes, const std::vector<float>& a_error,
+                                  const std::vector<uint32_t>& b_to_a, const std::vector<float>& b_error) {
+  const std::vector<int> a_group(a_dominant.begin(), a_dominant.end());
+  std::vector<int> b_group(b_to_a.size(), -1);
+  for (size_t u = 0; u < b_to_a.size(); ++u)
+    if (b_to_a[u] < a_dominant.size()) b_group[u] = a_dominant[b_to_a[u]];
+  std::vector<Versus> out = GroupsVersus(a_group, a_error, b_group, b_error, nodes);
+  for (size_t j = 0; j < out.size(); ++j) out[j].name = "node " + std::to_string(j), out[j].node = int(j);
+  return out;
+}
+
+BodyPartRule BodyPartRule::Of(const Mesh& m) {
+  BodyPartRule r;
+  if (m.empty()) return r;
+  const Aabb box = BoundingBox(m);
+  r.y0 = box.min.y();
+  r.height = box.max.y() - box.min.y();
   std::vector<float> xs, zs;
-  for (const Vec3& p : mesh.positions)
-    if (p.y() >= y0 + 0.55f * h && p.y() <= y0 + 0.75f * h) xs.push_back(p.x()), zs.push_back(p.z());
-  auto median = [](std::vector<float>& v) {
-    if (v.empty()) return 0.0f;
+  for (const Vec3& p : m.positions)
+    if (p.y() >= r.y0 + 0.55f * r.height && p.y() <= r.y0 + 0.75f * r.height) xs.push_back(p.x()), zs.push_back(p.z());
+  auto median = [](std::vector<float>& v, float fallback) {
+    if (v.empty()) return fallback;
     std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
     return v[v.size() / 2];
   };
-  const float ax = xs.empty() ? box.center().x() : median(xs), az = zs.empty() ? box.center().z() : median(zs);
-  for (size_t v = 0; v < part.size(); ++v) {
-    const Vec3& p = mesh.positions[v];
-    if (p.y() < y0 + 0.47f * h) part[v] = 2;
-    else part[v] = std::hypot(p.x() - ax, p.z() - az) <= 0.11f * h ? 0 : 1;
-  }
+  r.axis_x = median(xs, box.center().x());
+  r.axis_z = median(zs, box.center().z());
+  return r;
+}
+
+int BodyPartRule::PartOf(const Vec3& p) const {
+  if (p.y() < y0 + 0.47f * height) return 2;
+  return std::hypot(p.x() - axis_x, p.z() - axis_z) <= 0.11f * height ? 0 : 1;
+}
+
+std::vector<int> BodyParts(const BodyPartRule& rule, const Mesh& mesh) {
+  std::vector<int> part(mesh.vertex_count());
+  for (size_t v = 0; v < part.size(); ++v) part[v] = rule.PartOf(mesh.positions[v]);
   return part;
 }
 
-std::vector<Versus> BodyPartsVersus(const Mesh& a_mesh, const std::vector<float>& a_error, const std::vector<float>& b_on_a) {
-  const std::vector<uint8_t> part = BodyParts(a_mesh);
-  std::vector<std::vector<uint32_t>> members(3);
-  for (size_t v = 0; v < part.size(); ++v) members[part[v]].push_back(uint32_t(v));
-  std::vector<Versus> out(3);
-  for (int k = 0; k < 3; ++k) {
-    out[size_t(k)].name = kBodyPartNames[k];
-    AddRms(members[size_t(k)], a_error, b_on_a, &out[size_t(k)]);
-  }
+std::vector<Versus> BodyPartsVersus(const BodyPartRule& rule, const Mesh& a_mesh, const std::vector<float>& a_error,
+                                    const Mesh& b_mesh, const std::vector<float>& b_error) {
+  std::vector<Versus> out = GroupsVersus(BodyParts(rule, a_mesh), a_error, BodyParts(rule, b_mesh), b_error, 3);
+  for (int k = 0; k < 3; ++k) out[size_t(k)].name = kBodyPartNames[k];
   return out;
 }
 

@@ -11,6 +11,8 @@
 #include "app/studio/model.h"
 #include "app/studio/model_queries.h"
 #include "app/studio/runs.h"
+#include "codec/geometry/bvh.h"
+#include "codec/metrics/metro.h"
 #include "tests/studio/studio_env.h"
 #include "tests/support/mesh_generators.h"
 
@@ -29,6 +31,21 @@ std::shared_ptr<const CodingResult> Scaled(const LoadedSequence& seq, int gof, f
     for (float& e : f.vertex_error) e *= scale;
   for (auto& e : r->source_error)
     for (float& v : e) v *= scale;
+  PrepareDerivedData(r.get(), &seq.frames);
+  return r;
+}
+
+// SyntheticResult's frames pushed `scale` times as far off the source, with their true errors in
+// both directions (A - B measures the surfaces, not the numbers a result carries).
+std::shared_ptr<const CodingResult> Displaced(const LoadedSequence& seq, int gof, float scale) {
+  auto r = std::make_shared<CodingResult>(*SyntheticResult(seq, gof));
+  for (size_t t = 0; t < r->frames.size(); ++t) {
+    Mesh& m = r->frames[t].mesh;
+    for (size_t v = 0; v < m.vertex_count(); ++v)
+      m.positions[v] = seq.frames[t].positions[v] + scale * (m.positions[v] - seq.frames[t].positions[v]);
+    r->frames[t].vertex_error = VertexDistances(m, TriangleBvh(seq.frames[t]), 1);
+    r->source_error[t] = VertexDistances(seq.frames[t], TriangleBvh(m), 1);
+  }
   PrepareDerivedData(r.get(), &seq.frames);
   return r;
 }
@@ -77,16 +94,37 @@ TEST(Lock, ChosenFromThePairWhenComparingStarts) {
   EXPECT_DOUBLE_EQ(m.view.lock_fraction, 0.0123);
 }
 
-TEST(AbCompare, ErrorAtClosestPointsInterpolatesOnTheOtherSurface) {
-  const Mesh a = test::MakeIcosphere(2, 1.0f);
-  std::vector<float> err(a.vertex_count());
-  for (size_t v = 0; v < err.size(); ++v) err[v] = 1 + a.positions[v].y();  // linear in y
-  const std::vector<float> same = ErrorAtClosestPoints(a, a, err);
-  for (size_t v = 0; v < err.size(); ++v) EXPECT_NEAR(same[v], err[v], 1e-5f);
-  // A finer sphere's vertices land inside the coarse triangles: the linear field interpolates.
-  const Mesh fine = test::MakeIcosphere(3, 1.0f);
-  const std::vector<float> on_fine = ErrorAtClosestPoints(fine, a, err);
-  for (size_t v = 0; v < fine.vertex_count(); ++v) EXPECT_NEAR(on_fine[v], 1 + fine.positions[v].y(), 0.05f) << v;
+TEST(AbCompare, NearestVerticesAndCarryOnto) {
+  const Mesh a = test::MakeIcosphere(2, 1.0f), b = test::MakeIcosphere(3, 1.0f);
+  const std::vector<uint32_t> b_to_a = NearestVertices(b, a);
+  ASSERT_EQ(b_to_a.size(), b.vertex_count());
+  for (size_t u = 0; u < b.vertex_count(); ++u) ASSERT_LT(b_to_a[u], a.vertex_count());
+  // Values 2 on B: every A vertex gets 2, chosen or not.
+  const std::vector<float> on_a = CarryOnto(a, b, b_to_a, std::vector<float>(b.vertex_count(), 2.0f));
+  for (float v : on_a) EXPECT_FLOAT_EQ(v, 2.0f);
+  // B coarser than A: A vertices nobody chose take their nearest B vertex's value.
+  const std::vector<float> back = CarryOnto(b, a, NearestVertices(a, b), std::vector<float>(a.vertex_count(), 3.0f));
+  for (float v : back) EXPECT_FLOAT_EQ(v, 3.0f);
+}
+
+// A run with a flap off the surface (surface that should not be there) loses to one without,
+// whichever of the two is A: each run is measured over its own vertices, B's matched to A's by
+// the nearest A vertex. (Sampling B at A's vertices never saw B's flap.)
+TEST(AbCompare, ARunWithAFlapLosesWhicheverIsA) {
+  const Mesh source = test::MakeIcosphere(3, 1.0f);
+  Mesh clean = source, flapped = source;
+  const Mesh flap = test::MakeIcosphere(1, 0.1f, Vec3(1.3f, 0, 0));  // a stray bit 0.2 outside
+  flapped = test::MergeMeshes({flapped, flap});
+  const TriangleBvh s(source);
+  for (bool flap_is_a : {true, false}) {
+    const Mesh& a = flap_is_a ? flapped : clean;
+    const Mesh& b = flap_is_a ? clean : flapped;
+    const std::vector<float> ea = VertexDistances(a, s, 1), eb = VertexDistances(b, s, 1);
+    const std::vector<Versus> whole =
+        RegionsVersus(std::vector<int32_t>(a.vertex_count(), 0), 1, ea, NearestVertices(b, a), eb);
+    EXPECT_EQ(whole[0].winner(), flap_is_a ? 'B' : 'A') << whole[0].rms_a << " vs " << whole[0].rms_b;
+    EXPECT_EQ(whole[0].vertices_b, b.vertex_count()) << "every B vertex counts, the flap's too";
+  }
 }
 
 TEST(AbCompare, SmoothingKeepsAConstantAndSpreadsASpike) {
@@ -105,24 +143,30 @@ TEST(AbCompare, SmoothingKeepsAConstantAndSpreadsASpike) {
 // wins every region and part.
 TEST(AbCompare, ABetterEverywhereIsNegativeAndWinsEveryRegion) {
   auto seq = StillFigure(8);
-  auto a = Scaled(*seq, 4, 0.5f), b = Scaled(*seq, 4, 1.0f);
+  auto a = Displaced(*seq, 4, 0.5f), b = Displaced(*seq, 4, 1.0f);
   AbFrame ab;
   UpdateAbFrame(a.get(), b.get(), 3, 7, &seq->frames[3], &ab);
   ASSERT_TRUE(ab.valid());
   ASSERT_EQ(ab.diff_decoded.size(), a->frames[3].mesh.vertex_count());
   ASSERT_EQ(ab.diff_source.size(), seq->frames[3].vertex_count());
-  for (float d : ab.diff_decoded) EXPECT_LE(d, 1e-7f);
-  for (float d : ab.diff_source) EXPECT_LE(d, 1e-7f);
+  const auto share_below = [](const std::vector<float>& v) {
+    return double(std::count_if(v.begin(), v.end(), [](float d) { return d <= 1e-7f; })) / double(v.size());
+  };
+  EXPECT_GT(share_below(ab.diff_decoded), 0.97) << "blue nearly everywhere";
+  EXPECT_GT(share_below(ab.diff_source), 0.97);
   EXPECT_GT(ab.range_decoded, 0);
-  const std::vector<Versus> regions = RegionsVersus(a->overlay[3]->regions, a->frames[3].vertex_error, ab.b_on_a);
+  const std::vector<Versus> regions =
+      RegionsVersus(a->overlay[3]->dominant, 24, a->frames[3].vertex_error, ab.b_to_a, b->frames[3].vertex_error);
   ASSERT_EQ(regions.size(), 24u);
   for (const Versus& v : regions)
     if (v.rms_b > 0) EXPECT_EQ(v.winner(), 'A') << v.name;
-  const std::vector<Versus> parts = BodyPartsVersus(a->frames[3].mesh, a->frames[3].vertex_error, ab.b_on_a);
+  const BodyPartRule rule = BodyPartRule::Of(seq->frames[3]);
+  const std::vector<Versus> parts =
+      BodyPartsVersus(rule, a->frames[3].mesh, a->frames[3].vertex_error, b->frames[3].mesh, b->frames[3].vertex_error);
   ASSERT_EQ(parts.size(), 3u);
   for (const Versus& v : parts) {
     EXPECT_EQ(v.winner(), 'A') << v.name;
-    EXPECT_NEAR(v.margin(), 0.5f, 0.02f) << v.name;  // half the error
+    EXPECT_NEAR(v.margin(), 0.5f, 0.1f) << v.name;  // about half the error
   }
   // Cached: the same pair and frame is not recomputed; another frame is.
   const float* before = ab.diff_decoded.data();
@@ -132,17 +176,19 @@ TEST(AbCompare, ABetterEverywhereIsNegativeAndWinsEveryRegion) {
   EXPECT_EQ(ab.frame, 2);
   // An I-frame of the synthetic runs has no error: nothing to tell, no winner.
   UpdateAbFrame(a.get(), b.get(), 0, 7, &seq->frames[0], &ab);
-  EXPECT_EQ(RegionsVersus(a->overlay[0]->regions, a->frames[0].vertex_error, ab.b_on_a)[0].winner(), '=');
+  EXPECT_EQ(RegionsVersus(a->overlay[0]->dominant, 24, a->frames[0].vertex_error, ab.b_to_a, b->frames[0].vertex_error)[0]
+                .winner(),
+            '=');
 }
 
 TEST(AbCompare, BodyPartsOfTheWalkingFigure) {
   const Mesh fig = test::MakeFigure(0.0f, 2);
-  const std::vector<uint8_t> part = BodyParts(fig);
+  const std::vector<int> part = BodyParts(BodyPartRule::Of(fig), fig);
   const Aabb box = BoundingBox(fig);
   const float h = box.max.y() - box.min.y();
   size_t counts[3] = {};
   for (size_t v = 0; v < part.size(); ++v) {
-    ++counts[part[v]];
+    ++counts[size_t(part[v])];
     const Vec3& p = fig.positions[v];
     if (p.y() < box.min.y() + 0.4f * h) EXPECT_EQ(part[v], 2) << "legs below the hips";
     if (p.y() > box.min.y() + 0.9f * h) EXPECT_EQ(part[v], 0) << "the head";

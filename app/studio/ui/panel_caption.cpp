@@ -40,7 +40,9 @@ std::vector<std::string> CaptionOf(const Model& m, const Run& r, const Run* othe
   }
   // Draco beside a deformation run at (nearly) its rate: how much more error for the same bits.
   if (r.intra() && other && !other->intra() && other->evaluated && r.evaluated && other->rmse > 0) {
-    ratio_short = Ratio(r.rmse / other->rmse) + " the error at " + FormatValue(r.bpvf / other->bpvf * 100) + " % of the rate";
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%.0f %%", 100 * r.bpvf / other->bpvf);
+    ratio_short = Ratio(r.rmse / other->rmse) + " the error at " + rate + " of the rate";
     ratio_long = ratio_short;
   }
   auto line = [&](const std::string& who, const std::string& ratio, const std::string& error) {

@@ -108,9 +108,14 @@ void DrawVersus(PanelContext& c) {
     ImGui::TextDisabled("A vs B: no errors to compare in this frame");
     return;
   }
-  std::vector<Versus> rows = BodyPartsVersus(f->mesh, f->vertex_error, m.ab.b_on_a);
+  const EncodedFrame* fb = m.coded_frame(1);
+  if (!fb) return;
+  // Body parts by the source frame's proportions (the same rule for both runs' vertices).
+  const BodyPartRule rule = BodyPartRule::Of(m.source_frame() ? *m.source_frame() : f->mesh);
+  std::vector<Versus> rows = BodyPartsVersus(rule, f->mesh, f->vertex_error, fb->mesh, fb->vertex_error);
   std::vector<Versus> regions;
-  if (const GofOverlay* o = m.overlay(0)) regions = RegionsVersus(o->regions, f->vertex_error, m.ab.b_on_a);
+  if (const GofOverlay* o = m.overlay(0))
+    regions = RegionsVersus(o->dominant, int(o->regions.size()), f->vertex_error, m.ab.b_to_a, fb->vertex_error);
   std::stable_sort(regions.begin(), regions.end(), [](const Versus& x, const Versus& y) {
     return std::abs(x.rms_a - x.rms_b) > std::abs(y.rms_a - y.rms_b);
   });

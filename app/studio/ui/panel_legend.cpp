@@ -87,13 +87,17 @@ void DrawDiffLegend(PanelContext& c, const Rect& area, bool overlay) {
   Bar(d, render::Colormap::kCoolWarm, x0, x1, y, bar_h);
   const std::string lo = "-" + FormatValue(range), hi = "+" + FormatValue(range);
   d->PushClipRect({x0, area.y}, {x1, area.y + area.h}, true);
-  if (ImGui::CalcTextSize((lo + hi).c_str()).x + 12 < x1 - x0) {
+  const bool ends = ImGui::CalcTextSize((lo + hi).c_str()).x + 12 < x1 - x0;
+  if (ends) {
     d->AddText({x0, y + bar_h + 2}, theme::kTextDim, lo.c_str());
     d->AddText({x1 - ImGui::CalcTextSize(hi.c_str()).x, y + bar_h + 2}, theme::kTextDim, hi.c_str());
   }
   if (!overlay) {
-    const std::string text = FitText({"A - B at the same place, units: blue where A is better, red where B is",
-                                      "A - B: blue A better, red B better", "blue: A better", "A better: blue", ""},
+    // Without room for the two ends the range goes into the line below.
+    const std::string pm = ends ? "" : "+-" + FormatValue(range) + "  ";
+    const std::string text = FitText({pm + "A - B at the same place, units: blue where A is better, red where B is",
+                                      pm + "A - B: blue A better, red B better", pm + "blue: A better", pm + "A better",
+                                      "blue: A better", ""},
                                      x1 - x0);
     d->AddText({x0, y + bar_h + 4 + line}, theme::kTextDim, text.c_str());
   }

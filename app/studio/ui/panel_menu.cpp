@@ -62,9 +62,21 @@ void EncodeMenu(PanelContext& c) {
   if (!ImGui::BeginMenu("Encode")) return;
   const bool busy = c.worker.busy(), open = c.model.sequence != nullptr;
   if (ImGui::MenuItem("Encode", "E", false, !busy && open)) c.requests.encode = true;
-  if (ImGui::MenuItem("Rate-distortion sweep", nullptr, false, !busy && open)) c.requests.rd_sweep = true;
+  if (ImGui::MenuItem("Rate-distortion sweep", nullptr, false, !busy && open)) {
+    c.model.rd.fixed_structure = false;
+    c.requests.rd_sweep = true;
+  }
+  // Node counts compared without the I/P decision moving the GoFs (their own RD curve).
+  if (ImGui::MenuItem("Rate-distortion sweep, fixed GoFs", nullptr, false, !busy && open)) {
+    c.model.rd.fixed_structure = true;
+    c.requests.rd_sweep = true;
+  }
   if (ImGui::MenuItem("Draco reference at A's qp", nullptr, false, !busy && open && c.model.result))
     c.requests.draco_reference = true;
+  if (ImGui::MenuItem("Draco at A's rate, compared", nullptr, false, !busy && open && c.model.result))
+    c.requests.equal_rate_draco = true;
+  if (ImGui::MenuItem("Re-run A and B with fixed GoFs", nullptr, false, !busy && open && c.model.comparing()))
+    c.requests.fixed_rerun = true;
   if (ImGui::MenuItem("Cancel", "Esc", false, busy)) c.requests.cancel = true;
   ImGui::EndMenu();
 }

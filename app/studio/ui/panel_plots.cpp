@@ -42,7 +42,7 @@ void FrameMarks(const PlotArea& a, const CodingResult& r, int current) {
 }
 
 // Polyline broken at every I-frame, so each GoF's drift reads as its own rising segment.
-void GofSeries(const PlotArea& a, const CodingResult& r, std::vector<double> y, ImU32 col) {
+void GofSeries(const PlotArea& a, const CodingResult& r, std::vector<double> y, ImU32 col, ImU32 intra_col = theme::kIntra) {
   std::vector<ImVec2> pts;
   auto flush = [&] {
     if (pts.size() > 1) a.draw->AddPolyline(pts.data(), int(pts.size()), col, 0, 2.0f);
@@ -54,7 +54,7 @@ void GofSeries(const PlotArea& a, const CodingResult& r, std::vector<double> y, 
   }
   flush();
   for (int t = 0; t < int(y.size()); ++t)
-    a.draw->AddCircleFilled(a.Map(t, y[size_t(t)]), 3.0f, IsIntra(r, t) ? theme::kIntra : col);
+    a.draw->AddCircleFilled(a.Map(t, y[size_t(t)]), 3.0f, IsIntra(r, t) ? intra_col : col);
 }
 
 int HoveredFrame(const PlotArea& a, int count) {
@@ -111,7 +111,8 @@ void DrawDriftPlot(PanelContext& c) {
       }
       if (da.mean.size() == size_t(r->frame_count())) GofSeries(a, *r, da.mean, kMeanColor);
       if (da.rms.size() == size_t(r->frame_count())) GofSeries(a, *r, da.rms, theme::kPredicted);
-      if (rb && db.rms.size() == size_t(rb->frame_count())) GofSeries(a, *rb, db.rms, theme::kRunB);
+      // B's I-frames in B's colour: a Draco run is all I-frames, and A's are orange.
+      if (rb && db.rms.size() == size_t(rb->frame_count())) GofSeries(a, *rb, db.rms, theme::kRunB, theme::kRunB);
       if (int t = HoveredFrame(a, n); t >= 0) {
         auto at = [t](const std::vector<double>& v) { return size_t(t) < v.size() ? FormatValue(v[size_t(t)]) : std::string("-"); };
         if (rb)

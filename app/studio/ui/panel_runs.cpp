@@ -108,7 +108,8 @@ void StructureWarning(PanelContext& c) {
   Model& m = c.model;
   const Run* a = m.runs.Find(m.runs.a);
   const Run* b = m.runs.Find(m.runs.b);
-  if (!m.comparing() || !a || !b || SameStructure(*a, *b)) return;
+  // Draco all-intra has no GoFs to compare: the equal-rate pair differs by design.
+  if (!m.comparing() || !a || !b || a->intra() || b->intra() || SameStructure(*a, *b)) return;
   ImGui::PushTextWrapPos(0);
   ImGui::TextColored(theme::kErrorText, "A has %s, B %s: the GoF structure differs, not only the settings.",
                      FrameTypesText(*a).c_str(), FrameTypesText(*b).c_str());

@@ -74,6 +74,12 @@ inline std::shared_ptr<const LoadedSequence> GeneratedFigure(int frames) {
       MakeLoadedSequence(test::MakeFigureSequence(frames, /*changing_topology=*/true), "generated", "figure"));
 }
 
+// The walking figure with one topology for all frames (a GoF's reconstructions share one).
+inline std::shared_ptr<const LoadedSequence> StillFigure(int frames) {
+  return std::make_shared<const LoadedSequence>(
+      MakeLoadedSequence(test::MakeFigureSequence(frames, /*changing_topology=*/false), "generated", "figure"));
+}
+
 // A coding result made up in code (no encoder run), so the golden images depend on the studio and
 // the renderer only, not on how well the solver of the day predicts: every GoF of `gof` frames
 // starts with the exact source frame (I), and each P-frame is the source pushed off along a

@@ -19,11 +19,6 @@
 namespace edmc::studio {
 namespace {
 
-std::shared_ptr<const LoadedSequence> StillFigure(int frames) {
-  return std::make_shared<const LoadedSequence>(
-      MakeLoadedSequence(test::MakeFigureSequence(frames, /*changing_topology=*/false), "generated", "figure"));
-}
-
 // A result whose vertex errors are `scale` times SyntheticResult's.
 std::shared_ptr<const CodingResult> Scaled(const LoadedSequence& seq, int gof, float scale) {
   auto r = std::make_shared<CodingResult>(*SyntheticResult(seq, gof));

@@ -14,11 +14,6 @@
 namespace edmc::studio {
 namespace {
 
-std::shared_ptr<const LoadedSequence> StillFigure(int frames) {
-  return std::make_shared<const LoadedSequence>(
-      MakeLoadedSequence(test::MakeFigureSequence(frames, /*changing_topology=*/false), "generated", "figure"));
-}
-
 // SyntheticResult doubles the source-side error on the figure's left: the worst point is there,
 // on the source.
 TEST(WorstPoint, LargestVertexDistanceInEitherDirection) {

@@ -17,12 +17,6 @@
 namespace edmc::studio {
 namespace {
 
-// The walking figure with one topology for all frames (a GoF's reconstructions share one).
-std::shared_ptr<const LoadedSequence> StillFigure(int frames) {
-  return std::make_shared<const LoadedSequence>(
-      MakeLoadedSequence(test::MakeFigureSequence(frames, /*changing_topology=*/false), "generated", "figure"));
-}
-
 TEST(StudioGolden, WholeUiAfterEncodeAndDecodedViewWithRegions) {
   StudioEnv env;
   MakeEnv(&env, 960, 540);

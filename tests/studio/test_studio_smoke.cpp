@@ -266,8 +266,7 @@ TEST(StudioKeys, KeyChordWithinOneFrameIsTaken) {
 TEST_F(StudioSmoke, WorstPointDiffAndDirectionKeys) {
   StudioApp& app = *env_.app;
   Model& m = app.model();
-  auto still = std::make_shared<const LoadedSequence>(
-      MakeLoadedSequence(test::MakeFigureSequence(8, /*changing_topology=*/false), "generated", "figure"));
+  auto still = StillFigure(8);
   m.SetSequence(still);
   m.AddResult(SyntheticResult(*still, 2));
   m.AddResult(SyntheticResult(*still, 4));

@@ -103,6 +103,15 @@ int Row(Model& m, Run& r, bool timings) {
   return discard;
 }
 
+// A checkbox that only means something while comparing, on the same line when it fits.
+void ComparingCheckbox(Model& m, const char* label, bool* value, const char* hint) {
+  SameLineIfFits(CheckboxWidth(label));
+  ImGui::BeginDisabled(!m.comparing());
+  ImGui::Checkbox(label, value);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled) && m.view.tooltips) ImGui::SetTooltip("%s", hint);
+}
+
 // Comparing runs whose GoFs are cut at different frames: what differs is not only the setting.
 void StructureWarning(PanelContext& c) {
   Model& m = c.model;
@@ -138,18 +147,9 @@ void DrawRunsPanel(PanelContext& c) {
   }
   bool compare = m.compare.on;
   if (ImGui::Checkbox("Compare A/B (V)", &compare)) m.SetCompare(compare);
-  SameLineIfFits(CheckboxWidth("Flip (B)"));
-  ImGui::BeginDisabled(!m.comparing());
-  ImGui::Checkbox("Flip (B)", &m.compare.flip);
-  ImGui::EndDisabled();
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled) && m.view.tooltips)
-    ImGui::SetTooltip("One run at a time at full size; B switches between A and B");
-  SameLineIfFits(CheckboxWidth("A - B (M)"));
-  ImGui::BeginDisabled(!m.comparing());
-  ImGui::Checkbox("A - B (M)", &m.view.ab_diff);
-  ImGui::EndDisabled();
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled) && m.view.tooltips)
-    ImGui::SetTooltip("The second heatmap shows A's error minus B's at the same place:\nblue where A is better, red where B is");
+  ComparingCheckbox(m, "Flip (B)", &m.compare.flip, "One run at a time at full size; B switches between A and B");
+  ComparingCheckbox(m, "A - B (M)", &m.view.ab_diff,
+                    "The second heatmap shows A's error minus B's at the same place:\nblue where A is better, red where B is");
   StructureWarning(c);
   const bool timings = m.view.show_timings;
   const float row_h = 2 * ImGui::GetTextLineHeightWithSpacing() + 8 + ImGui::GetStyle().CellPadding.y * 2;

@@ -16,7 +16,10 @@ bool HeatLocked(const Model& model) {
     case HeatLock::kOff: return false;
     case HeatLock::kAuto: break;
   }
-  return model.comparing() && model.view.lock_fraction > 0;
+  // Auto: locked while comparing, and as soon as there are two measured runs to switch between
+  // (switching A must not change what a colour means: 0.00275 / 0.00243 / 0.00215 on dancer).
+  const long measured = std::count_if(model.runs.runs.begin(), model.runs.runs.end(), [](const Run& r) { return r.evaluated; });
+  return (model.comparing() || measured >= 2) && model.view.lock_fraction > 0;
 }
 
 double LockedTop(const Model& model) { return model.view.lock_fraction * model.diag(); }

@@ -14,7 +14,8 @@ namespace edmc::studio {
 struct HeatRange {
   float min = 0, max = 1;  // scene units
 };
-// Whether the heatmap top is the locked fraction of the diagonal (HeatLock, auto: comparing).
+// Whether the heatmap top is the locked fraction of the diagonal (HeatLock, auto: comparing, or
+// two measured runs in the list).
 bool HeatLocked(const Model& model);
 // The locked top in scene units (lock_fraction x diagonal; 0 before any run chose it).
 double LockedTop(const Model& model);

@@ -383,21 +383,20 @@ TEST(Runs, CsvHasAHeaderAndOneQuotedRowPerRun) {
   EXPECT_EQ(lines[2].rfind("2,\"Draco, qp 11\",sweep,1,10,,11,", 0), 0u) << lines[2];  // no node count
 }
 
-TEST(HeatLock, ChosenOnceFromTheFirstRunAndTheSameForEveryRun) {
+TEST(HeatLock, ChosenFromTheFirstRunAndTheSameForEveryRun) {
   Model m;
   m.AddResult(Figures(50, false, 1000, 0.02, 0.0072f));  // 0.36 % of the diagonal 2
-  EXPECT_DOUBLE_EQ(m.view.lock_fraction, 0.005);           // the next round value: 0.5 %
-  EXPECT_FALSE(HeatLocked(m));                             // auto: only while comparing
-  const float unlocked = CurrentHeatRange(m).max;
+  EXPECT_DOUBLE_EQ(m.view.lock_fraction, 0.005);           // the nearest round value: 0.5 %
+  EXPECT_FALSE(HeatLocked(m));                             // one run: its own range
+  EXPECT_FLOAT_EQ(CurrentHeatRange(m).max, 0.0072f);
   m.AddResult(Figures(300, false, 2000, 0.01, 0.0010f));
-  EXPECT_NE(CurrentHeatRange(m).max, unlocked) << "unlocked, the range follows the run";
-  EXPECT_DOUBLE_EQ(m.view.lock_fraction, 0.005) << "chosen once";
-  m.SetCompare(true);
-  ASSERT_TRUE(HeatLocked(m));
-  EXPECT_FLOAT_EQ(CurrentHeatRange(m).max, 0.01f);  // 0.5 % of the diagonal 2, whatever the runs
-  m.SetPair(m.runs.b, m.runs.a);                    // swap: same scale
+  ASSERT_TRUE(HeatLocked(m)) << "two runs to switch between: one scale";
+  EXPECT_FLOAT_EQ(CurrentHeatRange(m).max, 0.01f);  // 0.5 % of the diagonal 2, whatever the run
+  m.SetPair(m.runs.b, m.runs.a);                    // switching A keeps it
   EXPECT_FLOAT_EQ(CurrentHeatRange(m).max, 0.01f);
   EXPECT_DOUBLE_EQ(LockedTop(m), 0.01);
+  m.SetCompare(true);
+  ASSERT_TRUE(HeatLocked(m));
   m.view.heat_lock = HeatLock::kOff;
   EXPECT_FALSE(HeatLocked(m));
   EXPECT_FLOAT_EQ(CurrentHeatRange(m).max, 0.0072f);  // comparing unlocked: the larger of the two

@@ -212,7 +212,8 @@ void DrawRdPanel(PanelContext& c) {
       if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
         ImGui::SetTooltip("Encode at 25, 50, 100, 200, 400 key nodes, at the current node count with residual\n"
                           "steps 4e-3 ... 2.5e-4 of the diagonal, and Draco all-intra at qp-2, qp, qp+2\n"
-                          "(current GoF and qp), in the background; every point becomes a run");
+                          "(current GoF and qp), in the background; every point becomes a run%s",
+                          m.rd.fixed_structure ? "\nwith fixed GoFs (no I/P decision; Encode menu to change)" : "");
       ImGui::SameLine(0, 6);
       if (ImGui::SmallButton(m.rd.log_axes ? "lin" : "log")) m.rd.log_axes = !m.rd.log_axes;
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s axes", m.rd.log_axes ? "Linear" : "Logarithmic");

@@ -248,10 +248,10 @@ void WorstMarker(const Model& m, const Rect& img, int side) {
   d->AddCircle(c, 11.0f, IM_COL32(0, 0, 0, 160), 0, 4.0f);
   d->AddCircle(c, 11.0f, col, 0, 2.0f);
   const std::string value = "worst " + FormatValue(w->distance);
-  const std::string label = FitText({value + (w->on_source ? ": missing surface" : ": surface off the source"), value},
-                                    std::min(0.45f * img.w, img.x + img.w - c.x - 20));
+  const float room = std::min(0.45f * img.w, img.x + img.w - c.x - 20);
+  const std::string label = FitText({value + (w->on_source ? ": missing surface" : ": surface off the source"), value, ""}, room);
   const ImVec2 s = ImGui::CalcTextSize(label.c_str());
-  if (img.w > 3 * s.x && c.x + 15 + s.x < img.x + img.w && c.y - s.y > img.y) {
+  if (!label.empty() && c.y - s.y - 6 > img.y) {
     d->AddRectFilled({c.x + 13, c.y - s.y - 6}, {c.x + 17 + s.x, c.y - 4}, theme::kOverlayBg, 3.0f);
     d->AddText({c.x + 15, c.y - s.y - 5}, col, label.c_str());
   }

@@ -39,8 +39,18 @@ std::map<std::string, std::vector<const Run*>> Curves(const RunList& list, Bound
     curves[RunSeriesKey(r)].push_back(&r);
     b->Add(r.bpvf, r.rmse);
   }
+  // Along the curve's own parameter (node count, residual step, qp), not bpvf: with the I/P
+  // decision on, several node counts land near one rate, and a line sorted by bpvf zigzagged
+  // up and down there (the "vertical bar at 10 bpvf").
+  auto free_axis = [](const Run* r) -> double {
+    if (r->intra()) return r->settings.iframe.qp;
+    if (ResidualStepRun(*r)) return -double(r->settings.residual_step_over_diag);
+    return r->settings.nodes;
+  };
   for (auto& [key, runs] : curves)
-    std::sort(runs.begin(), runs.end(), [](const Run* p, const Run* q) { return p->bpvf < q->bpvf; });
+    std::stable_sort(runs.begin(), runs.end(), [&](const Run* p, const Run* q) {
+      return free_axis(p) != free_axis(q) ? free_axis(p) < free_axis(q) : p->bpvf < q->bpvf;
+    });
   return curves;
 }
 

@@ -6,17 +6,16 @@
 // intended change with EDMC_UPDATE_GOLDEN=1 and look at tests/golden/studio_*.png.
 #include <gtest/gtest.h>
 
+#include "app/studio/focus.h"
 #include "app/studio/frame_queries.h"
+#include "app/studio/eta.h"
+
+#include <atomic>
+#include <thread>
 #include "tests/studio/studio_env.h"
 
 namespace edmc::studio {
 namespace {
-
-// The walking figure with one topology for all frames (a GoF's reconstructions share one).
-std::shared_ptr<const LoadedSequence> StillFigure(int frames) {
-  return std::make_shared<const LoadedSequence>(
-      MakeLoadedSequence(test::MakeFigureSequence(frames, /*changing_topology=*/false), "generated", "figure"));
-}
 
 TEST(StudioGolden, WholeUiAfterEncodeAndDecodedViewWithRegions) {
   StudioEnv env;
@@ -130,6 +129,52 @@ TEST(StudioGolden, Window1024x600) {
   EXPECT_EQ(OverlappingText(), std::vector<std::string>{});
 }
 
+// The error column of the A/B pair with A - B in B's place: A (GoF 4) drifts more than B (GoF 2)
+// at frame 3, so the difference is red where B is better; and the legends of both under it.
+// The "visible A/B difference".
+TEST(StudioGolden, AMinusBView) {
+  StudioEnv env;
+  MakeEnv(&env, 960, 540);
+  if (IsSkipped() || HasFatalFailure()) return;
+  CompareTwoRuns(env, 3);
+  env.app->model().view.ab_diff = true;
+  env.Frames(3);
+  const render::Image diff = env.app->scene().ReadView(ViewId::kErrorB);
+  ExpectGolden(diff, "studio_ab_diff");
+  // Mostly red: B is better nearly everywhere in this frame (A - B > 0).
+  size_t red = 0, blue = 0;
+  for (size_t i = 0; i + 3 < diff.rgba.size(); i += 4) {
+    const int r = diff.rgba[i], b = diff.rgba[i + 2];
+    red += r > b + 40, blue += b > r + 40;
+  }
+  EXPECT_GT(red, 4 * blue + 200) << red << " red, " << blue << " blue";
+  const render::Image ui = CaptureUi(env, "ab_diff");
+  ExpectGolden(Crop(ui, env.app->layout().footers[2]), "studio_legend_diff");
+}
+
+// One run with both directions side by side (source -> decoded on M_t, decoded -> source on
+// M'_t), the worst point marked, then the camera on it (Z, --focus worst).
+TEST(StudioGolden, BothDirectionsAndTheWorstPoint) {
+  StudioEnv env;
+  MakeEnv(&env, 960, 540);
+  if (IsSkipped() || HasFatalFailure()) return;
+  Model& m = env.app->model();
+  SmallEncoderSettings(m.settings);
+  m.SetSequence(StillFigure(8));
+  m.SetResult(SyntheticResult(*m.sequence, 4));
+  m.view.show_timings = false;
+  SeekFrame(m.playback, 3, m.frame_count());
+  env.Frames(2);
+  ASSERT_TRUE(env.app->layout().split_error);
+  const render::Image source_side = env.app->scene().ReadView(ViewId::kError);
+  ExpectGolden(source_side, "studio_error_source_side");
+  EXPECT_GT(render::CompareImages(source_side, env.app->scene().ReadView(ViewId::kErrorB), 10).pixels_over, 200)
+      << "the two directions differ on the figure's left";
+  ASSERT_TRUE(FocusWorstPoint(m));
+  env.Frames(2);
+  ExpectGolden(env.app->scene().ReadView(ViewId::kDecoded), "studio_focus_worst");
+}
+
 // SyntheticResult with what an ADMM layout and residuals add: a key frame in the middle of each
 // GoF, a removal cost per node (rising away from the figure's vertical centre line, as an
 // optimised layout's limbs do), and per P-frame a prediction 1.8x as far off the source as
@@ -233,9 +278,26 @@ TEST(StudioText, DetectorFindsTextOverText) {
   }
 }
 
-// No text is drawn over other text at any window size from 1024x600 up, single run or compared,
-// with the built-in font (the goldens') and with the UI's TrueType font.
-TEST(StudioText, NeverOverlapsFrom1024x600Up) {
+// A job that holds the worker at "P-frame 9 of 10" until released: the progress texts of the
+// menu bar and the encoder panel at their longest.
+struct HeldJob {
+  std::atomic<bool> release{false};
+  void Start(Worker& w, const char* label, Stage stage) {
+    JobPlan plan = JobPlan::Of({JobPart::kCode, JobPart::kDecode, JobPart::kMeasure, JobPart::kHeatmaps});
+    plan.frames = 10;
+    w.Start(label, [this, stage](Progress& p, RunQueue&) {
+      p.Set(stage, 8, 10);
+      while (!release.load()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }, {}, plan);
+  }
+  ~HeldJob() { release.store(true); }
+};
+
+// No text is drawn over other text, and no label is cut short, at any window size from
+// 1024x600 up, single run or compared (with A - B and a region selected), with the built-in
+// font (the goldens') and with the UI's TrueType font; at 1024x600 and 1600x900 also while a
+// job runs (its progress and ETA texts) and while a sequence loads.
+TEST(StudioText, NeverOverlapsNorCutFrom1024x600Up) {
   for (bool ttf : {false, true})
     for (auto [w, h] : {std::pair{1024, 600}, {1280, 720}, {1600, 900}, {1920, 1080}}) {
       StudioEnv env;
@@ -248,14 +310,55 @@ TEST(StudioText, NeverOverlapsFrom1024x600Up) {
       auto app = StudioApp::Create(o);
       ASSERT_TRUE(app.ok());
       env.app = std::move(*app);
+      const std::string where = std::to_string(w) + "x" + std::to_string(h) + (ttf ? " DejaVu" : " built-in font");
       for (bool compare : {false, true}) {
         CompareTwoRuns(env, 3);
-        env.app->model().SetCompare(compare);
-        env.Frames(3);
-        EXPECT_EQ(OverlappingText(), std::vector<std::string>{})
-            << w << "x" << h << (ttf ? " DejaVu" : " built-in font") << (compare ? ", A/B" : "");
+        Model& m = env.app->model();
+        m.SetCompare(compare);
+        m.view.ab_diff = compare;
+        env.Frames(1);
+        if (compare) SelectNextWorseRegion(m);
+        env.Frames(2);
+        EXPECT_EQ(OverlappingText(), std::vector<std::string>{}) << where << (compare ? ", A/B" : "");
+        EXPECT_EQ(CutText(), std::vector<std::string>{}) << where << (compare ? ", A/B" : "");
       }
+      if (w != 1024 && w != 1600) continue;
+      {
+        HeldJob job;
+        job.Start(env.app->worker(), "Encoding", Stage::kPFrame);
+        std::this_thread::sleep_for(std::chrono::milliseconds(600));  // long enough for an ETA
+        env.Frames(3);
+        EXPECT_EQ(CutText(), std::vector<std::string>{}) << where << ", encoding";
+        EXPECT_EQ(OverlappingText(), std::vector<std::string>{}) << where << ", encoding";
+      }
+      env.app->worker().Wait();
+      env.app->model().SetSequence(nullptr);
+      {
+        HeldJob job;
+        job.Start(env.app->worker(), "Loading", Stage::kLoading);
+        env.Frames(3);
+        EXPECT_EQ(CutText(), std::vector<std::string>{}) << where << ", loading";
+      }
+      env.app->worker().Wait();
+      env.RunUntilIdle();
     }
+}
+
+// The cut-text check itself: a label wider than its button is found, one that fits is not.
+TEST(StudioText, DetectorFindsCutLabels) {
+  if (!render::HeadlessContext::DisplayAvailable()) GTEST_SKIP() << "no EGL display on this machine";
+  auto p = HeadlessPlatform::Create(PlatformOptions{320, 200, false});
+  ASSERT_TRUE(p.ok()) << p.error();
+  for (float width : {240.0f, 60.0f}) {
+    (*p)->NewFrame();
+    ImGui::SetNextWindowPos({0, 0});
+    ImGui::SetNextWindowSize({320, 200});
+    ImGui::Begin("t");
+    ImGui::Button("Worst in GoF (Shift+G)", {width, 0});
+    ImGui::End();
+    ImGui::Render();
+    EXPECT_EQ(CutText().empty(), width > 100) << width;
+  }
 }
 
 }  // namespace

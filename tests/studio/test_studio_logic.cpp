@@ -7,6 +7,7 @@
 
 #include "app/studio/camera_home.h"
 #include "app/studio/coding_result.h"
+#include "app/studio/eta.h"
 #include "app/studio/jobs.h"
 #include "app/studio/model_queries.h"
 #include "app/studio/options.h"
@@ -382,21 +383,20 @@ TEST(Runs, CsvHasAHeaderAndOneQuotedRowPerRun) {
   EXPECT_EQ(lines[2].rfind("2,\"Draco, qp 11\",sweep,1,10,,11,", 0), 0u) << lines[2];  // no node count
 }
 
-TEST(HeatLock, ChosenOnceFromTheFirstRunAndTheSameForEveryRun) {
+TEST(HeatLock, ChosenFromTheFirstRunAndTheSameForEveryRun) {
   Model m;
   m.AddResult(Figures(50, false, 1000, 0.02, 0.0072f));  // 0.36 % of the diagonal 2
-  EXPECT_DOUBLE_EQ(m.view.lock_fraction, 0.005);           // the next round value: 0.5 %
-  EXPECT_FALSE(HeatLocked(m));                             // auto: only while comparing
-  const float unlocked = CurrentHeatRange(m).max;
+  EXPECT_DOUBLE_EQ(m.view.lock_fraction, 0.005);           // the nearest round value: 0.5 %
+  EXPECT_FALSE(HeatLocked(m));                             // one run: its own range
+  EXPECT_FLOAT_EQ(CurrentHeatRange(m).max, 0.0072f);
   m.AddResult(Figures(300, false, 2000, 0.01, 0.0010f));
-  EXPECT_NE(CurrentHeatRange(m).max, unlocked) << "unlocked, the range follows the run";
-  EXPECT_DOUBLE_EQ(m.view.lock_fraction, 0.005) << "chosen once";
-  m.SetCompare(true);
-  ASSERT_TRUE(HeatLocked(m));
-  EXPECT_FLOAT_EQ(CurrentHeatRange(m).max, 0.01f);  // 0.5 % of the diagonal 2, whatever the runs
-  m.SetPair(m.runs.b, m.runs.a);                    // swap: same scale
+  ASSERT_TRUE(HeatLocked(m)) << "two runs to switch between: one scale";
+  EXPECT_FLOAT_EQ(CurrentHeatRange(m).max, 0.01f);  // 0.5 % of the diagonal 2, whatever the run
+  m.SetPair(m.runs.b, m.runs.a);                    // switching A keeps it
   EXPECT_FLOAT_EQ(CurrentHeatRange(m).max, 0.01f);
   EXPECT_DOUBLE_EQ(LockedTop(m), 0.01);
+  m.SetCompare(true);
+  ASSERT_TRUE(HeatLocked(m));
   m.view.heat_lock = HeatLock::kOff;
   EXPECT_FALSE(HeatLocked(m));
   EXPECT_FLOAT_EQ(CurrentHeatRange(m).max, 0.0072f);  // comparing unlocked: the larger of the two
@@ -445,6 +445,28 @@ TEST(Drift, RegionErrorsWorstFrameAndNextWorseRegion) {
 
 // A key tap and a double click shorter than a frame: the queue hands ImGui the press and the
 // release in consecutive frames, and recognises the double click by the events' times.
+// A drag faster than a frame (press, 13 moves, release within 0.4 s): the moves reach ImGui with
+// the button still down, the release a frame later.
+TEST(InputQueue, AFastDragIsSeenWithTheButtonDown) {
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  InputQueue q;
+  q.Push({InputEvent::kMousePos, 0.00, 0, false, 500, 300});
+  q.Push({InputEvent::kMouseButton, 0.01, 0, true});
+  for (int i = 1; i <= 13; ++i) q.Push({InputEvent::kMousePos, 0.01 + 0.03 * i, 0, false, 500.0f + 10 * i, 300});
+  q.Push({InputEvent::kMouseButton, 0.45, 0, false});
+  q.Feed(io);
+  EXPECT_TRUE(io.MouseDown[0]);
+  EXPECT_FLOAT_EQ(io.MousePos.x, 500);  // pressed where it was
+  q.Feed(io);
+  EXPECT_TRUE(io.MouseDown[0]) << "the moves come with the button down";
+  EXPECT_FLOAT_EQ(io.MousePos.x, 630);
+  q.Feed(io);
+  EXPECT_FALSE(io.MouseDown[0]);
+  EXPECT_TRUE(q.empty());
+  ImGui::DestroyContext();
+}
+
 TEST(InputQueue, TapsAndDoubleClicksShorterThanAFrameAreNotLost) {
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
@@ -484,14 +506,78 @@ TEST(InputQueue, TapsAndDoubleClicksShorterThanAFrameAreNotLost) {
   ImGui::DestroyContext();
 }
 
-TEST(Progress, JobFractionAndEta) {
-  EXPECT_FLOAT_EQ(JobFraction(Stage::kPFrame, 15, 30, 0, 0, true), 0.425f);  // half the frames
-  EXPECT_FLOAT_EQ(JobFraction(Stage::kEvaluating, 0, 30, 0, 0, true), 0.90f);
-  EXPECT_FLOAT_EQ(JobFraction(Stage::kEvaluating, 0, 30, 0, 0, false), 0.4f);  // a stream: decode, measure
-  EXPECT_FLOAT_EQ(JobFraction(Stage::kDone, 0, 0, 1, 4, true), 0.5f);          // sweep point 2 of 4 done
-  EXPECT_LT(EtaSeconds(0.2, 0.5f), 0);   // too early to tell
-  EXPECT_LT(EtaSeconds(10, 0.01f), 0);
-  EXPECT_DOUBLE_EQ(EtaSeconds(10, 0.25f), 30);
+// The ETA counts every stage still to come: at "P-frame 9 of 10" of a dancer-sized encode the
+// METRO and heatmap passes are most of what is left (they were 6 of 9 s).
+TEST(Progress, EtaCoversEveryStageOfTheJob) {
+  EtaModel eta;
+  JobPlan plan = JobPlan::Of({JobPart::kCode, JobPart::kDecode, JobPart::kMeasure, JobPart::kHeatmaps});
+  plan.frames = 10;
+  plan.kvertices = 20;
+  const PartRates r = DefaultPartRates();
+  eta.Start(plan, 0.0);
+  EXPECT_LT(eta.Remaining(0.2), 0) << "too early to tell";
+  eta.Observe(Stage::kIFrame, 0, 0, 10, 0, 0.1);
+  eta.Observe(Stage::kPFrame, 0, 8, 10, 0, 2.0);  // 8 frames in the 1.9 s since coding began
+  const double later = 10 * 20 * (r[size_t(JobPart::kDecode)] + r[size_t(JobPart::kMeasure)] + r[size_t(JobPart::kHeatmaps)]);
+  // The machine's pace from the coding so far (1.9 s where the model says 2.0) scales the rest.
+  const double code_model = 8 * 20 * r[size_t(JobPart::kCode)];
+  EXPECT_NEAR(eta.Remaining(2.0), 2 * 1.9 / 8 + later * 1.9 / code_model, 1e-9);
+  EXPECT_GT(eta.Remaining(2.0), 5.0) << "measuring is most of what is left";
+  // Measuring half done at its own pace: the rest of it and the heatmaps at this job's pace.
+  eta.Observe(Stage::kDecoding, 0, 0, 10, 0, 2.5);
+  eta.Observe(Stage::kEvaluating, 0, 0, 10, 0, 2.6);
+  eta.Observe(Stage::kEvaluating, 0, 5, 10, 0, 4.6);
+  const double heat = 10 * 20 * r[size_t(JobPart::kHeatmaps)];
+  // This job's pace: coding and decoding took 2.4 + 0.1 s where the model said 2.5 + 0.1.
+  const double pace = 2.5 / (10 * 20 * (r[size_t(JobPart::kCode)] + r[size_t(JobPart::kDecode)]));
+  EXPECT_NEAR(eta.Remaining(4.6), 2.0 + pace * heat, 1e-6);
+  eta.Observe(Stage::kEvaluating, kHeatmapPass, 0, 10, 0, 6.6);
+  eta.Observe(Stage::kEvaluating, kHeatmapPass, 9, 10, 0, 7.5);
+  EXPECT_NEAR(eta.Remaining(7.5), 0.1, 1e-6);
+  EXPECT_GT(eta.Fraction(7.5), 0.95f);
+  eta.Finish(7.6);
+  // It learnt: METRO took 4.0 s for 10 x 20k vertices, half-way from the prior.
+  EXPECT_NEAR(eta.rates()[size_t(JobPart::kMeasure)], 0.5 * r[size_t(JobPart::kMeasure)] + 0.5 * 4.0 / 200, 1e-12);
+  EXPECT_LT(eta.Remaining(8.0), 0) << "no job";
+}
+
+// A loaded machine codes 3x slower than the model: measuring will be too. With the ADMM
+// optimiser coding is slow by itself: the other parts keep the model's pace.
+TEST(Progress, EtaFollowsTheMachinesPaceButNotTheOptimisers) {
+  JobPlan plan = JobPlan::Of({JobPart::kCode, JobPart::kMeasure});
+  plan.frames = 10;
+  plan.kvertices = 20;
+  const PartRates r = DefaultPartRates();
+  const double code = 10 * 20 * r[size_t(JobPart::kCode)], measure = 10 * 20 * r[size_t(JobPart::kMeasure)];
+  EtaModel slow;
+  slow.Start(plan, 0);
+  slow.Observe(Stage::kPFrame, 0, 0, 10, 0, 0.0);
+  slow.Observe(Stage::kPFrame, 0, 5, 10, 0, 1.5 * code);  // half the frames in 3x the time
+  EXPECT_NEAR(slow.Remaining(1.5 * code), 1.5 * code + 3 * measure, 1e-9);
+  EtaModel admm;
+  admm.Start(plan, 0);
+  admm.Observe(Stage::kKeyNodes, 0, 0, 10, 0, 0.0);
+  admm.Observe(Stage::kPFrame, 0, 5, 10, 0, 1.5 * code);
+  EXPECT_NEAR(admm.Remaining(1.5 * code), 1.5 * code + measure, 1e-9);
+}
+
+// A sweep's points each go through all their parts; the steps still to come count whole.
+TEST(Progress, EtaCountsTheStepsStillToCome) {
+  EtaModel eta;
+  JobPlan plan = JobPlan::Of({JobPart::kCodeIntra, JobPart::kMeasure}, 3);
+  plan.frames = 10;
+  plan.kvertices = 1;
+  PartRates rates{};
+  rates[size_t(JobPart::kCodeIntra)] = 0.1, rates[size_t(JobPart::kMeasure)] = 0.2;  // 1 s and 2 s a step
+  eta.set_rates(rates);
+  eta.Start(plan, 0);
+  eta.Observe(Stage::kIFrame, 0, 0, 10, 0, 0.0);
+  eta.Observe(Stage::kIFrame, 0, 5, 10, 0, 0.5);  // on the model's pace
+  EXPECT_NEAR(eta.Remaining(0.5), 0.5 + 2 + 2 * 3, 1e-9);
+  eta.Observe(Stage::kEvaluating, 0, 0, 10, 0, 1.0);
+  eta.Observe(Stage::kIFrame, 0, 0, 10, 1, 3.0);  // step 2 begins, step 1 took the model's 3 s
+  EXPECT_NEAR(eta.Remaining(3.0), 1 + 2 + 3, 1e-9);
+  EXPECT_NEAR(eta.Fraction(3.0), 3.0f / 9.0f, 1e-6);
 }
 
 TEST(Video, PlanCoversPlaybackOrOneWholeTurn) {
@@ -504,6 +590,27 @@ TEST(Video, PlanCoversPlaybackOrOneWholeTurn) {
   EXPECT_EQ(turn.FrameAt(23), 3);       // the sequence loops meanwhile
   EXPECT_NEAR(turn.YawAt(180), 3.14159f, 1e-4);
   EXPECT_EQ(VideoPlan::Make(500, true, 5, 12, 0).total, 500);  // at least one pass of the sequence
+}
+
+// A 10-frame capture lasts 3 s by default: each frame held for 3 video frames (10 fps), 3 loops.
+TEST(Video, ShortCapturesAreHeldAndLoopedToTheMinimumLength) {
+  const VideoPlan p = VideoPlan::Make(10, false, 30, 12, 0, 3.0);
+  EXPECT_EQ(p.hold, 3);
+  EXPECT_EQ(p.loops, 3);
+  EXPECT_EQ(p.total, 90);
+  EXPECT_EQ(p.FrameAt(0), 0);
+  EXPECT_EQ(p.FrameAt(2), 0);
+  EXPECT_EQ(p.FrameAt(3), 1);
+  EXPECT_EQ(p.FrameAt(29), 9);
+  EXPECT_EQ(p.FrameAt(30), 0);  // the second pass
+  EXPECT_GE(double(p.total) / 30, 3.0);
+  // Long enough already: played once at the capture's rate.
+  const VideoPlan longer = VideoPlan::Make(120, false, 30, 12, 0, 3.0);
+  EXPECT_EQ(longer.hold, 1);
+  EXPECT_EQ(longer.total, 120);
+  // 3 frames: held 3 each, looped 10 times; 200 frames for 7.5 s (225 wanted): held twice, once through
+  EXPECT_EQ(VideoPlan::Make(3, false, 30, 12, 0, 3.0).total, 90);
+  EXPECT_EQ(VideoPlan::Make(200, false, 30, 12, 0, 7.5).total, 400);  // held twice, once through
 }
 
 // Without ffmpeg on PATH a video becomes numbered PNG frames beside it, and says so.
@@ -568,7 +675,7 @@ TEST(Jobs, FrameFilesNumbers) {
 }
 
 TEST(Layout, SplitGivesBTheRightHalvesAndPresentationACaption) {
-  const Layout l = ComputeLayout(1600, 900, 22, 15, LayoutOptions{-1, /*split=*/true});
+  const Layout l = ComputeLayout(1600, 900, 22, 15, LayoutOptions{-1, /*split=*/true, /*split_error=*/true});
   EXPECT_TRUE(l.split);
   for (int i : {1, 2}) {
     const Rect &a = l.images[size_t(i)], &b = l.images[size_t(i + 2)];
@@ -577,6 +684,11 @@ TEST(Layout, SplitGivesBTheRightHalvesAndPresentationACaption) {
     EXPECT_GE(b.x, a.x + a.w);  // side by side, no overlap
     EXPECT_LE(b.x + b.w, l.views[size_t(i)].x + l.views[size_t(i)].w);
   }
+  // One run with both error directions: only the error column splits.
+  const Layout both = ComputeLayout(1600, 900, 22, 15, LayoutOptions{-1, false, /*split_error=*/true});
+  EXPECT_TRUE(both.images[3].empty());
+  EXPECT_FALSE(both.images[4].empty());
+  EXPECT_NEAR(both.images[2].w, both.images[4].w, 2);
   LayoutOptions present;
   present.present = true;
   present.caption_line = 30;

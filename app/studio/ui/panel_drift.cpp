@@ -5,12 +5,16 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
+#include "app/studio/focus.h"
 #include "app/studio/model_queries.h"
 #include "app/studio/ui/format.h"
 #include "app/studio/ui/panels.h"
+#include "app/studio/ui/theme.h"
 
 namespace edmc::studio {
 
@@ -40,6 +44,12 @@ void SortRows(std::vector<RegionError>& rows, const ImGuiTableSortSpecs* specs) 
   });
 }
 
+// A button of `width` with the longest label that fits.
+bool HalfButton(const std::vector<std::string>& labels, float width) {
+  const std::string label = FitText(labels, width - 2 * ImGui::GetStyle().FramePadding.x);
+  return ImGui::Button(label.c_str(), {width, 0});
+}
+
 }  // namespace
 
 void GoToWorstFrame(Model& m, bool gof_only) {
@@ -57,7 +67,86 @@ void SelectNextWorseRegion(Model& m) {
   if (next < 0) return;
   m.selected_node = next;
   m.selected_side = side;
+  FrameRegion(m, side, next);  // from home the worst region is often under an arm
 }
+
+namespace {
+
+void VersusRow(Model& m, const Versus& v, bool selectable, int exponent) {
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  const bool selected = selectable && m.selected_side == 0 && m.selected_node == v.node;
+  if (selectable) {
+    if (ImGui::Selectable(v.name.c_str(), selected, ImGuiSelectableFlags_SpanAllColumns)) {
+      m.selected_node = v.node;
+      m.selected_side = 0;
+      FrameRegion(m, 0, v.node);
+    }
+  } else {
+    ImGui::TextUnformatted(v.name.c_str());
+  }
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(FormatInUnits(v.rms_a, exponent).c_str());
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(FormatInUnits(v.rms_b, exponent).c_str());
+  ImGui::TableNextColumn();
+  const char w = v.winner();
+  char buf[32];
+  if (w == '=') std::snprintf(buf, sizeof buf, "=");
+  else std::snprintf(buf, sizeof buf, "%c %.0f%%", w, 100 * v.margin());
+  const ImVec4 col = w == 'A' ? ImVec4{0.45f, 0.62f, 1.0f, 1} : w == 'B' ? ImVec4{1.0f, 0.5f, 0.45f, 1} : theme::kDimText;
+  ImGui::TextColored(col, "%s", buf);
+}
+
+// Comparing: which run wins in each body part and in each of A's control regions this frame
+// (B's error taken at the same places on A's surface), the regions where they differ most first.
+void DrawVersus(PanelContext& c) {
+  Model& m = c.model;
+  if (!m.comparing()) return;
+  const EncodedFrame* f = m.coded_frame(0);
+  if (!m.ab.valid() || m.ab.frame != m.frame() || !f) {
+    ImGui::TextDisabled("A vs B: no errors to compare in this frame");
+    return;
+  }
+  const EncodedFrame* fb = m.coded_frame(1);
+  if (!fb) return;
+  // Body parts by the source frame's proportions (the same rule for both runs' vertices).
+  const BodyPartRule rule = BodyPartRule::Of(m.source_frame() ? *m.source_frame() : f->mesh);
+  std::vector<Versus> rows = BodyPartsVersus(rule, f->mesh, f->vertex_error, fb->mesh, fb->vertex_error);
+  std::vector<Versus> regions;
+  if (const GofOverlay* o = m.overlay(0))
+    regions = RegionsVersus(o->dominant, int(o->regions.size()), f->vertex_error, m.ab.b_to_a, fb->vertex_error);
+  std::stable_sort(regions.begin(), regions.end(), [](const Versus& x, const Versus& y) {
+    return std::abs(x.rms_a - x.rms_b) > std::abs(y.rms_a - y.rms_b);
+  });
+  float largest = 0;
+  for (const auto* list : {&rows, &regions})
+    for (const Versus& v : *list) largest = std::max({largest, v.rms_a, v.rms_b});
+  const int exponent = ColumnExponent(largest);
+  ImGui::TextUnformatted(FitText({"A vs B in this frame (RMS, 1e" + std::to_string(exponent) + " units)", "A vs B, this frame", "A vs B"},
+                                 ImGui::GetContentRegionAvail().x).c_str());
+  int a_wins = 0, b_wins = 0;
+  for (const Versus& v : regions) a_wins += v.winner() == 'A', b_wins += v.winner() == 'B';
+  if (!regions.empty())
+    ImGui::TextDisabled("%s", FitText({"A's regions: A better in " + std::to_string(a_wins) + ", B in " + std::to_string(b_wins) +
+                                           " of " + std::to_string(regions.size()),
+                                       "A " + std::to_string(a_wins) + ", B " + std::to_string(b_wins)},
+                                      ImGui::GetContentRegionAvail().x)
+                                  .c_str());
+  const int flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_BordersInnerV;
+  const float height = std::min(8.0f, float(rows.size() + regions.size()) + 1.5f) * ImGui::GetTextLineHeightWithSpacing();
+  if (!ImGui::BeginTable("##versus", 4, flags, {0, height})) return;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableSetupColumn("part", ImGuiTableColumnFlags_WidthStretch);
+  for (const char* h : {"A", "B"}) ImGui::TableSetupColumn(h, ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("00.0").x);
+  ImGui::TableSetupColumn("better", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("A 100%").x);
+  ImGui::TableHeadersRow();
+  for (const Versus& v : rows) VersusRow(m, v, false, exponent);
+  for (const Versus& v : regions) VersusRow(m, v, true, exponent);
+  ImGui::EndTable();
+}
+
+}  // namespace
 
 void DrawDriftPanel(PanelContext& c) {
   if (!ImGui::CollapsingHeader("Drift inspection", ImGuiTreeNodeFlags_DefaultOpen)) return;
@@ -70,38 +159,61 @@ void DrawDriftPanel(PanelContext& c) {
     return;
   }
   const float w = 0.5f * (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x);
-  if (ImGui::Button("Worst frame (G)", {w, 0})) GoToWorstFrame(m, false);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The frame of the sequence with the largest RMS error");
+  if (HalfButton({"Worst frame (G)", "Worst frame", "Worst"}, w)) GoToWorstFrame(m, false);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The frame of the sequence with the largest RMS error (G)");
   ImGui::SameLine();
-  if (ImGui::Button("Worst in GoF (Shift+G)", {-1, 0})) GoToWorstFrame(m, true);
+  if (HalfButton({"Worst in GoF (Shift+G)", "Worst in GoF", "GoF worst"}, w)) GoToWorstFrame(m, true);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The worst frame of the current GoF (Shift+G)");
   std::vector<RegionError> rows = RegionErrors(m, side);
   ImGui::BeginDisabled(rows.empty());
-  if (ImGui::Button("Next worse region (])", {w, 0})) SelectNextWorseRegion(m);
+  if (HalfButton({"Next worse region (])", "Next worse (])", "Next (])"}, w)) SelectNextWorseRegion(m);
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("Selects the region with the largest error in this frame, then the next one down");
+    ImGui::SetTooltip("Selects the region with the largest error in this frame, then the next one down (]),\n"
+                      "and turns the camera to where it shows");
   ImGui::SameLine();
   const RegionError* sel = nullptr;
   for (const RegionError& e : rows)
     if (m.selected_side == side && e.node == m.selected_node) sel = &e;
   ImGui::BeginDisabled(!sel);
-  if (ImGui::Button("Its worst frame", {-1, 0}) && sel) SeekFrame(m.playback, sel->worst_frame, m.frame_count());
+  if (HalfButton({"Its worst frame", "Its worst"}, w) && sel) SeekFrame(m.playback, sel->worst_frame, m.frame_count());
   ImGui::EndDisabled();
+  ImGui::BeginDisabled(!CurrentWorstPoint(m, side));
+  if (HalfButton({"Worst point (Z)", "Worst pt (Z)", "Z"}, w)) FocusWorstPoint(m, side);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    const WorstPoint* p = CurrentWorstPoint(m, side);
+    ImGui::SetTooltip("The point of this frame farthest from the other surface, either direction (Z)%s",
+                      p ? (std::string("\n") + FormatValue(p->distance) + (p->on_source ? " units: source surface the decoded one misses"
+                                                                                          : " units: decoded surface off the source")).c_str()
+                        : "");
+  }
+  ImGui::SameLine();
+  if (HalfButton({"Frame it (.)", "Frame (.)", "."}, w)) FrameSelection(m);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Turn and zoom the camera to the selected region (or the worst point) (.)");
   if (rows.empty()) {
     ImGui::TextDisabled("No key nodes with errors in this frame");
     ImGui::Spacing();
     return;
   }
-  const int flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
-                    ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_BordersInnerV;
+  const int flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV;
+  // One unit for the column (1e-4 on a person): "23.2" fits where "0.00232" was cut.
+  float largest = 0;
+  for (const RegionError& e : rows) largest = std::max({largest, e.rms, e.worst_rms});
+  const int exponent = ColumnExponent(largest);
+  const float num = ImGui::CalcTextSize("00.0").x + 4;
+  // A sortable header needs room for its label and the sort arrow.
+  auto header = [](const char* label) { return ImGui::CalcTextSize(label).x + ImGui::GetFontSize() + 6; };
   const float height = std::min(9.0f, float(rows.size()) + 1.5f) * ImGui::GetTextLineHeightWithSpacing();
   if (ImGui::BeginTable("##regions", 5, flags, {0, height})) {
     ImGui::TableSetupScrollFreeze(0, 1);
-    ImGui::TableSetupColumn("node");
-    ImGui::TableSetupColumn("verts");
-    ImGui::TableSetupColumn("RMS", ImGuiTableColumnFlags_DefaultSort | ImGuiTableColumnFlags_PreferSortDescending);
-    ImGui::TableSetupColumn("worst");
-    ImGui::TableSetupColumn("its RMS", ImGuiTableColumnFlags_PreferSortDescending);
+    ImGui::TableSetupColumn("node", ImGuiTableColumnFlags_WidthStretch);
+    ImGui::TableSetupColumn("verts", ImGuiTableColumnFlags_WidthFixed, std::max(ImGui::CalcTextSize("99999").x, header("verts")));
+    ImGui::TableSetupColumn("RMS", ImGuiTableColumnFlags_DefaultSort | ImGuiTableColumnFlags_PreferSortDescending |
+                                       ImGuiTableColumnFlags_WidthFixed, std::max(num, header("RMS")));
+    ImGui::TableSetupColumn("worst", ImGuiTableColumnFlags_WidthFixed, header("worst"));
+    ImGui::TableSetupColumn("its", ImGuiTableColumnFlags_PreferSortDescending | ImGuiTableColumnFlags_WidthFixed,
+                            std::max(num, header("its")));
     ImGui::TableHeadersRow();
     SortRows(rows, ImGui::TableGetSortSpecs());
     ImGuiListClipper clipper;
@@ -116,19 +228,24 @@ void DrawDriftPanel(PanelContext& c) {
         if (ImGui::Selectable(id.c_str(), selected, ImGuiSelectableFlags_SpanAllColumns)) {
           m.selected_node = e.node;
           m.selected_side = side;
+          FrameRegion(m, side, e.node);
         }
         ImGui::TableNextColumn();
         ImGui::Text("%zu", e.vertices);
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(FormatValue(e.rms).c_str());
+        ImGui::TextUnformatted(FormatInUnits(e.rms, exponent).c_str());
         ImGui::TableNextColumn();
         ImGui::Text("%d", e.worst_frame);
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(FormatValue(e.worst_rms).c_str());
+        ImGui::TextUnformatted(FormatInUnits(e.worst_rms, exponent).c_str());
       }
     ImGui::EndTable();
   }
-  ImGui::TextDisabled("RMS of the region's vertex errors, scene units");
+  const std::string unit = "1e" + std::to_string(exponent);
+  ImGui::TextDisabled("%s", FitText({"RMS of the region's vertex errors, in " + unit + " scene units; its: in its worst frame",
+                                     "RMS of the region, " + unit + " units", "RMS in " + unit + " units", ""},
+                                    ImGui::GetContentRegionAvail().x).c_str());
+  DrawVersus(c);
   ImGui::Spacing();
 }
 

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <string>
 
+#include "app/studio/ab_compare.h"
 #include "app/studio/frame_queries.h"
+#include "app/studio/image_content.h"
 #include "app/studio/model_queries.h"
 #include "app/studio/ui/format.h"
 #include "app/studio/ui/panels.h"
@@ -61,7 +63,46 @@ void Ticks(ImDrawList* d, const HeatRange& r, float x0, float x1, float y) {
   }
 }
 
+// Which way the shown heatmap measures, longest wording first (the legend must say it).
+std::vector<std::string> DirectionText(const Model& m) {
+  const bool both = ContentOf(m, ViewId::kError).kind == ImageKind::kErrorSource &&
+                    ContentOf(m, ViewId::kErrorB).kind == ImageKind::kErrorDecoded;
+  if (both)
+    return {"left: source -> decoded (missing surface), right: decoded -> source", "left S->D, right D->S", "S->D | D->S"};
+  if (SingleErrorSide(m) == ErrorSide::kSource)
+    return {"source -> decoded: distance of M_t to M'_t (missing surface)", "source -> decoded", "S->D"};
+  return {"decoded -> source: distance of M'_t to M_t", "decoded -> source", "D->S"};
+}
+
 }  // namespace
+
+void DrawDiffLegend(PanelContext& c, const Rect& area, bool overlay) {
+  const ImageContent content = ContentOf(c.model, ViewId::kErrorB);
+  const float range = content.diff_on_source ? c.model.ab.range_source : c.model.ab.range_decoded;
+  const float line = ImGui::GetTextLineHeight();
+  ImDrawList* d = ImGui::GetWindowDrawList();
+  const float x0 = area.x + 12, x1 = area.x + area.w - 12;
+  const float y = overlay ? area.y + area.h - line - 14 : area.y + 6, bar_h = 8;
+  if (overlay) d->AddRectFilled({area.x + 4, y - 3}, {area.x + area.w - 4, area.y + area.h - 4}, theme::kOverlayBg, 3.0f);
+  Bar(d, render::Colormap::kCoolWarm, x0, x1, y, bar_h);
+  const std::string lo = "-" + FormatValue(range), hi = "+" + FormatValue(range);
+  d->PushClipRect({x0, area.y}, {x1, area.y + area.h}, true);
+  const bool ends = ImGui::CalcTextSize((lo + hi).c_str()).x + 12 < x1 - x0;
+  if (ends) {
+    d->AddText({x0, y + bar_h + 2}, theme::kTextDim, lo.c_str());
+    d->AddText({x1 - ImGui::CalcTextSize(hi.c_str()).x, y + bar_h + 2}, theme::kTextDim, hi.c_str());
+  }
+  if (!overlay) {
+    // Without room for the two ends the range goes into the line below.
+    const std::string pm = ends ? "" : "+-" + FormatValue(range) + "  ";
+    const std::string text = FitText({pm + "A - B at the same place, units: blue where A is better, red where B is",
+                                      pm + "A - B: blue A better, red B better", pm + "blue: A better", pm + "A better",
+                                      "blue: A better", ""},
+                                     x1 - x0);
+    d->AddText({x0, y + bar_h + 4 + line}, theme::kTextDim, text.c_str());
+  }
+  d->PopClipRect();
+}
 
 void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
   const HeatRange r = CurrentHeatRange(c.model);
@@ -74,9 +115,12 @@ void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
     d->AddRectFilled(p0, p1, theme::kOverlayBg, 3.0f);
     const float x0 = p0.x + 4, x1 = p1.x - 4, y = p0.y + 3;
     Bar(d, map, x0, x1, y, bar_h);
-    const std::string lo = FormatValue(r.min);
     const std::string hi = HeatLocked(c.model) ? "locked " + FormatPercent(r.max / c.model.diag()) + " diag"
                                                : FormatValue(r.max) + " units";
+    // The direction too: the strip is the only legend there is.
+    const float room = x1 - x0 - ImGui::CalcTextSize(hi.c_str()).x - 16;
+    const std::string lo = FitText({FormatValue(r.min) + "   " + DirectionText(c.model)[1], FormatValue(r.min) + "   " +
+                                    DirectionText(c.model).back(), FormatValue(r.min)}, room);
     d->AddText({x0, y + bar_h + 2}, theme::kTextDim, lo.c_str());
     d->AddText({x1 - ImGui::CalcTextSize(hi.c_str()).x, y + bar_h + 2}, theme::kTextDim, hi.c_str());
     return;
@@ -88,14 +132,19 @@ void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
   const bool locked = HeatLocked(c.model);
   const std::string what = std::string(ShowsBeforeResidual(c.model, 0, true) ? "before residual, " : "") +
                            (c.model.view.signed_error ? "signed, " : "");
-  const std::string text =
-      locked ? FitText({what + "scene units;  top locked at " + rel + " of the bbox diagonal (" + top + ")",
-                        "top locked at " + rel + " of bbox diagonal", "locked: " + rel + " of diag", "locked " + rel},
-                       x1 - x0)
-             : FitText({what + "scene units;  top " + top + " = " + rel + " of the bbox diagonal;  " + ModeText(c.model),
-                        "scene units;  top " + top + " = " + rel + " of bbox diagonal",
-                        "units;  top = " + rel + " of bbox diag", "top = " + rel + " of diag", rel},
-                       x1 - x0);
+  // The direction first: it says what the colours measure; the range's wording shrinks first.
+  const std::vector<std::string> dirs = DirectionText(c.model);
+  const std::vector<std::string> ranges =
+      locked ? std::vector<std::string>{what + "top locked at " + rel + " of the bbox diagonal (" + top + ")",
+                                        "top locked at " + rel + " of diag", "locked " + rel}
+             : std::vector<std::string>{what + "top " + top + " = " + rel + " of the bbox diagonal, " + ModeText(c.model),
+                                        "top " + top + " = " + rel + " of diag", "top " + rel};
+  std::vector<std::string> options;
+  for (const std::string& dir : dirs)
+    for (const std::string& range : ranges) options.push_back(dir + ";  " + range);
+  std::stable_sort(options.begin(), options.end(), [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
+  options.insert(options.end(), {ranges.back(), dirs.back(), ""});  // a narrow legend: the range, or nothing
+  const std::string text = FitText(options, x1 - x0);
   d->PushClipRect({x0, area.y}, {x1, area.y + area.h}, true);
   d->AddText({x0, y + bar_h + 4 + line}, theme::kTextDim, text.c_str());
   d->PopClipRect();

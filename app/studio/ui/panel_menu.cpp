@@ -62,9 +62,21 @@ void EncodeMenu(PanelContext& c) {
   if (!ImGui::BeginMenu("Encode")) return;
   const bool busy = c.worker.busy(), open = c.model.sequence != nullptr;
   if (ImGui::MenuItem("Encode", "E", false, !busy && open)) c.requests.encode = true;
-  if (ImGui::MenuItem("Rate-distortion sweep", nullptr, false, !busy && open)) c.requests.rd_sweep = true;
+  if (ImGui::MenuItem("Rate-distortion sweep", nullptr, false, !busy && open)) {
+    c.model.rd.fixed_structure = false;
+    c.requests.rd_sweep = true;
+  }
+  // Node counts compared without the I/P decision moving the GoFs (their own RD curve).
+  if (ImGui::MenuItem("Rate-distortion sweep, fixed GoFs", nullptr, false, !busy && open)) {
+    c.model.rd.fixed_structure = true;
+    c.requests.rd_sweep = true;
+  }
   if (ImGui::MenuItem("Draco reference at A's qp", nullptr, false, !busy && open && c.model.result))
     c.requests.draco_reference = true;
+  if (ImGui::MenuItem("Draco at A's rate, compared", nullptr, false, !busy && open && c.model.result))
+    c.requests.equal_rate_draco = true;
+  if (ImGui::MenuItem("Re-run A and B with fixed GoFs", nullptr, false, !busy && open && c.model.comparing()))
+    c.requests.fixed_rerun = true;
   if (ImGui::MenuItem("Cancel", "Esc", false, busy)) c.requests.cancel = true;
   ImGui::EndMenu();
 }
@@ -101,12 +113,14 @@ void ViewMenu(PanelContext& c) {
 void StatusArea(PanelContext& c) {
   const float right = ImGui::GetWindowWidth() - 2 * ImGui::GetStyle().WindowPadding.x - 8;
   if (c.worker.busy()) {
-    // Longest first: the whole progress text, then without elapsed time and ETA, then the stage.
-    const std::string full = c.worker.label() + ": " + JobProgressText(c.worker);
-    const std::string stage = c.worker.label() + ": " + ProgressText(c.worker.progress());
+    // Longest first: the whole progress text, then shorter ones; the time left stays longest.
+    std::vector<std::string> texts = JobProgressTexts(c.worker);
+    texts.insert(texts.begin() + 1, JobStageText(c.worker));
+    texts.push_back(c.worker.label());
+    std::stable_sort(texts.begin(), texts.end(), [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
     const float bar = 180, cancel = ImGui::CalcTextSize("Cancel").x + 16;
     const float room = right - ImGui::GetCursorPosX() - 20 - bar - cancel - 24;
-    const std::string text = FitText({full, stage, c.worker.label()}, room);
+    const std::string text = FitText(texts, room);
     const float x = right - bar - cancel - ImGui::CalcTextSize(text.c_str()).x - 24;
     ImGui::SameLine(std::max(x, ImGui::GetCursorPosX() + 20));
     ImGui::TextUnformatted(text.c_str());

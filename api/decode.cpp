@@ -5,6 +5,7 @@
 #include "codec/core/file_util.h"
 #include "codec/core/format.h"
 #include "codec/decoder.h"
+#include "codec/geometry/topology.h"
 
 namespace edmc::api {
 
@@ -38,7 +39,9 @@ StreamInfo Describe(const ParsedStream& s, uint64_t bytes) {
   return i;
 }
 
-DecodedFrame ToDecoded(ReconstructedFrame&& f) { return {ToFrame(f.mesh), ToFacts(f.info)}; }
+// What `edmc decode` writes: the reconstruction without its ghosts (vertices in no face, kept
+// inside the codec so that indices and bindings keep their meaning, method.md 7).
+DecodedFrame ToDecoded(ReconstructedFrame&& f) { return {ToFrame(WithoutUnreferencedVertices(f.mesh)), ToFacts(f.info)}; }
 
 }  // namespace
 

@@ -36,5 +36,8 @@ std::string LayoutsReport(const Options& o);
 // `residuals`: residual steps, node counts, mode decision and the quality target against Draco
 // all-intra qp 8..12: the bit split, drift, Hausdorff, time per frame.
 std::string ResidualsReport(const Options& o);
+// `edits`: reconstructions that follow the capture (refinement, patches, deleted faces) against
+// Draco all-intra qp 8..12 and the codec without them; the open-loop oracles on dancer.
+std::string EditsReport(const Options& o);
 
 }  // namespace edmc::bench

@@ -2,6 +2,7 @@
 //
 //   edmc-bench rd    [--data DIR] [--seq NAME[,NAME]] [--frames N] [--out FILE]
 //   edmc-bench speed [--data DIR] [--repeats N] [--edmc PATH] [--out FILE]
+//   edmc-bench edits [--seq ...] [--frames N (default 10)] [--out FILE]
 //   edmc-bench layouts [--data DIR] [--seq ...] [--frames N] [--seeds N] [--nodes A,B] [--plots DIR]
 //                      [--sections time,ablation,fig4|none] [--ablation-seq A,B] [--slow] [--out FILE]
 #include <cstdio>
@@ -19,7 +20,7 @@ using namespace edmc;
 using namespace edmc::bench;
 
 const char kUsage[] =
-    "usage: edmc-bench rd|speed|layouts|residuals [--data DIR] [--seq A,B] [--frames N] [--repeats N] [--edmc PATH] [--out FILE]\n"
+    "usage: edmc-bench rd|speed|layouts|residuals|edits [--data DIR] [--seq A,B] [--frames N] [--repeats N] [--edmc PATH] [--out FILE]\n"
     "       layouts also: [--seeds N] [--nodes A,B] [--plots DIR] [--sections time,ablation,fig4|none] [--ablation-seq A,B] [--slow]\n";
 
 std::vector<std::string> Split(const std::string& list) {
@@ -63,11 +64,14 @@ int main(int argc, char** argv) {
   Options o;
   const std::string mode = argc > 1 ? argv[1] : "";
   if (mode == "layouts") o.sequences = {"samba", "samba_tvm", "cesiumman", "tvm/dancer", "tvm/basketball_player"};
-  if ((mode != "rd" && mode != "speed" && mode != "layouts" && mode != "residuals") || !ParseOptions(argc, argv, &o))
+  if (mode == "edits") o.sequences = {"tvm/dancer", "tvm/basketball_player", "samba", "samba_tvm", "cesiumman"}, o.frames = 10;
+  if ((mode != "rd" && mode != "speed" && mode != "layouts" && mode != "residuals" && mode != "edits") ||
+      !ParseOptions(argc, argv, &o))
     return std::fputs(kUsage, stderr), 1;
   std::string report = "Command: `edmc-bench";
   for (int i = 1; i < argc; ++i) report += std::string(" ") + argv[i];
-  report += "`\n\n" + (mode == "rd" ? RdReport(o) : mode == "speed" ? SpeedReport(o) : mode == "layouts" ? LayoutsReport(o) : ResidualsReport(o));
+  report += "`\n\n" + (mode == "rd" ? RdReport(o) : mode == "speed" ? SpeedReport(o) : mode == "layouts" ? LayoutsReport(o)
+                                            : mode == "edits" ? EditsReport(o) : ResidualsReport(o));
   std::fputs(report.c_str(), stdout);
   if (!o.out.empty()) {
     Status s = WriteFileAtomic(o.out, report, true);

@@ -176,9 +176,6 @@ class SequenceEncoder {
       const double r_i = 8.0 * double(gof_->iframe_bytes) / double(gof_->iframe_vertices);
       const double r_p = 8.0 * double(PFrameBytes(p)) / double(p.chunk.source_vertices);
       const double lambda = s_.rd_slope * d_i;
-      if (std::getenv("EDMC_TRACE"))
-        std::fprintf(stderr, "mode: d_i %.4g r_i %.3f | d_p %.4g (s2d %.4g d2s %.4g) r_p %.3f | %.4g vs %.4g\n", d_i, r_i, d_p,
-                     f.estimate.rms_source_to_decoded, f.estimate.rms_decoded_to_source, r_p, d_p + lambda * r_p, d_i + lambda * r_i);
       if (d_p + lambda * r_p > d_i + lambda * r_i)
         std::snprintf(why, sizeof why, "P-frame: error %.3g x the I-frame's at %.2f bpvf, worse than an I-frame at %.2f bpvf",
                       d_p / std::max(d_i, 1e-30), r_p, r_i);
@@ -447,15 +444,14 @@ class SequenceEncoder {
     EditOptions o = EditOptionsFor(gof, src);
     // This frame's share of the refinement room: the frames left in the GoF split it.
     const size_t left = std::max<size_t>(GofEnd(gof.first_frame) - current_frame_, 1);
-    o.refine_share = float(std::getenv("EDMC_SHARE") ? std::atof(std::getenv("EDMC_SHARE")) : 1.0) * 2.0f / float(left + 1);
+    o.refine_share = 2.0f / float(left + 1);
     const double lambda = s_.rd_slope * gof.iframe_error.rms_sym() / double(std::max<uint32_t>(pending->chunk.source_vertices, 1));
     // A vertex the edits add is coded by every later P-frame's residuals too: its cost goes on
     // for the rest of the GoF (at this frame's bits per residual value), not only this frame's.
     const double bits_per_value =
         f->residual.empty() ? 0.0 : 8.0 * double(pending->chunk.residual.size()) / double(f->residual.size());
     const double later_frames = double(left > 0 ? left - 1 : 0);
-    double future_weight = later_frames * bits_per_value;
-    if (const char* x = std::getenv("EDMC_FUTURE")) future_weight *= std::atof(x);
+    const double future_weight = later_frames * bits_per_value;
     auto cost = [&](const EncodedFrame& e, const PendingFrame& p) {
       const double added = double(ReferencedVertexCount(e.mesh)) - double(ReferencedVertexCount(f->mesh));
       return e.estimate.rms_sym() + lambda * (8.0 * double(PFrameBytes(p)) + future_weight * std::max(added, 0.0));
@@ -467,11 +463,6 @@ class SequenceEncoder {
                                                              : PlanCoverageEdits(src, target, o, &trial, &trial_pending.chunk));
       if (!stats.any()) continue;
       trial.estimate = EstimateSurfaceError(TriangleBvh(trial.mesh), source_bvh);
-      if (std::getenv("EDMC_TRACE"))
-        std::fprintf(stderr, "step %d: split %zu deleted %zu patch %zu (%zu comps) | D %.4g -> %.4g (s2d %.4g -> %.4g, d2s %.4g -> %.4g) | cost %.4g -> %.4g\n",
-                     step, stats.split_edges, stats.deleted_faces, stats.patch_vertices, stats.patch_components,
-                     f->estimate.rms_sym(), trial.estimate.rms_sym(), f->estimate.rms_source_to_decoded, trial.estimate.rms_source_to_decoded,
-                     f->estimate.rms_decoded_to_source, trial.estimate.rms_decoded_to_source, cost(*f, *pending), cost(trial, trial_pending));
       const bool always = step == 0 ? s_.refine_always : s_.patches_always;
       if (!always && cost(trial, trial_pending) >= cost(*f, *pending)) continue;
       const EditStats before = f->edits;
@@ -493,9 +484,7 @@ class SequenceEncoder {
     o.refine_levels = s_.refine_levels;
     o.refine_step = ResidualStep();
     o.rounding = s_.residual_rounding;
-    if (const char* x = std::getenv("EDMC_REF_ROUND")) o.rounding = float(std::atof(x));
     o.split_threshold = (1 - o.rounding) * o.refine_step;
-    if (const char* x = std::getenv("EDMC_SPLIT_T")) o.split_threshold = float(std::atof(x)) * o.refine_step;
     o.level_length = gof.level_length;
     o.patches = s_.patches;
     o.tau = float(s_.patch_threshold_over_diag * diag);
@@ -506,12 +495,8 @@ class SequenceEncoder {
     o.grid.origin = header_.bbox.min;
     const Vec3 e = header_.bbox.extent();
     o.grid.range = std::max({e.x(), e.y(), e.z()});
-    if (const char* x = std::getenv("EDMC_DEL_TAU")) o.delete_tau = float(std::atof(x) * diag); else o.delete_tau = o.tau;
-    if (const char* x = std::getenv("EDMC_DEL_RULE")) o.rule = OffSurfaceRule(std::atoi(x));
-    if (const char* x = std::getenv("EDMC_REF_STEP")) o.refine_step *= float(std::atof(x));
-    if (std::getenv("EDMC_NO_DEL")) o.delete_tau = 1e9f;
+    o.delete_tau = float(s_.delete_threshold_over_diag * diag);
     o.keep_beyond = std::max(o.delete_tau, o.tau);
-    if (const char* x = std::getenv("EDMC_KEEP")) o.keep_beyond = float(std::atof(x) * diag);
     o.max_live_vertices = size_t(double(s_.max_vertex_growth) * double(src.vertex_count()));
     o.max_vertices = MaxReconstructionVertices(src.vertex_count()) * 3 / 4;  // the decoder's bound, with a margin
     return o;
@@ -525,7 +510,6 @@ class SequenceEncoder {
     ResidualOptions o;
     o.step = step;
     o.rounding = s_.residual_rounding;
-    if (const char* x = std::getenv("EDMC_RES_ROUND")) o.rounding = float(std::atof(x));
     o.max_distance = 0.05f * header_.bbox.diagonal();
     ResidualFrame r{o.step, ComputeResiduals(f->mesh, normals, source, topo, o)};
     pending->chunk.residual =

@@ -79,9 +79,12 @@ struct EncoderSettings {
   // (errors from the encoder's estimate, rates in bits per vertex), else the frame becomes an
   // I-frame that starts a new GoF. lambda = rd_slope * D_I is the slope of Draco's own
   // rate-distortion curve at the I-frames' qp: its error halves for every ~2.6 bits per vertex
-  // more (dancer, qp 8-12), so rd_slope = ln 2 / 2.6.
+  // more (dancer, qp 8-12), so ln 2 / 2.6 = 0.27 for errors measured at the vertices. The
+  // estimate now samples the surfaces (both directions, method.md 7), which weighs P-frames'
+  // drift against the I-frame's error differently: 0.4 keeps the I/P decisions of samba and
+  // cesiumman where they were (samba 2.988 bpvf at 1.372e-4 vs 2.983 at 1.373e-4 before).
   bool mode_decision = true;
-  float rd_slope = 0.27f;
+  float rd_slope = 0.4f;
   // Quality target (--max-error, a fraction of the bbox diagonal; 0 = off), like a video
   // encoder's constant quality: every frame's symmetric METRO RMS stays at most this. The
   // encoder picks each P-frame's residual step (the largest that meets it), codes a frame as an
@@ -97,13 +100,18 @@ struct EncoderSettings {
   // D + lambda R says it pays (the mode decision's lambda), and the live vertices stay at most
   // max_vertex_growth times the source frame's.
   bool patches = true;           // --patches auto|off: deleted faces and topology patches
-  int refine_levels = 2;         // --refine auto|off|N: at most N levels of subdivision (0 = off)
+  int refine_levels = 1;         // --refine auto|off|N: at most N levels of subdivision (0 = off)
   // --patches always, --refine always: sent wherever found, without weighing D + lambda R.
   bool patches_always = false, refine_always = false;
-  // A source vertex (a face's vertices, or samples, for deletion) farther than this fraction of
-  // the bbox diagonal from the reconstruction is uncovered (--patch-threshold).
-  float patch_threshold_over_diag = 4e-4f;
-  OffSurfaceRule deletion_rule = OffSurfaceRule::kAnyVertex;
+  // A source vertex farther than this fraction of the bbox diagonal from the reconstruction is
+  // uncovered (--patch-threshold). 1.2e-3 on dancer: at 4e-4 patches chase the decimation
+  // noise of the capture (cost 18-30 bits per vertex for little error), at 2e-3 they miss arms.
+  float patch_threshold_over_diag = 1.2e-3f;
+  // A reconstructed face whose centroid is farther than this from the source is off it and
+  // deleted (--delete-threshold). The centroid rule at 2e-3 measured best on dancer: deleting
+  // faces with any far vertex, or at smaller distances, opens holes the patches do not close.
+  float delete_threshold_over_diag = 2e-3f;
+  OffSurfaceRule deletion_rule = OffSurfaceRule::kCentroid;
   float max_vertex_growth = 2.0f;
   bool Edits() const { return patches || refine_levels > 0; }
 };

@@ -8,7 +8,7 @@ SOURCE_DIR and DECODED_DIR hold OBJ frames (v and f lines; `edmc decode` writes 
 natural file-name order. Nothing here comes from edmc's code: its own OBJ reader and cleaning,
 its own grid sampling (numpy, vectorised over faces), scipy's k-d tree for the nearest points.
 
-Definitions (docs/results_issue18.md): the sampling grid spans the source sequence's bounding box
+Definitions (docs/results.md (issue 18)): the sampling grid spans the source sequence's bounding box
 with step (largest side) / (grid - 1); each face is hit by the grid lines along the axis nearest
 its normal (V-DMC mmetric `sample --mode grid --useNormal`; nodes on an edge count), each hit
 carries the face normal; the

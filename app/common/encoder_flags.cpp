@@ -37,9 +37,11 @@ std::vector<FlagSpec> EncoderFlagSpecs() {
       {"--patches", "", "auto|always|off", "P-frames may delete faces that lie off the source and add patches of the source\n"
                                             "surface they do not cover: when that pays (auto, default), wherever found (always)"},
       {"--refine", "", "auto|always|off|N", "P-frames may refine their reconstruction (midpoint subdivision with displacements)\n"
-                                              "where that pays, up to N levels (auto = 2; always: wherever found)"},
-      {"--patch-threshold", "", "X", "source surface farther than X * bbox diagonal from the reconstruction is uncovered,\n"
-                                     "reconstructed faces that far from the source are off it (default 0.0004)"},
+                                              "where that pays, up to N levels (auto = 1; always: wherever found)"},
+      {"--patch-threshold", "", "X", "source surface farther than X * bbox diagonal from the reconstruction is uncovered\n"
+                                     "and patched (default 0.0012)"},
+      {"--delete-threshold", "", "X", "reconstructed faces whose centroid is farther than X * bbox diagonal from the source\n"
+                                      "are off it and deleted (default 0.002)"},
       {"--rt", "", "MODE", "R/T coding: adaptive (quantised, temporally predicted; default) or huffman (the paper's float32)"},
       {"--segment", "", "N", "a segment (no state carried into it) starts every N frames; shards cut there join byte for byte (default 300, 0 = one)"},
       {"--threads", "", "N", "worker threads, 0 = every core (default 0); the output is the same for any N"},
@@ -113,6 +115,7 @@ Status ApplyEncoderFlags(const Args& args, EncoderSettings* s) {
     if (s->refine_levels < 1 || s->refine_levels > 4) return UsageError("--refine must be auto, off or a level count 1..4");
   }
   EDMC_RETURN_IF_ERROR(GetFloat(args, "--patch-threshold", &s->patch_threshold_over_diag));
+  EDMC_RETURN_IF_ERROR(GetFloat(args, "--delete-threshold", &s->delete_threshold_over_diag));
   std::string rt = args.get("--rt", "");
   if (rt == "huffman") s->rt_coding = format::RtCoding::kHuffmanFloat;
   else if (rt == "adaptive") s->rt_coding = format::RtCoding::kQuantizedAdaptive;

@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 
+#include "codec/core/parallel.h"
+
 namespace edmc {
 namespace {
 
@@ -105,6 +107,7 @@ constexpr uint32_t kMaxLeafSize = 8;    // a leaf never holds more (unless all c
 constexpr uint32_t kMinSplitSize = 3;   // ranges this small always become leaves
 constexpr int kMaxSahDepth = 40;        // deeper than this, split by count: bounds the depth
 constexpr float kTraversalCost = 1.0f;  // relative to one triangle test
+constexpr uint32_t kMidpointSplitSize = 1024;  // ranges up to this split at the middle (see ChooseSplit)
 
 struct BuildTri {
   Aabb box;
@@ -133,36 +136,44 @@ float BinScale(const Aabb& cbox, int axis) {
   return extent > 0 ? kBins * (1.0f - 1e-6f) / extent : 0.0f;
 }
 
-// Best split on one axis; `split` keeps the cheapest seen so far (ties keep the earlier one).
-void EvaluateAxis(const std::vector<BuildTri>& tris, uint32_t begin, uint32_t end,
-                  const Aabb& cbox, int axis, Split* split) {
-  float scale = BinScale(cbox, axis);
-  if (scale == 0) return;
-  std::array<Aabb, kBins> box;
-  std::array<uint32_t, kBins> count{};
+// The cheapest split over the three axes (ties keep the earlier axis, then the earlier bin). One
+// pass over the triangles bins all three axes: the build is a large share of the encoder's time.
+Split BestSplit(const std::vector<BuildTri>& tris, uint32_t begin, uint32_t end, const Aabb& cbox) {
+  float scale[3];
+  for (int axis = 0; axis < 3; ++axis) scale[axis] = BinScale(cbox, axis);
+  std::array<std::array<Aabb, kBins>, 3> box;
+  std::array<std::array<uint32_t, kBins>, 3> count{};
   for (uint32_t i = begin; i < end; ++i) {
-    int b = BinOf(tris[i].centroid[axis], cbox.min[axis], scale);
-    box[b].extend(tris[i].box);
-    ++count[b];
+    for (int axis = 0; axis < 3; ++axis) {
+      if (scale[axis] == 0) continue;
+      const int b = BinOf(tris[i].centroid[axis], cbox.min[axis], scale[axis]);
+      box[axis][b].extend(tris[i].box);
+      ++count[axis][b];
+    }
   }
-  // Sweep from the right to get the cost of every right side, then from the left.
-  std::array<float, kBins> right_cost{};
-  Aabb acc;
-  uint32_t n = 0;
-  for (int b = kBins - 1; b > 0; --b) {
-    acc.extend(box[b]);
-    n += count[b];
-    right_cost[b] = HalfArea(acc) * n;
+  Split split;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (scale[axis] == 0) continue;
+    // Sweep from the right to get the cost of every right side, then from the left.
+    std::array<float, kBins> right_cost{};
+    Aabb acc;
+    uint32_t n = 0;
+    for (int b = kBins - 1; b > 0; --b) {
+      acc.extend(box[axis][b]);
+      n += count[axis][b];
+      right_cost[b] = HalfArea(acc) * n;
+    }
+    acc = Aabb();
+    n = 0;
+    for (int b = 0; b < kBins - 1; ++b) {
+      acc.extend(box[axis][b]);
+      n += count[axis][b];
+      if (n == 0 || n == end - begin) continue;  // both sides must hold triangles
+      const float cost = HalfArea(acc) * n + right_cost[b + 1];
+      if (cost < split.cost) split = {axis, b, cost};
+    }
   }
-  acc = Aabb();
-  n = 0;
-  for (int b = 0; b < kBins - 1; ++b) {
-    acc.extend(box[b]);
-    n += count[b];
-    if (n == 0 || n == end - begin) continue;  // both sides must hold triangles
-    float cost = HalfArea(acc) * n + right_cost[b + 1];
-    if (cost < split->cost) *split = {axis, b, cost};
-  }
+  return split;
 }
 
 // In-place two-way partition written out so the order does not depend on the standard library.
@@ -188,15 +199,22 @@ class Builder {
   Builder(std::vector<BuildTri>& tris, std::vector<Node>& nodes)
       : tris_(tris), nodes_(nodes) {}
 
-  void Build(uint32_t node, uint32_t begin, uint32_t end, int depth) {
+  // Sets the node's box and returns where its right half starts, or `begin` when it became a leaf.
+  uint32_t SplitNode(uint32_t node, uint32_t begin, uint32_t end, int depth) {
     Aabb box, cbox;
     for (uint32_t i = begin; i < end; ++i) {
       box.extend(tris_[i].box);
       cbox.extend(tris_[i].centroid);
     }
     SetBox(node, box);
-    uint32_t mid = ChooseSplit(begin, end, depth, box, cbox);
-    if (mid == begin) return MakeLeaf(node, begin, end);
+    const uint32_t mid = ChooseSplit(begin, end, depth, box, cbox);
+    if (mid == begin) MakeLeaf(node, begin, end);
+    return mid;
+  }
+
+  void Build(uint32_t node, uint32_t begin, uint32_t end, int depth) {
+    const uint32_t mid = SplitNode(node, begin, end, depth);
+    if (mid == begin) return;
     uint32_t left = static_cast<uint32_t>(nodes_.size());
     nodes_.emplace_back();
     nodes_.emplace_back();
@@ -218,8 +236,15 @@ class Builder {
       // depth logarithmic from here on, so the traversal stack cannot overflow.
       return n <= kMaxLeafSize && same_centroids ? begin : begin + n / 2;
     }
-    Split split;
-    for (int axis = 0; axis < 3; ++axis) EvaluateAxis(tris_, begin, end, cbox, axis, &split);
+    if (n > kMaxLeafSize && n <= kMidpointSplitSize) {
+      // Small ranges: the middle of the centroids' longest side, no cost evaluation. The SAH
+      // pays at the top of the tree; below this its binning is most of the build's time.
+      const Vec3 e = cbox.extent();
+      const int axis = e.x() >= e.y() && e.x() >= e.z() ? 0 : e.y() >= e.z() ? 1 : 2;
+      const uint32_t mid = PartitionRange(tris_, begin, end, {axis, kBins / 2 - 1, 0}, cbox);
+      if (mid != begin && mid != end) return mid;
+    }
+    const Split split = BestSplit(tris_, begin, end, cbox);
     float leaf_cost = HalfArea(box) * n;
     float split_cost = kTraversalCost * HalfArea(box) + split.cost;
     if (split.axis < 0) return begin + n / 2;
@@ -242,6 +267,50 @@ class Builder {
   std::vector<BuildTri>& tris_;
   std::vector<Node>& nodes_;
 };
+
+// The tree of tris[begin, end) as its own node array (its root first). The top levels of large
+// trees build their two halves concurrently (the halves own disjoint ranges of `tris`); where
+// they split depends on the triangles alone, so the tree is the same for any thread count. The
+// build is a quarter of a P-frame's encode time (one tree per frame and per edit tried).
+constexpr int kParallelDepth = 4;            // up to 16 subtrees built at once
+constexpr uint32_t kParallelMinSize = 8192;  // smaller ranges are not worth a task
+
+// [root, left subtree, right subtree] as one array: the children pair sits right after the root
+// (a node's children are `first` and `first + 1`), the rest of each subtree follows, re-indexed.
+std::vector<Node> Join(const Node& root, const std::vector<Node>& left, const std::vector<Node>& right) {
+  std::vector<Node> out;
+  out.reserve(1 + left.size() + right.size());
+  out.push_back(root);
+  out[0].first = 1;
+  out[0].count = 0;
+  const uint32_t left_base = 3, right_base = left_base + uint32_t(left.size()) - 1;
+  auto moved = [](Node n, uint32_t base) {  // local index i >= 1 goes to base + i - 1
+    if (n.count == 0) n.first = base + n.first - 1;
+    return n;
+  };
+  out.push_back(moved(left[0], left_base));
+  out.push_back(moved(right[0], right_base));
+  for (size_t i = 1; i < left.size(); ++i) out.push_back(moved(left[i], left_base));
+  for (size_t i = 1; i < right.size(); ++i) out.push_back(moved(right[i], right_base));
+  return out;
+}
+
+std::vector<Node> BuildTree(std::vector<BuildTri>& tris, uint32_t begin, uint32_t end, int depth) {
+  std::vector<Node> nodes(1);
+  Builder builder(tris, nodes);
+  if (depth >= kParallelDepth || end - begin < kParallelMinSize) {
+    nodes.reserve(2 * size_t(end - begin));  // a binary tree of <= n leaves has < 2n nodes
+    builder.Build(0, begin, end, depth);
+    return nodes;
+  }
+  const uint32_t mid = builder.SplitNode(0, begin, end, depth);
+  if (mid == begin) return nodes;
+  std::vector<Node> half[2];
+  ForEachChunk(2, 1, [&](size_t c, size_t, size_t) {
+    half[c] = c == 0 ? BuildTree(tris, begin, mid, depth + 1) : BuildTree(tris, mid, end, depth + 1);
+  });
+  return Join(nodes[0], half[0], half[1]);
+}
 
 bool UsableFace(const Mesh& mesh, const Face& f) {
   for (uint32_t v : f) {
@@ -298,9 +367,7 @@ Vec3 ClosestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const V
 TriangleBvh::TriangleBvh(const Mesh& mesh) : mesh_(mesh) {
   std::vector<BuildTri> tris = CollectTriangles(mesh_);
   if (tris.empty()) return;
-  nodes_.reserve(2 * tris.size());  // a binary tree of <= n leaves has < 2n nodes
-  nodes_.emplace_back();
-  Builder(tris, nodes_).Build(0, 0, static_cast<uint32_t>(tris.size()), 0);
+  nodes_ = BuildTree(tris, 0, static_cast<uint32_t>(tris.size()), 0);
   nodes_.shrink_to_fit();
   packed_.reserve(tris.size());
   packed_face_.reserve(tris.size());

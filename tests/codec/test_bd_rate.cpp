@@ -20,7 +20,7 @@ std::vector<RdPoint> Curve(const std::vector<double>& rate, const std::vector<do
 // PSNR in dB; github.com/FAU-LMS/bjontegaard, BSD-3-Clause). That package's pchip, which its
 // authors checked against the JVET-T2010 Excel sheet to 10 decimals, gives BD-rate
 // -4.417485350589045 % and BD-PSNR 0.11969278542479489 dB; numpy's polyfit cubic (VCEG-M33)
-// gives -4.420462706 %. docs/results_issue18.md has the commands.
+// gives -4.420462706 %. docs/results.md (issue 18) has the commands.
 const std::vector<RdPoint> kAnchor = Curve({9487.76, 4593.60, 2486.44, 1358.24}, {40.037, 38.615, 36.845, 34.851});
 const std::vector<RdPoint> kTest = Curve({9787.80, 4469.00, 2451.52, 1356.24}, {40.121, 38.651, 36.970, 34.987});
 

@@ -1,7 +1,7 @@
 // MPEG D1/D2 on grid-sampled meshes (codec/metrics/mpeg_metrics.h): the grid sampler on shapes
 // whose samples are known, D1/D2 on offsets with a closed form, the two directions, the peak,
 // determinism and the guards. scripts/mpeg_check.py cross-checks real frames independently
-// (docs/results_issue18.md).
+// (docs/results.md (issue 18)).
 #include <gtest/gtest.h>
 
 #include <cmath>

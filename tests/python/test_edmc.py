@@ -71,6 +71,19 @@ def test_decode_is_the_cli_decode(frames, folder, tmp_path):
         assert (tmp_path / f"py_{i}.obj").read_bytes() == (tmp_path / "cli" / f"frame_{i:04d}.obj").read_bytes()
 
 
+def test_decoded_frames_have_no_ghosts(tmp_path):
+    """A stream with deleted faces leaves vertices in no face (ghosts, kept inside the codec):
+    decode returns what `edmc decode` writes, without them."""
+    stream = os.path.join(os.path.dirname(__file__), "..", "fixtures", "streams", "v1.2_cesiumman_edits.edm")
+    code, _, err = cli("decode", stream, "-o", str(tmp_path / "cli"), "-q")
+    assert code == 0, err
+    decoded = list(edmc.decode(stream))
+    for i, (v, f, _) in enumerate(decoded):
+        assert np.unique(f).size == len(v), f"frame {i} returns vertices in no face"
+        edmc.write(tmp_path / f"py_{i}.obj", v, f)
+        assert (tmp_path / f"py_{i}.obj").read_bytes() == (tmp_path / "cli" / f"frame_{i:04d}.obj").read_bytes()
+
+
 def test_evaluate_is_eval_json(frames, folder, tmp_path):
     data = edmc.encode(frames, gof=4, nodes=40)
     stream = tmp_path / "s.edm"

@@ -111,6 +111,8 @@ void MeshRenderer::Draw(const GpuMesh& mesh, const ViewParams& view, const MeshS
   p.Set("u_highlight_outline", style.highlight_outline && style.use_highlight_mask && mesh.has_[GpuMesh::kMask] ? 1 : 0);
   p.Set("u_outline_color", style.outline_color);
   p.Set("u_specular", style.specular);
+  const float opacity = std::clamp(style.opacity, 0.0f, 1.0f);
+  p.Set("u_opacity", opacity);
   if (style.wireframe) {
     p.Set("u_viewport", glm::vec2(view.viewport));
     p.Set("u_wire_color", style.wire_color);
@@ -123,13 +125,21 @@ void MeshRenderer::Draw(const GpuMesh& mesh, const ViewParams& view, const MeshS
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  glDepthMask(GL_TRUE);
   glDisable(GL_CULL_FACE);  // two-sided: the inside of holes is drawn too
-  glDisable(GL_BLEND);
+  const bool blend = opacity < 1.0f;
+  glDepthMask(blend ? GL_FALSE : GL_TRUE);  // a translucent surface hides nothing drawn after it
+  if (blend) {
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  } else {
+    glDisable(GL_BLEND);
+  }
   SetAbsentStreamDefaults(mesh.has_);
   glBindVertexArray(mesh.vao_);
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * mesh.triangle_count_), GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 

@@ -106,6 +106,9 @@ struct MeshStyle {
   float scalar_max = 1.0f;                    // ... and end (values outside are clamped)
   Colormap colormap = Colormap::kTurbo;       // kScalar: which map
   float specular = 0.22f;
+  // Below 1: blended over what is drawn (depth tested, not written), so what lies behind shows;
+  // the target's alpha is left as it was (the studio shows view textures through ImGui).
+  float opacity = 1.0f;
 
   bool wireframe = false;
   glm::vec3 wire_color = palette::kWire;
@@ -135,8 +138,8 @@ class MeshRenderer {
   MeshRenderer& operator=(MeshRenderer&& other) noexcept;
   ~MeshRenderer();
 
-  // Draws into the bound framebuffer with depth testing (leaves GL_DEPTH_TEST enabled, culling
-  // and blending disabled). An empty mesh draws nothing. A colour mode whose per-vertex data is
+  // Draws into the bound framebuffer with depth testing (leaves GL_DEPTH_TEST enabled, depth
+  // writes on, culling and blending disabled). An empty mesh draws nothing. A colour mode whose per-vertex data is
   // missing draws as kUniform.
   void Draw(const GpuMesh& mesh, const ViewParams& view, const MeshStyle& style);
 

@@ -28,6 +28,7 @@ uniform vec3 u_highlight_color;  // sRGB
 uniform int u_highlight_outline; // 1: outline the highlighted part instead of tinting it
 uniform vec3 u_outline_color;    // sRGB
 uniform float u_specular;
+uniform float u_opacity;         // < 1: blended (MeshStyle::opacity)
 
 out vec4 frag_color;
 
@@ -83,5 +84,5 @@ void main() {
   float line = 1.0 - smoothstep(0.5 * u_wire_width - 0.5, 0.5 * u_wire_width + 0.75, d);
   srgb = mix(srgb, u_wire_color, u_wire_opacity * g_wire_fade * line);
 #endif
-  frag_color = vec4(srgb + DitherNoise(gl_FragCoord.xy), 1.0);
+  frag_color = vec4(srgb + DitherNoise(gl_FragCoord.xy), u_opacity);
 }

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/common/bits_split.h"
 #include "app/studio/model_queries.h"
+#include "render/mesh_renderer.h"
+#include "render/palette.h"
 
 namespace edmc::studio {
 
@@ -108,6 +111,69 @@ std::string NodesCsv(const Model& model, int side) {
     csv += "\n";
   }
   return csv;
+}
+
+FrameEdits EditsOf(const FrameInfo& f) {
+  if (f.type == format::FrameType::kIntra) return {};
+  return {f.refinement_bits > 0, f.patch_bits > 0, f.deletion_bits > 0};
+}
+
+bool HasEdits(const CodingResult& r) {
+  for (const EncodedFrame& f : r.frames)
+    if (EditsOf(f.info).any()) return true;
+  return false;
+}
+
+BitsBar BitsBarOf(const FrameInfo& f) {
+  const BitsSplit s = SplitBits(f);  // as `edmc info` splits it
+  const double motion = double(s.motion) / 1000, displacement = motion + double(s.residual) / 1000;
+  return {motion, displacement, displacement + double(s.patch) / 1000};
+}
+
+glm::vec3 FaceOriginColor(FaceOrigin origin) {
+  switch (origin) {
+    case FaceOrigin::kRefined: return render::palette::kRefined;
+    case FaceOrigin::kPatch: return render::palette::kPatch;
+    case FaceOrigin::kReference: break;
+  }
+  return render::palette::kMaterial;
+}
+
+FaceOriginCounts CountFaceOrigins(const EncodedFrame& f) {
+  FaceOriginCounts n;
+  n.deleted = f.deleted_faces.size();
+  if (f.face_origin.size() != f.mesh.face_count()) {  // empty: every face is the reference's
+    n.reference = f.mesh.face_count();
+    return n;
+  }
+  for (uint8_t o : f.face_origin) {
+    if (o == uint8_t(FaceOrigin::kRefined)) ++n.refined;
+    else if (o == uint8_t(FaceOrigin::kPatch)) ++n.patch;
+    else ++n.reference;
+  }
+  return n;
+}
+
+OriginMesh MakeOriginMesh(const EncodedFrame& f, const std::vector<Vec3>& positions) {
+  OriginMesh out;
+  const Mesh& m = f.mesh;
+  if (f.face_origin.size() != m.face_count() || positions.size() != m.vertex_count() || m.faces.empty()) return out;
+  const std::vector<float> normals =
+      render::ComputeVertexNormals(positions.data()->data(), positions.size(), m.faces[0].data(), m.face_count());
+  const size_t corners = 3 * m.face_count();
+  out.positions.reserve(3 * corners), out.normals.reserve(3 * corners), out.tints.reserve(3 * corners);
+  out.indices.resize(corners);
+  for (size_t i = 0; i < m.face_count(); ++i) {
+    const glm::vec3 c = FaceOriginColor(FaceOrigin(f.face_origin[i]));
+    for (uint32_t v : m.faces[i]) {
+      const Vec3& p = positions[v];
+      out.positions.insert(out.positions.end(), {p.x(), p.y(), p.z()});
+      out.normals.insert(out.normals.end(), {normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]});
+      out.tints.insert(out.tints.end(), {c.r, c.g, c.b});
+    }
+  }
+  for (size_t k = 0; k < corners; ++k) out.indices[k] = uint32_t(k);
+  return out;
 }
 
 }  // namespace edmc::studio

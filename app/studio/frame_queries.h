@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "app/studio/model.h"
+#include "codec/reconstruction.h"
 #include "render/colormap.h"
 
 namespace edmc::studio {
@@ -51,6 +54,41 @@ std::vector<float> NodeCostColors(const std::vector<double>& costs, render::Colo
 // I-frame), x, y, z (in the frame as shown), region_vertices, cost (empty when not known). For
 // counting where an optimised layout puts its nodes (scripts/node_split.py).
 std::string NodesCsv(const Model& model, int side = 0);
+// What a P-frame's own chunks changed in its reconstruction (method.md 7), read from its bits
+// so a decoded stream tells the same as an encode: the timeline's edit ticks.
+struct FrameEdits {
+  bool refined = false, patched = false, deleted = false;
+  bool any() const { return refined || patched || deleted; }
+};
+FrameEdits EditsOf(const FrameInfo& f);
+// Some frame of the result has an edit (the timeline then keeps a lane for the ticks).
+bool HasEdits(const CodingResult& r);
+
+// The bits plot's stacked bar of one frame, in kbit from the axis up: motion, then displacement
+// (residual and refinement), then patch (patch and deleted faces); patch_top is the frame's bits.
+struct BitsBar {
+  double motion_top = 0, displacement_top = 0, patch_top = 0;
+};
+BitsBar BitsBarOf(const FrameInfo& f);
+
+// sRGB of a face origin in the decoded view (render/palette.h): clay, green, blue.
+glm::vec3 FaceOriginColor(FaceOrigin origin);
+// The faces of a frame by origin, and the faces its DELF removed.
+struct FaceOriginCounts {
+  size_t reference = 0, refined = 0, patch = 0, deleted = 0;
+};
+FaceOriginCounts CountFaceOrigins(const EncodedFrame& f);
+// The decoded mesh with every face in its origin's colour: each face gets its own three
+// corners (a vertex shared by a refined and a reference face would blend the two colours), with
+// the normals of the whole mesh, so smooth shading shows no seams. `positions` are the shown
+// ones (ShownPositions), one per vertex of f.mesh. Empty when f has no tagged face.
+struct OriginMesh {
+  std::vector<float> positions, normals, tints;  // 3 floats per corner
+  std::vector<uint32_t> indices;                 // 0, 1, 2, ...
+  size_t triangles() const { return indices.size() / 3; }
+};
+OriginMesh MakeOriginMesh(const EncodedFrame& f, const std::vector<Vec3>& positions);
+
 // The colormap of node costs (Turbo: blue cheap, red dear; the decoded view has no heatmap).
 inline constexpr render::Colormap kNodeCostColormap = render::Colormap::kTurbo;
 

@@ -273,6 +273,14 @@ std::string ResidualName(const EncoderSettings& s) {
   return "auto";
 }
 
+std::string PatchesName(const EncoderSettings& s) { return !s.patches ? "off" : s.patches_always ? "always" : "auto"; }
+
+std::string RefineName(const EncoderSettings& s) {
+  if (s.refine_levels <= 0) return "off";
+  const std::string mode = s.refine_always ? "always" : "auto";
+  return s.refine_levels == EncoderSettings{}.refine_levels ? mode : mode + " " + std::to_string(s.refine_levels);
+}
+
 std::string DescribeSettings(const EncoderSettings& s) {
   if (s.intra_only) return "Draco, qp " + std::to_string(s.iframe.qp);
   // Defaults (uniform nodes, auto residual, no target) are left out: names stay short.
@@ -286,6 +294,8 @@ std::string DescribeSettings(const EncoderSettings& s) {
   if (s.residual == EncoderSettings::Residual::kOff) name += ", no residual";
   else if (s.residual == EncoderSettings::Residual::kStep) name += ", residual " + ResidualName(s);
   if (s.max_error_over_diag > 0) name += ", max error " + Short(s.max_error_over_diag);
+  if (PatchesName(s) != "auto") name += ", patches " + PatchesName(s);
+  if (RefineName(s) != "auto") name += ", refine " + RefineName(s);
   if (FixedGofs(s)) name += ", fixed GoFs";
   else if (!s.mode_decision) name += ", no I/P decision";
   return name;

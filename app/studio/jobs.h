@@ -74,5 +74,9 @@ int NextRateProbe(const std::vector<std::pair<int, double>>& probes, double targ
 
 // "off", "auto" or the fixed step relative to the diagonal ("5e-4"): the CLI's --residual value.
 std::string ResidualName(const EncoderSettings& s);
+// The CLI's --patches value: "off", "auto" or "always".
+std::string PatchesName(const EncoderSettings& s);
+// "off", "auto", "always", with the level count when it is not the default ("always 3").
+std::string RefineName(const EncoderSettings& s);
 
 }  // namespace edmc::studio

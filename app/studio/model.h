@@ -67,6 +67,9 @@ struct ViewSettings {
   bool nodes_by_cost = true;  // key nodes coloured by their ADMM removal cost, where known (K)
   ErrorSide error_side = ErrorSide::kBoth;  // while comparing, "both" shows decoded_to_source
   bool ab_diff = false;       // comparing: the second heatmap shows A's error minus B's (M)
+  // The decoded view coloured by what made each face (refined, patch) with the frame's deleted
+  // faces over it, translucent (U); the heatmaps keep their colours.
+  bool face_origin = false;
   bool show_worst = true;     // mark the frame's worst point (either direction) in every view
   bool tooltips = true;       // off in the presentation layout and in recordings
 };

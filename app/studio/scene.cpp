@@ -193,6 +193,29 @@ void Scene::UploadSourceHeat(const Model& model, int side) {
   }
 }
 
+// The face-origin meshes of run `side`'s frame as shown, when the decoded view asks for them:
+// remade with the frame or its positions (CodedKey), never while they are off.
+void Scene::UploadOrigin(const Model& model, int side) {
+  CodedSide& c = sides_[side];
+  const EncodedFrame* f = model.coded_frame(side);
+  const uint64_t key = model.view.face_origin && f && Shows(model, ImageKind::kDecoded, side) ? c.key : 0;
+  if (key == c.origin_key) return;
+  c.origin_key = key;
+  c.origin = render::GpuMesh();
+  c.deleted = render::GpuMesh();
+  if (!key) return;
+  const std::vector<Vec3>& positions = *ShownPositions(model, side);
+  const OriginMesh o = MakeOriginMesh(*f, positions);
+  if (o.triangles() > 0) {
+    const render::MeshArrays a{o.positions.data(), o.positions.size() / 3, o.indices.data(), o.triangles(), o.normals.data()};
+    if (!c.origin.Upload(a).ok() || !c.origin.SetTints(o.tints.data(), o.positions.size() / 3).ok()) c.origin = render::GpuMesh();
+  }
+  if (!f->deleted_faces.empty()) {
+    const render::MeshArrays a{positions.data()->data(), positions.size(), f->deleted_faces[0].data(), f->deleted_faces.size()};
+    if (!c.deleted.Upload(a).ok()) c.deleted = render::GpuMesh();
+  }
+}
+
 // A - B on A's M'_t (decoded side) or on M_t (source side), when an image shows it.
 void Scene::UploadDiff(const Model& model) {
   const AbFrame& ab = model.ab;
@@ -267,6 +290,8 @@ Scene::ViewState Scene::StateOf(const Model& model, ViewId view) const {
     s.nodes = model.view.show_nodes;
     s.hidden_nodes = model.view.show_hidden_nodes;
     s.node_scale = model.view.node_scale;
+    s.face_origin = model.view.face_origin;
+    s.origin_key = c.origin_key;
   } else if (content.kind == ImageKind::kErrorSource) {
     s.heat_key = c.source_heat_key;
   } else {
@@ -308,6 +333,39 @@ void Scene::DrawWorst(const Model& model, int side, const render::ViewParams& vp
   sides_[side].worst.Draw(vp, ns);
 }
 
+// M'_t (regions tint, selected region, or its faces' origins), the faces the frame deleted
+// (translucent, wire over them: they are gone, and what is behind them shows), the key nodes
+// and the worst point.
+void Scene::DrawDecoded(const Model& model, int side, const render::ViewParams& vp) {
+  CodedSide& c = sides_[side];
+  render::MeshStyle style = BaseStyle(model);
+  if (model.view.face_origin && !c.origin.empty()) {
+    style.color_mode = render::ColorMode::kTint;
+    renderer_.Draw(c.origin, vp, style);
+  } else {
+    style.color_mode = model.view.show_regions && !model.view.face_origin ? render::ColorMode::kTint : render::ColorMode::kUniform;
+    style.use_highlight_mask = c.mask_node >= 0;
+    renderer_.Draw(c.mesh, vp, style);
+  }
+  if (model.view.face_origin && !c.deleted.empty()) {
+    render::MeshStyle deleted = BaseStyle(model);
+    deleted.base_color = render::palette::kDeleted;
+    deleted.opacity = 0.45f;
+    deleted.wireframe = true;
+    deleted.wire_color = 0.45f * render::palette::kDeleted;  // the edges: they were faces, now gone
+    deleted.wire_opacity = 0.8f;
+    renderer_.Draw(c.deleted, vp, deleted);
+  }
+  if (model.view.show_nodes && c.nodes_drawn > 0 && !c.mesh.empty()) {
+    render::NodeStyle ns;
+    ns.radius_scale = model.view.node_scale;
+    ns.highlighted = HighlightedNode(model, side);
+    ns.show_occluded = model.view.show_hidden_nodes;
+    c.glyphs.Draw(vp, ns);
+  }
+  if (!c.mesh.empty()) DrawWorst(model, side, vp);
+}
+
 void Scene::Draw(const Model& model, ViewId view) {
   View& v = (*active_)[Index(view)];
   const render::ViewParams vp = render::MakeViewParams(model.camera, v.target.width(), v.target.height());
@@ -323,21 +381,7 @@ void Scene::Draw(const Model& model, ViewId view) {
       renderer_.Draw(source_mesh_, vp, style);
       DrawWorst(model, 0, vp);
       break;
-    case ImageKind::kDecoded: {
-      CodedSide& c = sides_[side];
-      style.color_mode = model.view.show_regions ? render::ColorMode::kTint : render::ColorMode::kUniform;
-      style.use_highlight_mask = c.mask_node >= 0;
-      renderer_.Draw(c.mesh, vp, style);
-      if (model.view.show_nodes && c.nodes_drawn > 0 && !c.mesh.empty()) {
-        render::NodeStyle ns;
-        ns.radius_scale = model.view.node_scale;
-        ns.highlighted = HighlightedNode(model, side);
-        ns.show_occluded = model.view.show_hidden_nodes;
-        c.glyphs.Draw(vp, ns);
-      }
-      if (!c.mesh.empty()) DrawWorst(model, side, vp);
-      break;
-    }
+    case ImageKind::kDecoded: DrawDecoded(model, side, vp); break;
     case ImageKind::kErrorDecoded:
       if (ShownErrors(model, side)) {
         DrawHeat(model, sides_[side].mesh, vp, sides_[side].mask_node >= 0);
@@ -381,6 +425,7 @@ void Scene::Render(const Model& model) {
       UploadScalars(model, side);
     UploadMask(model, side, HighlightedNode(model, side));
     UploadSourceHeat(model, side);
+    UploadOrigin(model, side);
     UploadWorst(model, side);
   }
   UploadDiff(model);

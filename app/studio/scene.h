@@ -56,6 +56,8 @@ class Scene {
     glm::mat4 view{0.0f}, projection{0.0f};
     bool wireframe = false, flat = false, regions = false, nodes = false, hidden_nodes = false, signed_error = false;
     bool before_error = false;  // the heatmap of the prediction before its residuals
+    bool face_origin = false;
+    uint64_t origin_key = 0;
     float node_scale = 0, heat_min = 0, heat_max = 0;
     int highlighted = -2, side = -1, colormap = 0, kind = 0;
     bool operator==(const ViewState&) const = default;
@@ -65,6 +67,10 @@ class Scene {
   struct CodedSide {
     render::GpuMesh mesh;
     render::GpuMesh source_heat;
+    // ViewSettings::face_origin: the mesh in its faces' origin colours, and the faces the frame
+    // deleted (either may be empty), made for the frame and positions of `origin_key`.
+    render::GpuMesh origin, deleted;
+    uint64_t origin_key = 0;
     render::NodeGlyphs glyphs, worst;
     uint64_t key = 0, topology = 0, mask_key = 0, source_heat_key = 0, worst_key = 0;
     int mask_node = -1;
@@ -88,6 +94,8 @@ class Scene {
   void UploadScalars(const Model& model, int side);
   void UploadMask(const Model& model, int side, int node);
   void UploadSourceHeat(const Model& model, int side);
+  void UploadOrigin(const Model& model, int side);
+  void DrawDecoded(const Model& model, int side, const render::ViewParams& vp);
   void UploadWorst(const Model& model, int side);
   void UploadDiff(const Model& model);
   ViewState StateOf(const Model& model, ViewId view) const;

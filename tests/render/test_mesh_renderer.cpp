@@ -4,6 +4,7 @@
 
 #include <limits>
 
+#include "render/gl.h"
 #include "render/mesh_renderer.h"
 #include "tests/render/gl_test_env.h"
 #include "tests/render/scenes.h"
@@ -180,6 +181,25 @@ TEST_F(MeshRendererTest, DrawsScalarsThroughTheChosenColormap) {
   EXPECT_GT(viridis.r, 2 * viridis.b);
   EXPECT_GT(warm.r, 2 * warm.b);
   EXPECT_GT(viridis.g, turbo.g + 40);
+}
+
+// A translucent mesh (the studio's deleted faces) lets the background through, keeps the
+// target's alpha (ImGui shows the view texture blended by it) and leaves depth writes on after.
+TEST_F(MeshRendererTest, OpacityBlendsOverTheTargetAndKeepsItsAlpha) {
+  render::MeshStyle style;
+  style.base_color = {0.1f, 0.9f, 0.1f};
+  const Px solid = Centre(Render(style));
+  style.opacity = 0.5f;
+  const render::Image img = Render(style);
+  const Px half = Centre(img);
+  EXPECT_LT(half.g, solid.g - 30) << "half of the green over the dark clear colour";
+  EXPECT_GT(half.g, 26 + 20);
+  const size_t centre = (size_t(img.height / 2) * img.width + img.width / 2) * 4;
+  EXPECT_EQ(img.rgba[centre + 3], 255) << "the target's alpha is kept";
+  GLboolean depth_writes = GL_FALSE;
+  glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_writes);
+  EXPECT_EQ(depth_writes, GL_TRUE);
+  EXPECT_FALSE(glIsEnabled(GL_BLEND));
 }
 
 TEST_F(MeshRendererTest, UpdatePositionsMovesTheMeshAndItsBounds) {

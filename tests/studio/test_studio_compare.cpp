@@ -153,8 +153,11 @@ TEST(AbCompare, ABetterEverywhereIsNegativeAndWinsEveryRegion) {
   const std::vector<Versus> regions =
       RegionsVersus(a->overlay[3]->dominant, 24, a->frames[3].vertex_error, ab.b_to_a, b->frames[3].vertex_error);
   ASSERT_EQ(regions.size(), 24u);
-  for (const Versus& v : regions)
-    if (v.rms_b > 0) EXPECT_EQ(v.winner(), 'A') << v.name;
+  for (const Versus& v : regions) {
+    if (v.rms_b > 0) {  // braces: EXPECT_EQ is an if-else inside (-Wdangling-else)
+      EXPECT_EQ(v.winner(), 'A') << v.name;
+    }
+  }
   const BodyPartRule rule = BodyPartRule::Of(seq->frames[3]);
   const std::vector<Versus> parts =
       BodyPartsVersus(rule, a->frames[3].mesh, a->frames[3].vertex_error, b->frames[3].mesh, b->frames[3].vertex_error);
@@ -185,9 +188,16 @@ TEST(AbCompare, BodyPartsOfTheWalkingFigure) {
   for (size_t v = 0; v < part.size(); ++v) {
     ++counts[size_t(part[v])];
     const Vec3& p = fig.positions[v];
-    if (p.y() < box.min.y() + 0.4f * h) EXPECT_EQ(part[v], 2) << "legs below the hips";
-    if (p.y() > box.min.y() + 0.9f * h) EXPECT_EQ(part[v], 0) << "the head";
-    if (std::abs(p.x()) > 0.3f && p.y() > box.min.y() + 0.5f * h) EXPECT_EQ(part[v], 1) << "arms out at the side";
+    // Braces: EXPECT_EQ is an if-else inside (-Wdangling-else).
+    if (p.y() < box.min.y() + 0.4f * h) {
+      EXPECT_EQ(part[v], 2) << "legs below the hips";
+    }
+    if (p.y() > box.min.y() + 0.9f * h) {
+      EXPECT_EQ(part[v], 0) << "the head";
+    }
+    if (std::abs(p.x()) > 0.3f && p.y() > box.min.y() + 0.5f * h) {
+      EXPECT_EQ(part[v], 1) << "arms out at the side";
+    }
   }
   for (size_t k = 0; k < 3; ++k) EXPECT_GT(counts[k], 50u) << kBodyPartNames[k];
 }
@@ -250,7 +260,7 @@ TEST(Runs, GofStructureAndFrameTypes) {
   AddRun(list, SyntheticResult(*seq, 3), RunOrigin::kEncode);
   EXPECT_EQ(GofStructureText(list.runs[0]), "3+3+2");
   const std::string csv = RunsCsv(list);
-  EXPECT_NE(csv.find(",iframes,pframes,gof_lengths,mode_decision,job_s\n"), std::string::npos);
+  EXPECT_NE(csv.find(",iframes,pframes,gof_lengths,mode_decision,job_s,"), std::string::npos);
   EXPECT_NE(csv.find(",3,5,3+3+2,"), std::string::npos) << csv;
 }
 

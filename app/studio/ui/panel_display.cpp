@@ -139,6 +139,11 @@ void DrawDisplayPanel(PanelContext& c) {
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("Colour key nodes by what removing them cost the ADMM optimiser (Optimised layout):\n"
                         "blue nodes were cheap to lose, red ones hold regions that move on their own");
+    ImGui::TableNextColumn();
+    ImGui::Checkbox("Face origin (U)", &v.face_origin);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Colour the decoded faces by what made them: the I-frame's (clay), a refinement's split\n"
+                        "(green) or a topology patch (blue); the faces this frame deleted in translucent red");
     ImGui::EndTable();
   }
   ResidualControls(v);

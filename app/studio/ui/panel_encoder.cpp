@@ -85,6 +85,39 @@ void ResidualFields(EncoderSettings& s) {
   if (s.residual == Residual::kOff) s.max_error_over_diag = 0;
 }
 
+// Reconstructions that follow the capture (method.md 7): refinement, deleted faces and patches,
+// each sent where D + lambda R says it pays (Auto), everywhere found (Always) or never (Off):
+// the CLI's --refine, --patches and --patch-threshold.
+void EditFields(EncoderSettings& s) {
+  int patches = !s.patches ? 0 : s.patches_always ? 2 : 1;
+  const char* modes[] = {"Off", "Auto (RD)", "Always"};
+  if (ImGui::Combo("Patches", &patches, modes, 3)) s.patches = patches > 0, s.patches_always = patches == 2;
+  Hint("--patches: P-frames may delete faces that lie off the source (bridges between limbs) and add\n"
+       "patches of source surface the reconstruction does not cover (new topology, coded with Draco).\n"
+       "Auto: where they pay for their bits; Always: wherever found.");
+  if (s.patches) {
+    float percent = 100.0f * s.patch_threshold_over_diag;
+    if (ImGui::InputFloat("Threshold %", &percent, 0, 0, "%.3g") && percent > 0)
+      s.patch_threshold_over_diag = std::clamp(percent, 1e-4f, 10.0f) / 100.0f;
+    Hint("--patch-threshold, in % of the bbox diagonal: source surface farther than this from the\n"
+         "reconstruction is uncovered (0.04 % = 4e-4, the default).");
+  }
+  int refine = s.refine_levels <= 0 ? 0 : s.refine_always ? 2 : 1;
+  if (ImGui::Combo("Refine", &refine, modes, 3)) {
+    s.refine_always = refine == 2;
+    if (refine == 0) s.refine_levels = 0;
+    else if (s.refine_levels <= 0) s.refine_levels = EncoderSettings{}.refine_levels;
+  }
+  Hint("--refine: P-frames may split edges (midpoint subdivision with displacements) where the\n"
+       "reconstruction is too coarse for the capture. Auto: where it pays; Always: wherever found.");
+  if (s.refine_levels > 0) {
+    ImGui::SliderInt("Refine levels", &s.refine_levels, 1, 4);
+    Hint("--refine N: at most N levels of subdivision of a face.");
+  }
+  if (refine == 0) s.refine_always = false;
+  if (!s.patches) s.patches_always = false;
+}
+
 void MoreSettings(EncoderSettings& s) {
   ImGui::SliderInt("I-frame level", &s.iframe.level, 0, 10);
   Hint("Draco compression level (10 - speed).");
@@ -117,6 +150,7 @@ void Settings(EncoderSettings& s) {
   ImGui::BeginDisabled(s.intra_only);
   NodeLayoutFields(s);
   ResidualFields(s);
+  EditFields(s);
   ImGui::EndDisabled();
   ImGui::SliderInt("I-frame qp", &s.iframe.qp, 6, 18, "%d bits");
   Hint("Draco position quantisation: step = largest bbox side / (2^qp - 1).");

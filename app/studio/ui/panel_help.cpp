@@ -43,6 +43,7 @@ constexpr KeyHelp kKeys[] = {
     {"C", "control regions (tint by dominant node)"},
     {"K", "colour key nodes by their ADMM removal cost"},
     {"X", "show the prediction before / after the residuals (view and heatmap)"},
+    {"U", "decoded faces by origin (refined, patch) and the frame's deleted faces"},
     {"W", "wireframe"},
     {"S", "flat / smooth shading"},
     {"F", "fit the sequence in view (keeps the direction)"},
@@ -82,6 +83,7 @@ void ViewKeys(Model& m) {
   if (Pressed('C')) m.view.show_regions = !m.view.show_regions;
   if (Pressed('K')) m.view.nodes_by_cost = !m.view.nodes_by_cost;
   if (Pressed('X')) ToggleBeforeResidual(m.view);
+  if (Pressed('U')) m.view.face_origin = !m.view.face_origin;
   if (Pressed('W')) m.view.wireframe = !m.view.wireframe;
   if (Pressed('S')) m.view.flat = !m.view.flat;
   if (Pressed('F')) FitCamera(m);

@@ -15,6 +15,7 @@
 #include "app/studio/ui/plot.h"
 #include "app/studio/ui/theme.h"
 #include "render/colormap.h"
+#include "render/palette.h"
 
 namespace edmc::studio {
 
@@ -85,7 +86,9 @@ void DrawDiffLegend(PanelContext& c, const Rect& area, bool overlay) {
   const float y = overlay ? area.y + area.h - line - 14 : area.y + 6, bar_h = 8;
   if (overlay) d->AddRectFilled({area.x + 4, y - 3}, {area.x + area.w - 4, area.y + area.h - 4}, theme::kOverlayBg, 3.0f);
   Bar(d, render::Colormap::kCoolWarm, x0, x1, y, bar_h);
-  const std::string lo = "-" + FormatValue(range), hi = "+" + FormatValue(range);
+  // Appended, not "-" + ...: GCC 12 warns on that (a -Wrestrict false positive).
+  std::string lo = "-", hi = "+";
+  lo += FormatValue(range), hi += FormatValue(range);
   d->PushClipRect({x0, area.y}, {x1, area.y + area.h}, true);
   const bool ends = ImGui::CalcTextSize((lo + hi).c_str()).x + 12 < x1 - x0;
   if (ends) {
@@ -165,6 +168,34 @@ float DrawNodeCostLegend(ImDrawList* d, float x, float y, float width, const std
   px += bar + 4;
   d->AddText({px, y}, theme::kTextDim, hi.c_str());
   return px + ImGui::CalcTextSize(hi.c_str()).x + 16;
+}
+
+float DrawOriginLegend(ImDrawList* d, float x, float y, float width, const FaceOriginCounts& n) {
+  const float line = ImGui::GetTextLineHeight();
+  struct Entry {
+    ImU32 col;
+    const char* name;
+    size_t count;
+  };
+  const ImU32 clay = ImGui::GetColorU32(ImVec4{render::palette::kMaterial.r, render::palette::kMaterial.g,
+                                               render::palette::kMaterial.b, 1.0f});
+  const Entry entries[] = {{clay, "reference", n.reference}, {theme::kRefined, "refined", n.refined},
+                           {theme::kPatch, "patch", n.patch}, {theme::kDeleted, "deleted", n.deleted}};
+  // With counts when they all fit, else the names alone (the colours are what must be read).
+  auto label = [](const Entry& e, bool counts) { return counts ? std::string(e.name) + " " + FormatCount(e.count) : std::string(e.name); };
+  float need = 0;
+  for (const Entry& e : entries) need += 14 + ImGui::CalcTextSize(label(e, true).c_str()).x + 14;
+  const bool counts = need <= width;
+  float px = x;
+  for (const Entry& e : entries) {
+    const std::string text = label(e, counts);
+    const float w = 14 + ImGui::CalcTextSize(text.c_str()).x;
+    if (px + w > x + width) break;
+    d->AddRectFilled({px, y + 0.2f * line}, {px + 9, y + 0.8f * line}, e.col, 2.0f);
+    d->AddText({px + 14, y}, theme::kTextDim, text.c_str());
+    px += w + 14;
+  }
+  return px;
 }
 
 }  // namespace edmc::studio

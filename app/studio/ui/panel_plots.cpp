@@ -1,13 +1,16 @@
 // Per-frame plots: the error of each reconstructed frame (drift: it grows along a GoF, since
 // prediction error is never sent, and drops at the next I-frame) and the bits each frame costs,
-// P-frames split into motion (R, T) and residual as `edmc info` splits them.
+// P-frames split into motion (R, T), displacement (residual, refinement) and patch (patch,
+// deleted faces), stacked, as `edmc info` splits them.
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "app/common/bits_split.h"
+#include "app/studio/frame_queries.h"
 #include "app/studio/model_queries.h"
 #include "app/studio/ui/format.h"
 #include "app/studio/ui/panels.h"
@@ -128,6 +131,37 @@ void DrawDriftPlot(PanelContext& c) {
   ImGui::End();
 }
 
+namespace {
+
+// "motion 1.2 kbit (0.5 bpv)": one part of a frame's bits for the tooltip.
+std::string BitsPart(const char* name, uint64_t bits, double vertices) {
+  return std::string(name) + " " + FormatBits(bits) + " (" + FormatValue(double(bits) / vertices) + " bpv)";
+}
+
+void BitsTooltip(const CodingResult& r, int t) {
+  const FrameInfo& f = r.frames[size_t(t)].info;
+  const BitsSplit split = SplitBits(f);
+  const double v = f.source_vertices ? double(f.source_vertices) : 1.0;
+  std::string parts;  // appended, not "\n" + ...: GCC 12 warns on that (a -Wrestrict false positive)
+  auto line = [&](const char* name, uint64_t bits) { parts.append("\n").append(BitsPart(name, bits, v)); };
+  if (split.residual > 0 || split.patch > 0) line("motion", split.motion), line("displacement", split.residual);
+  if (split.patch > 0) line("patch", split.patch);
+  ImGui::SetTooltip("frame %d (%s)\n%s, %s bpv%s", t, IsIntra(r, t) ? "I" : "P", FormatBits(f.bits).c_str(),
+                    FormatValue(double(f.bits) / v).c_str(), parts.c_str());
+}
+
+// One frame's bar from the axis up: motion in the frame type's colour, displacement and patch
+// stacked on it (its top is the frame's bits).
+void BitsBarAt(const PlotArea& a, const CodingResult& r, int t, float x0, float x1) {
+  const BitsBar bar = BitsBarOf(r.frames[size_t(t)].info);
+  const float motion = a.Map(t, bar.motion_top).y, disp = a.Map(t, bar.displacement_top).y, top = a.Map(t, bar.patch_top).y;
+  a.draw->AddRectFilled({x0, motion}, {x1, a.max.y}, IsIntra(r, t) ? theme::kIntra : theme::kPredicted);
+  if (motion > disp) a.draw->AddRectFilled({x0, disp}, {x1, motion}, theme::kResidual);
+  if (disp > top) a.draw->AddRectFilled({x0, top}, {x1, disp}, theme::kPatch);
+}
+
+}  // namespace
+
 void DrawBitsPlot(PanelContext& c) {
   if (BeginFixedWindow("##bits", c.layout.plots[1], ImGuiWindowFlags_NoScrollbar)) {
     const CodingResult* r = c.model.result.get();
@@ -136,26 +170,27 @@ void DrawBitsPlot(PanelContext& c) {
     const CodingResult* rb = c.model.comparing() ? c.model.result_b.get() : nullptr;
     for (int t = 0; t < n; ++t) top = std::max(top, r->frames[size_t(t)].info.bits / 1000.0);
     for (int t = 0; rb && t < rb->frame_count(); ++t) top = std::max(top, rb->frames[size_t(t)].info.bits / 1000.0);
-    bool residuals = false;
-    for (int t = 0; t < n && !residuals; ++t) residuals = SplitBits(r->frames[size_t(t)].info).residual > 0;
+    bool displacement = false, patch = false;
+    for (int t = 0; t < n; ++t) {
+      const BitsSplit s = SplitBits(r->frames[size_t(t)].info);
+      displacement |= s.residual > 0, patch |= s.patch > 0;
+    }
+    const bool split = displacement || patch;
     PlotSpec spec{"Bits per frame", "frame", "kbit", -0.5, std::max(0.5, n - 0.5), 0, top > 0 ? 1.12 * top : 1, true,
-                  {{"I-frame", theme::kIntra}, {residuals ? "motion" : "P-frame", theme::kPredicted}}};
-    if (residuals) spec.legend.push_back({"residual", theme::kResidual});
+                  {{"I-frame", theme::kIntra}, {split ? "motion" : "P-frame", theme::kPredicted}}};
+    if (displacement) spec.legend.push_back({"displacement", theme::kResidual});
+    if (patch) spec.legend.push_back({"patch", theme::kPatch});
     if (rb) spec.legend.push_back({"B", theme::kRunB});
     const PlotArea a = BeginPlot("##bits_plot", spec, PlotSize(c.layout.plots[1]));
     if (n == 0) {
       PlotEmptyText(a, "encode to see the rate");
     } else {
       const float cell = a.Map(1, 0).x - a.Map(0, 0).x, half = std::max(1.0f, 0.36f * cell);
-      // Comparing: A's bar on the left half of each frame, B's (magenta outline) on the right.
+      // Comparing: A's bar on the left half of each frame, B's (magenta) on the right.
       const float w = rb ? half : 2 * half, shift = rb ? -0.5f * half : 0;
       for (int t = 0; t < n; ++t) {
         const ImVec2 p = a.Map(t, r->frames[size_t(t)].info.bits / 1000.0);
-        const ImU32 col = IsIntra(*r, t) ? theme::kIntra : theme::kPredicted;
-        // Motion from the axis up, the residual stacked on it (the bar's top is the frame's bits).
-        const float split_y = a.Map(t, SplitBits(r->frames[size_t(t)].info).motion / 1000.0).y;
-        a.draw->AddRectFilled({p.x + shift - 0.5f * w, split_y}, {p.x + shift + 0.5f * w, a.max.y}, col);
-        if (split_y > p.y) a.draw->AddRectFilled({p.x + shift - 0.5f * w, p.y}, {p.x + shift + 0.5f * w, split_y}, theme::kResidual);
+        BitsBarAt(a, *r, t, p.x + shift - 0.5f * w, p.x + shift + 0.5f * w);
         if (rb && t < rb->frame_count()) {
           const ImVec2 q = a.Map(t, rb->frames[size_t(t)].info.bits / 1000.0);
           a.draw->AddRectFilled({q.x, q.y}, {q.x + w, a.max.y}, theme::kRunB);
@@ -163,17 +198,7 @@ void DrawBitsPlot(PanelContext& c) {
         if (t == c.model.frame()) a.draw->AddRect({p.x - half - 2, p.y - 2}, {p.x + half + 2, a.max.y}, IM_COL32_WHITE, 0, 0, 1.5f);
       }
       if (int t = HoveredFrame(a, n); t >= 0) {
-        const FrameInfo& f = r->frames[size_t(t)].info;
-        const BitsSplit split = SplitBits(f);
-        const double v = f.source_vertices ? double(f.source_vertices) : 1.0;
-        if (split.residual > 0)
-          ImGui::SetTooltip("frame %d (P)\n%s, %s bpv\nmotion %s (%s bpv), residual %s (%s bpv)", t, FormatBits(f.bits).c_str(),
-                            FormatValue(double(f.bits) / v).c_str(), FormatBits(split.motion).c_str(),
-                            FormatValue(double(split.motion) / v).c_str(), FormatBits(split.residual).c_str(),
-                            FormatValue(double(split.residual) / v).c_str());
-        else
-          ImGui::SetTooltip("frame %d (%s)\n%s, %s bpv", t, IsIntra(*r, t) ? "I" : "P", FormatBits(f.bits).c_str(),
-                            FormatValue(f.source_vertices ? double(f.bits) / f.source_vertices : 0).c_str());
+        BitsTooltip(*r, t);
         if (ImGui::IsMouseClicked(0)) SeekFrame(c.model.playback, t, n);
       }
     }

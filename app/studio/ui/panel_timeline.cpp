@@ -1,7 +1,9 @@
 // The timeline: transport (first, step back, play/pause, step, last), loop, speed, and a scrub
 // track with a marker per frame (I-frames tall and orange, P-frames short and cyan, key frames, the
 // frames an optimised node layout was fitted to, a green triangle over theirs) over alternating
-// GoF bands. Click or drag the track to scrub.
+// GoF bands, and, when the run edits its reconstructions, a lane of ticks under them: each
+// P-frame that refined (green), added a patch (blue) or deleted faces (red). Click or drag the
+// track to scrub.
 #include <imgui.h>
 
 #include <algorithm>
@@ -88,7 +90,21 @@ void KeyMark(ImDrawList* d, float x, float top, float half) {
   d->AddTriangleFilled({x - half, top}, {x + half, top}, {x, top + 1.2f * half}, theme::kKeyFrame);
 }
 
-void Legend(bool key_frames) {
+// The edit ticks' kinds as words in their colours, ending at `right` (when there is room).
+void EditsLegend(ImDrawList* d, float right, float y) {
+  const char* words[] = {"refined", "patch", "deleted"};
+  const ImU32 cols[] = {theme::kRefined, theme::kPatch, theme::kDeleted};
+  float w = 0;
+  for (const char* t : words) w += ImGui::CalcTextSize(t).x + 8;
+  float x = right - w;
+  if (x < ImGui::GetItemRectMax().x + 16) return;
+  for (int i = 0; i < 3; ++i) {
+    d->AddText({x, y}, cols[i], words[i]);
+    x += ImGui::CalcTextSize(words[i]).x + 8;
+  }
+}
+
+void Legend(bool key_frames, bool edits) {
   ImDrawList* d = ImGui::GetWindowDrawList();
   const float line = ImGui::GetTextLineHeight();
   const float right = ImGui::GetWindowPos().x + ImGui::GetWindowWidth() - 12;
@@ -108,6 +124,28 @@ void Legend(bool key_frames) {
   x -= wi + 30;
   d->AddText({x, y}, theme::kTextDim, "I-frame");
   d->AddRectFilled({x - 10, y + 0.05f * line}, {x - 6, y + 0.95f * line}, theme::kIntra);
+  if (edits) EditsLegend(d, x - 30, y);
+}
+
+// Frame t's edits as one tick in the lane under its marker, split into the kinds it made.
+void EditTick(ImDrawList* d, const FrameEdits& e, float x, float half, float top, float bottom) {
+  ImU32 cols[3];
+  int n = 0;
+  if (e.refined) cols[n++] = theme::kRefined;
+  if (e.patched) cols[n++] = theme::kPatch;
+  if (e.deleted) cols[n++] = theme::kDeleted;
+  const float w = std::max(2.0f, 2 * half + 2), part = w / float(std::max(n, 1));
+  for (int i = 0; i < n; ++i)
+    d->AddRectFilled({x - 0.5f * w + i * part, top}, {x - 0.5f * w + (i + 1) * part, bottom}, cols[i]);
+}
+
+// "  refined, patch, deleted faces" for the track's tooltip.
+std::string EditsText(const FrameEdits& e) {
+  std::string t;
+  if (e.refined) t += ", refined";
+  if (e.patched) t += ", patch";
+  if (e.deleted) t += ", deleted faces";
+  return t.empty() ? t : " (" + t.substr(2) + ")";
 }
 
 void Track(Model& m, int count) {
@@ -131,12 +169,15 @@ void Track(Model& m, int count) {
       t = e;
     }
   }
+  // Runs with edits keep a lane at the bottom for their ticks; the I/P marks end above it.
+  const float lane = r && HasEdits(*r) ? std::max(3.0f, std::floor(0.2f * h)) : 0, end = b.y - 3 - (lane > 0 ? lane + 1 : 0);
   for (int t = 0; t < count; ++t) {
     const bool intra = r && t < rn ? r->frames[size_t(t)].info.type == format::FrameType::kIntra : false;
     const float x = x_of(t), half = std::clamp(0.2f * cell, 1.0f, 2.5f);
     if (!r) d->AddLine({x, b.y - 0.3f * h}, {x, b.y - 3}, theme::kAxis);
-    else if (intra) d->AddRectFilled({x - half, a.y + 3}, {x + half, b.y - 3}, theme::kIntra);
-    else d->AddRectFilled({x - half, a.y + 0.45f * h}, {x + half, b.y - 3}, theme::kPredicted);
+    else if (intra) d->AddRectFilled({x - half, a.y + 3}, {x + half, end}, theme::kIntra);
+    else d->AddRectFilled({x - half, a.y + 0.45f * h}, {x + half, end}, theme::kPredicted);
+    if (lane > 0 && t < rn) EditTick(d, EditsOf(r->frames[size_t(t)].info), x, half, b.y - 2 - lane, b.y - 2);
     if (r && t < rn && IsKeyFrame(*r, t)) KeyMark(d, x, a.y + 0.12f * h, std::max(3.0f, std::min(0.4f * cell, 6.0f)));
   }
   const float px = x_of(m.frame());
@@ -152,8 +193,9 @@ void Track(Model& m, int count) {
                        : r->frames[size_t(t)].info.type == format::FrameType::kIntra ? "  I-frame"
                        : IsKeyFrame(*r, t)                                            ? "  P-frame, key frame of its GoF"
                                                                                       : "  P-frame";
-    if (const int file = FileNumberOf(m, t); file >= 0) ImGui::SetTooltip("frame %d (file %d)%s", t, file, type);
-    else ImGui::SetTooltip("frame %d%s", t, type);
+    const std::string edits = r && t < r->frame_count() ? EditsText(EditsOf(r->frames[size_t(t)].info)) : "";
+    if (const int file = FileNumberOf(m, t); file >= 0) ImGui::SetTooltip("frame %d (file %d)%s%s", t, file, type, edits.c_str());
+    else ImGui::SetTooltip("frame %d%s%s", t, type, edits.c_str());
   }
 }
 
@@ -166,7 +208,7 @@ void DrawTimelinePanel(PanelContext& c) {
     const CodingResult* r = c.model.result.get();
     bool keys = false;
     for (int t = 0; r && t < r->frame_count() && !keys; ++t) keys = IsKeyFrame(*r, t);
-    Legend(keys);
+    Legend(keys, r && HasEdits(*r));
     Track(c.model, count);
   }
   ImGui::End();

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/studio/focus.h"
@@ -23,7 +24,11 @@ namespace edmc::studio {
 
 namespace {
 
+// A constructor, not an aggregate: most titles have no `shortest`, and an aggregate initialiser
+// that leaves it out warns (-Wmissing-field-initializers).
 struct Titles {
+  Titles(std::string l = "", std::string r = "", std::string s = "", std::string ss = "")
+      : left(std::move(l)), right(std::move(r)), short_left(std::move(s)), shortest(std::move(ss)) {}
   std::string left, right;
   std::string short_left;  // when the view is too narrow for `left`
   std::string shortest;    // narrower still (empty: short_left is the last)
@@ -170,7 +175,11 @@ void Footer(PanelContext& c, ViewId v, const Rect& r, bool any_error) {
     }
   } else if (v == ViewId::kDecoded) {
     const EncodedFrame* f = m.coded_frame();
-    if (f && f->model) {
+    if (f && m.view.face_origin) {
+      DrawOriginLegend(d, x, y, room, CountFaceOrigins(*f));
+      d->AddText({x, y + line + 2}, theme::kTextDim,
+                 FitText({"faces by origin (U); deleted: this frame's DELF, translucent", "faces by origin (U)", ""}, room).c_str());
+    } else if (f && f->model) {
       const bool wide = room > 2 * ImGui::CalcTextSize("selected / hovered  key node").x;
       const std::vector<double> costs = m.view.nodes_by_cost ? NodeCosts(m) : std::vector<double>{};
       float px = costs.empty() ? dot(x, y, theme::kPredicted, "key node") : DrawNodeCostLegend(d, x, y, room, costs);

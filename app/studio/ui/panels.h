@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include "app/studio/frame_queries.h"
 #include "app/studio/model.h"
 #include "app/studio/scene.h"
 #include "app/studio/ui/layout.h"
@@ -58,6 +59,9 @@ void DrawDiffLegend(PanelContext& c, const Rect& area, bool overlay);
 // panel_legend.cpp: the node-cost colour bar (cheapest to dearest, log scale) at x, y on one
 // line of `width`; returns the x after it (x itself when there are no costs).
 float DrawNodeCostLegend(ImDrawList* d, float x, float y, float width, const std::vector<double>& costs);
+// panel_legend.cpp: the face-origin colours (reference, refined, patch, deleted) with the
+// frame's face counts when there is room, at x, y on one line of `width`; returns the x after it.
+float DrawOriginLegend(ImDrawList* d, float x, float y, float width, const FaceOriginCounts& counts);
 void DrawTimelinePanel(PanelContext& c);     // panel_timeline.cpp
 void DrawDriftPlot(PanelContext& c);         // panel_plots.cpp: error per frame
 void DrawBitsPlot(PanelContext& c);          // panel_plots.cpp

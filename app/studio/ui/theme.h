@@ -19,6 +19,10 @@ inline constexpr ImU32 kPredicted = IM_COL32(56, 190, 235, 255);  // P-frames (p
 inline constexpr ImU32 kKeyFrame = IM_COL32(128, 222, 110, 255);  // key frames (the ADMM fit's target)
 inline constexpr ImU32 kResidual = IM_COL32(176, 140, 255, 255);  // residual bits (violet)
 inline constexpr ImU32 kResidualRd = IM_COL32(150, 220, 120, 255); // the RD plot's residual-step curve
+// A P-frame's edits (method.md 7), as render/palette.h colours the faces they made.
+inline constexpr ImU32 kRefined = IM_COL32(107, 204, 92, 255);  // palette::kRefined
+inline constexpr ImU32 kPatch = IM_COL32(77, 128, 242, 255);    // palette::kPatch
+inline constexpr ImU32 kDeleted = IM_COL32(235, 66, 56, 255);   // palette::kDeleted
 inline constexpr ImU32 kHighlight = IM_COL32(255, 184, 46, 255);  // selection (palette::kHighlight)
 inline constexpr ImU32 kIntraRd = IM_COL32(200, 200, 205, 255);   // Draco all-intra points
 inline constexpr ImU32 kRunB = IM_COL32(236, 96, 200, 255);       // run B of a comparison (magenta)

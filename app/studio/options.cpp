@@ -50,6 +50,7 @@ cli::CommandSpec StudioSpec(size_t positionals) {
                               "missing surface) or both (default, side by side)"},
       {"--min-seconds", "", "S", "a playback --video lasts at least S seconds: short captures slow to 10 fps and loop (default 3)"},
       {"--sweep-fixed", "", "", "the sweep's node-count points with fixed GoFs (no I/P decision, no safety net)"},
+      {"--face-origin", "", "", "colour the decoded faces by origin (refined, patch) and draw the frame's deleted faces (U)"},
   };
   for (const cli::FlagSpec& f : cli::EncoderFlagSpecs()) spec.flags.push_back(f);
   return spec;
@@ -122,6 +123,7 @@ Status ReadOptions(const cli::Args& args, StudioOptions* o) {
   o->diff = args.has("--diff");
   o->compare_draco = args.has("--compare-draco");
   o->sweep_fixed = args.has("--sweep-fixed");
+  o->face_origin = args.has("--face-origin");
   if (args.has("--error"))
     EDMC_RETURN_IF_ERROR((ParseName<ErrorSide, 3>("--error", args.get("--error"), ErrorSideName, &o->error_side)));
   if (args.has("--min-seconds")) {

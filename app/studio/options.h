@@ -51,6 +51,7 @@ struct StudioOptions {
   int error_side = -1;        // --error decoded|source|both: the heatmap's direction (ErrorSide)
   double min_seconds = 3;     // --min-seconds S: a playback video lasts at least this long
   bool sweep_fixed = false;   // --sweep-fixed: the sweep's points with fixed GoFs
+  bool face_origin = false;   // --face-origin: the decoded view's faces by origin (U)
   bool help = false;
 };
 

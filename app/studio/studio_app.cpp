@@ -37,6 +37,7 @@ StudioApp::StudioApp(const StudioOptions& options) : options_(options) {
   if (options.lock > 0) model_.view.lock_fraction = options.lock, model_.view.heat_lock = HeatLock::kOn;
   if (options.lock > 0) model_.view.lock_typed = true;
   if (options.error_side >= 0) model_.view.error_side = ErrorSide(options.error_side);
+  model_.view.face_origin = options.face_origin;
   model_.view.ab_diff = options.diff;
   model_.rd.fixed_structure = options.sweep_fixed;
   pending_encode_ = options.encode;

@@ -83,11 +83,25 @@ TEST(StudioBinary, ExitCodes) {
   EXPECT_EQ(RunCommand(Studio() + " --error both-ways"), 1);
   EXPECT_EQ(RunCommand(Studio() + " --min-seconds -2"), 1);
   EXPECT_EQ(RunCommand(Studio() + " --diff"), 1) << "--diff needs two runs";
+  EXPECT_EQ(RunCommand(Studio() + " --patches sometimes"), 1);
+  EXPECT_EQ(RunCommand(Studio() + " --refine 9"), 1);
+  EXPECT_EQ(RunCommand(Studio() + " --patch-threshold x"), 1);
   if (!render::HeadlessContext::DisplayAvailable()) GTEST_SKIP() << "no EGL display on this machine";
   const std::string dir = test::TempDir("studio_exit");
   EXPECT_EQ(RunCommand(Studio() + " /nonexistent/sequence --headless --screenshot " + dir + "/x.png"), 2);
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
   EXPECT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:2 --headless --screenshot /nonexistent/dir/x.png"), 4);
+}
+
+// The CLI's edit flags reach a headless encode (issue 16): CesiumMan with every edit forced.
+TEST(StudioBinary, HeadlessEncodeWithForcedEdits) {
+  if (!render::HeadlessContext::DisplayAvailable()) GTEST_SKIP() << "no EGL display on this machine";
+  const std::string shot = test::TempDir("studio_edits_binary") + "/edits.png";
+  EXPECT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:4 --headless --encode --gof 4 --nodes 16 --no-mode-decision"
+                       " --patches always --refine always --patch-threshold 0.002 --face-origin --frame 3 --size 960x540"
+                       " --screenshot " + shot),
+            0);
+  EXPECT_TRUE(std::filesystem::exists(shot));
 }
 
 // Reads one line of a command's standard output ("" if it fails).

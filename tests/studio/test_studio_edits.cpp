@@ -274,6 +274,8 @@ TEST(StudioEditsOptions, PatchRefineAndThresholdFlagsParseAsTheClisDo) {
   EXPECT_TRUE(o->settings.refine_always);
   EXPECT_EQ(o->settings.refine_levels, EncoderSettings{}.refine_levels);
   EXPECT_TRUE(Parse({"seq"})->settings.patches) << "auto by default, as the CLI";
+  EXPECT_FALSE(Parse({"seq"})->face_origin);
+  EXPECT_TRUE(Parse({"seq", "--face-origin"})->face_origin);
 
   for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
            {"seq", "--patches", "sometimes"}, {"seq", "--refine", "9"}, {"seq", "--refine", "x"},

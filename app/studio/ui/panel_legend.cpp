@@ -179,8 +179,9 @@ float DrawOriginLegend(ImDrawList* d, float x, float y, float width, const FaceO
   };
   const ImU32 clay = ImGui::GetColorU32(ImVec4{render::palette::kMaterial.r, render::palette::kMaterial.g,
                                                render::palette::kMaterial.b, 1.0f});
-  const Entry entries[] = {{clay, "reference", n.reference}, {theme::kRefined, "refined", n.refined},
-                           {theme::kPatch, "patch", n.patch}, {theme::kDeleted, "deleted", n.deleted}};
+  // The edits first: on a narrow view the clay of the reference is the one to drop.
+  const Entry entries[] = {{theme::kRefined, "refined", n.refined}, {theme::kPatch, "patch", n.patch},
+                           {theme::kDeleted, "deleted", n.deleted}, {clay, "reference", n.reference}};
   // With counts when they all fit, else the names alone (the colours are what must be read).
   auto label = [](const Entry& e, bool counts) { return counts ? std::string(e.name) + " " + FormatCount(e.count) : std::string(e.name); };
   float need = 0;

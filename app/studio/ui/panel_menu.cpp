@@ -86,6 +86,7 @@ void ViewMenu(PanelContext& c) {
   ViewSettings& v = c.model.view;
   ImGui::MenuItem("Key nodes", "N", &v.show_nodes);
   ImGui::MenuItem("Control regions", "C", &v.show_regions);
+  ImGui::MenuItem("Faces by origin", "U", &v.face_origin);
   ImGui::MenuItem("Wireframe", "W", &v.wireframe);
   ImGui::MenuItem("Flat shading", "S", &v.flat);
   ImGui::Separator();

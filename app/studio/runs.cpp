@@ -148,11 +148,12 @@ std::string SettingsCells(const Run& r) {
          Cell(s.max_error_over_diag, s.max_error_over_diag > 0);
 }
 
-// patches, refine (the CLI's values) and the patch threshold: empty for Draco runs.
+// patches, refine (the CLI's values), the patch and delete thresholds: empty for Draco runs.
 std::string EditCells(const Run& r) {
   const EncoderSettings& s = r.settings;
-  if (r.intra()) return ",,";
-  return PatchesName(s) + "," + RefineName(s) + "," + Cell(s.patch_threshold_over_diag, s.patches);
+  if (r.intra()) return ",,,";
+  return PatchesName(s) + "," + RefineName(s) + "," + Cell(s.patch_threshold_over_diag, s.patches) + "," +
+         Cell(s.delete_threshold_over_diag, s.patches);
 }
 
 }  // namespace
@@ -161,7 +162,7 @@ std::string RunsCsv(const RunList& list) {
   std::string csv =
       "id,name,origin,intra,gof,nodes,qp,level,rt,binding_q,layout,lambda,key_frame,residual,residual_step,max_error,"
       "max_drift,frames,bpvf,rmse,rmse_over_diag,hausdorff,hausdorff_over_diag,encode_s,decode_s,kept,iframes,pframes,"
-      "gof_lengths,mode_decision,job_s,patches,refine,patch_threshold\n";
+      "gof_lengths,mode_decision,job_s,patches,refine,patch_threshold,delete_threshold\n";
   for (const Run& r : list.runs) {
     const EncoderSettings& s = r.settings;
     csv += std::to_string(r.id) + "," + Quoted(r.name) + "," + RunOriginName(r.origin) + "," + (r.intra() ? "1" : "0") +

@@ -259,12 +259,14 @@ Expected<StudioOptions> Parse(std::vector<std::string> args) {
 }
 
 TEST(StudioEditsOptions, PatchRefineAndThresholdFlagsParseAsTheClisDo) {
-  Expected<StudioOptions> o = Parse({"seq", "--patches", "always", "--refine", "3", "--patch-threshold", "0.002"});
+  Expected<StudioOptions> o =
+      Parse({"seq", "--patches", "always", "--refine", "3", "--patch-threshold", "0.002", "--delete-threshold", "0.004"});
   ASSERT_TRUE(o.ok()) << o.status().message();
   EXPECT_TRUE(o->settings.patches && o->settings.patches_always);
   EXPECT_EQ(o->settings.refine_levels, 3);
   EXPECT_FALSE(o->settings.refine_always);
   EXPECT_FLOAT_EQ(o->settings.patch_threshold_over_diag, 0.002f);
+  EXPECT_FLOAT_EQ(o->settings.delete_threshold_over_diag, 0.004f);
   o = Parse({"seq", "--patches", "off", "--refine", "off"});
   ASSERT_TRUE(o.ok()) << o.status().message();
   EXPECT_FALSE(o->settings.patches);
@@ -298,9 +300,12 @@ TEST(StudioEditsOptions, RunNamesAndCsvSayTheEditModes) {
   s.refine_levels = 0;
   EXPECT_EQ(DescribeSettings(s), "GoF 10, 150 nodes, qp 10, patches off, refine off");
   EXPECT_EQ(PatchesName(s), "off");
-  s.refine_levels = 2;
+  s.refine_levels = EncoderSettings{}.refine_levels;
   s.refine_always = true;
-  EXPECT_EQ(RefineName(s), "always");
+  EXPECT_EQ(RefineName(s), "always") << "the default level count is left out";
+  s.refine_levels = EncoderSettings{}.refine_levels + 1;
+  EXPECT_EQ(RefineName(s), "always " + std::to_string(s.refine_levels));
+  s.refine_levels = EncoderSettings{}.refine_levels;
 
   RunList list;
   auto r = std::make_shared<CodingResult>();
@@ -308,12 +313,13 @@ TEST(StudioEditsOptions, RunNamesAndCsvSayTheEditModes) {
   r->settings = s;
   r->settings.patches = true;
   r->settings.patch_threshold_over_diag = 0.002f;
+  r->settings.delete_threshold_over_diag = 0.003f;
   AddRun(list, r, RunOrigin::kEncode);
   const std::string csv = RunsCsv(list);
   const std::string head = csv.substr(0, csv.find('\n'));
-  EXPECT_NE(head.find(",patches,refine,patch_threshold"), std::string::npos) << head;
+  EXPECT_NE(head.find(",patches,refine,patch_threshold,delete_threshold"), std::string::npos) << head;
   const std::string row = csv.substr(csv.find('\n') + 1);
-  EXPECT_NE(row.find(",auto,always,0.002\n"), std::string::npos) << row;
+  EXPECT_NE(row.find(",auto,always,0.002,0.003\n"), std::string::npos) << row;
 }
 
 }  // namespace

@@ -45,7 +45,7 @@ void NodeLayoutFields(EncoderSettings& s) {
   Hint("Nodes go one at a time, each priced on the current fit; the fit itself is redone (a P-step)\n"
        "after every 25% of the nodes while more than twice the target are left, then every 10% (Balanced),\n"
        "every 2% (Fine, ~8x slower), or after every node (Single, the paper's; slowest). Balanced measured\n"
-       "as good as Fine or better (docs/results_issue17.md).");
+       "as good as Fine or better (docs/results.md, issue 17).");
   int key = int(s.key_frame);
   const char* keys[] = {"Middle of the GoF", "Farthest from the I-frame"};
   if (ImGui::Combo("Key frame", &key, keys, 2)) s.key_frame = EncoderSettings::KeyFrame(key);
@@ -87,7 +87,7 @@ void ResidualFields(EncoderSettings& s) {
 
 // Reconstructions that follow the capture (method.md 7): refinement, deleted faces and patches,
 // each sent where D + lambda R says it pays (Auto), everywhere found (Always) or never (Off):
-// the CLI's --refine, --patches and --patch-threshold.
+// the CLI's --refine, --patches, --patch-threshold and --delete-threshold.
 void EditFields(EncoderSettings& s) {
   int patches = !s.patches ? 0 : s.patches_always ? 2 : 1;
   const char* modes[] = {"Off", "Auto (RD)", "Always"};
@@ -100,7 +100,12 @@ void EditFields(EncoderSettings& s) {
     if (ImGui::InputFloat("Threshold %", &percent, 0, 0, "%.3g") && percent > 0)
       s.patch_threshold_over_diag = std::clamp(percent, 1e-4f, 10.0f) / 100.0f;
     Hint("--patch-threshold, in % of the bbox diagonal: source surface farther than this from the\n"
-         "reconstruction is uncovered (0.04 % = 4e-4, the default).");
+         "reconstruction is uncovered and patched (0.12 % = 1.2e-3, the default).");
+    float del = 100.0f * s.delete_threshold_over_diag;
+    if (ImGui::InputFloat("Delete %", &del, 0, 0, "%.3g") && del > 0)
+      s.delete_threshold_over_diag = std::clamp(del, 1e-4f, 10.0f) / 100.0f;
+    Hint("--delete-threshold, in % of the bbox diagonal: reconstructed faces whose centroid is farther\n"
+         "than this from the source are off it and deleted (0.2 % = 2e-3, the default).");
   }
   int refine = s.refine_levels <= 0 ? 0 : s.refine_always ? 2 : 1;
   if (ImGui::Combo("Refine", &refine, modes, 3)) {

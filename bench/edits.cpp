@@ -101,7 +101,7 @@ Mesh SubdivideAll(const Mesh& m) {
 Mesh Patched(const Mesh& m, const Mesh& source, float tau) {
   PatchOptions po;
   po.tau = tau;
-  const PatchRegions regions = FindUncoveredRegions(source, SurfaceIndex(m), po);
+  const PatchRegions regions = FindUncoveredRegions(source, TriangleBvh(m), po);
   Mesh out = m;
   Binding b;
   b.q = 0;

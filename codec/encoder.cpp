@@ -460,7 +460,7 @@ class SequenceEncoder {
       EncodedFrame trial = *f;
       PendingFrame trial_pending = *pending;
       EDMC_ASSIGN_OR_RETURN(const EditStats stats, step == 0 ? PlanRefinementEdit(target, o, &trial, &trial_pending.chunk)
-                                                             : PlanCoverageEdits(src, target, o, &trial, &trial_pending.chunk));
+                                                             : PlanCoverageEdits(src, source_bvh, o, &trial, &trial_pending.chunk));
       if (!stats.any()) continue;
       trial.estimate = EstimateSurfaceError(TriangleBvh(trial.mesh), source_bvh);
       const bool always = step == 0 ? s_.refine_always : s_.patches_always;

@@ -132,19 +132,19 @@ Expected<EditStats> PlanRefinementEdit(const SurfaceIndex& source_index, const E
   return stats;
 }
 
-Expected<EditStats> PlanCoverageEdits(const Mesh& source, const SurfaceIndex& source_index, const EditOptions& o,
+Expected<EditStats> PlanCoverageEdits(const Mesh& source, const TriangleBvh& source_bvh, const EditOptions& o,
                                       ReconstructedFrame* f, FrameChunk* chunk) {
   EditStats stats;
   if (!o.patches) return stats;
   FrameEditor editor(f, chunk->source_vertices);
-  const std::vector<uint8_t> off = FindOffSurfaceFaces(f->mesh, source_index, o.delete_tau, o.rule);
+  const std::vector<uint8_t> off = FindOffSurfaceFaces(f->mesh, source_bvh, o.delete_tau, o.rule);
   const size_t deleted = size_t(std::count(off.begin(), off.end(), uint8_t(1)));
   if (deleted > 0 && deleted < f->mesh.face_count()) {
     chunk->deletion = EncodeFaceMask(off);
     EDMC_RETURN_IF_ERROR(editor.DeleteFaces(chunk->deletion));
     stats.deleted_faces = deleted;
   }
-  const SurfaceIndex reconstruction(f->mesh);
+  const TriangleBvh reconstruction(f->mesh);
   PatchOptions po;
   po.tau = o.tau;
   po.keep_beyond = o.keep_beyond;

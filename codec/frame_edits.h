@@ -90,7 +90,7 @@ Expected<EditStats> PlanRefinementEdit(const SurfaceIndex& source_index, const E
                                        FrameChunk* chunk);
 // ... then coverage: the faces the rule finds farther than delete_tau from the source, and the
 // source regions farther than tau from what is left, as a patch.
-Expected<EditStats> PlanCoverageEdits(const Mesh& source, const SurfaceIndex& source_index, const EditOptions& o,
+Expected<EditStats> PlanCoverageEdits(const Mesh& source, const TriangleBvh& source_bvh, const EditOptions& o,
                                       ReconstructedFrame* frame, FrameChunk* chunk);
 
 // Per-frame counts read from the edit payloads' headers alone (`edmc info`, no mesh decoded).

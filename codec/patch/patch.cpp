@@ -30,7 +30,7 @@ struct Components {
   }
 };
 
-std::vector<float> DistancesTo(const Mesh& source, const SurfaceIndex& reconstruction) {
+std::vector<float> DistancesTo(const Mesh& source, const TriangleBvh& reconstruction) {
   std::vector<float> d(source.vertex_count());
   ForEachChunk(d.size(), kGrain, [&](size_t, size_t begin, size_t end) {
     for (size_t v = begin; v < end; ++v) {
@@ -72,7 +72,7 @@ Mesh Extract(const Mesh& source, const std::vector<uint8_t>& keep) {
 
 }  // namespace
 
-PatchRegions FindUncoveredRegions(const Mesh& source, const SurfaceIndex& reconstruction, const PatchOptions& o) {
+PatchRegions FindUncoveredRegions(const Mesh& source, const TriangleBvh& reconstruction, const PatchOptions& o) {
   PatchRegions out;
   const std::vector<float> d = DistancesTo(source, reconstruction);
   const std::vector<uint32_t> rep = WeldCoincidentVertices(source);

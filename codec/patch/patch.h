@@ -13,8 +13,8 @@
 
 #include "codec/core/status.h"
 #include "codec/deform/deformation.h"
+#include "codec/geometry/bvh.h"
 #include "codec/geometry/mesh.h"
-#include "codec/geometry/surface_index.h"
 #include "codec/iframe/draco_iframe.h"
 
 namespace edmc {
@@ -38,7 +38,9 @@ struct PatchRegions {
 // Encoder: source faces whose three vertices all lie farther than tau from the reconstruction
 // (indexed by `reconstruction`, whose unreferenced vertices are not surface), in connected
 // components (through shared, welded vertices); small ones dropped, the rest grown by rings.
-PatchRegions FindUncoveredRegions(const Mesh& source, const SurfaceIndex& reconstruction, const PatchOptions& o);
+// Exact closest points (the reconstruction's BVH): an approximate one that overstates distances
+// by a fraction of an edge would patch surface that is covered.
+PatchRegions FindUncoveredRegions(const Mesh& source, const TriangleBvh& reconstruction, const PatchOptions& o);
 
 // The PTCH payload: `varint` vertex count, `varint` face count (of the patch as Draco decodes
 // it), then a Draco mesh on the sequence grid (iframe/draco_iframe.h, EncodeMeshOnGrid).

@@ -233,7 +233,7 @@ TEST(Patch, FindsTheUncoveredRegionAndCodesItOnTheGrid) {
   const Mesh ball = test::MakeIcosphere(2, 0.25f, Vec3(2, 0, 0));
   const Mesh source = test::MergeMeshes({body, ball});
   Mesh recon = test::MakeIcosphere(3, 1.001f);
-  const SurfaceIndex index(recon);
+  const TriangleBvh index(recon);
   PatchOptions o;
   o.tau = 0.05f;
   PatchRegions r = FindUncoveredRegions(source, index, o);

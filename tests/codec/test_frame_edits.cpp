@@ -3,6 +3,7 @@
 // new vertices and the topology the next frame codes against.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -73,6 +74,28 @@ TEST(FaceMask, RoundTripsAndChecksItsCounts) {
   std::vector<uint8_t> cut(payload.begin(), payload.end() - 2);
   EXPECT_FALSE(DecodeFaceMask(cut, mask.size()).ok());
   EXPECT_FALSE(DecodeFaceMask(EncodeFaceMask(std::vector<uint8_t>(10, 0)), 10).ok());  // deletes nothing
+}
+
+TEST(FaceMask, ExactDistancesKeepASurfaceTessellatedDifferently) {
+  // The same sphere, the source tessellated finer (as a capture re-decimates every frame): every
+  // face of the reconstruction lies within ~0.005 of it. With exact closest points none is off
+  // at 0.01, whatever the tessellations; lifting one patch of faces by 0.1 makes exactly those off.
+  const Mesh source = test::MakeIcosphere(4, 1.0f);
+  Mesh recon = test::MakeIcosphere(3, 1.0f);
+  const TriangleBvh exact(source);
+  for (OffSurfaceRule rule : {OffSurfaceRule::kAnyVertex, OffSurfaceRule::kCentroid, OffSurfaceRule::kSamples}) {
+    const std::vector<uint8_t> off = FindOffSurfaceFaces(recon, exact, 0.01f, rule);
+    EXPECT_EQ(std::count(off.begin(), off.end(), uint8_t(1)), 0) << "rule " << int(rule);
+  }
+  const Face lifted = recon.faces[0];
+  for (uint32_t v : lifted) recon.positions[v] *= 1.1f;
+  const std::vector<uint8_t> off = FindOffSurfaceFaces(recon, exact, 0.01f, OffSurfaceRule::kCentroid);
+  EXPECT_TRUE(off[0]);
+  for (size_t f = 0; f < off.size(); ++f) {
+    size_t moved = 0;
+    for (uint32_t v : recon.faces[f]) moved += std::find(lifted.begin(), lifted.end(), v) != lifted.end();
+    if (moved == 0) EXPECT_FALSE(off[f]) << "face " << f << " touches no lifted vertex";
+  }
 }
 
 TEST(FaceMask, DeletesOnlyFacesOffTheSource) {

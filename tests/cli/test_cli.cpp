@@ -58,6 +58,14 @@ TEST(Cli, HelpAndUsage) {
   EXPECT_EQ(Edmc("encode x -o y.edm --gof").code, 1);
   EXPECT_EQ(Edmc("encode x -o y.edm --gof abc").code, 1);
   EXPECT_EQ(Edmc("encode x -o y.edm --qp 99").code, 1);
+  // The edit flags (issue 16): words, levels and thresholds out of range are usage errors, named.
+  for (const char* bad : {"--patches sometimes", "--refine 9", "--patch-threshold 0", "--delete-threshold abc",
+                          "--delete-threshold 0.5"}) {
+    CliRun r = Edmc(std::string("encode x -o y.edm ") + bad);
+    EXPECT_EQ(r.code, 1) << bad;
+    const std::string flag = std::string(bad).substr(0, std::string(bad).find(' '));
+    EXPECT_NE(r.output.find(flag), std::string::npos) << bad << ": " << r.output;
+  }
   EXPECT_EQ(Edmc("encode x").code, 1);  // no -o
 }
 

@@ -440,7 +440,8 @@ class SequenceEncoder {
   // without. Sets the frame's estimate.
   Status CodeEdits(const Mesh& src, const SurfaceIndex& target, const TriangleBvh& source_bvh, GofCoder& gof,
                    EncodedFrame* f, PendingFrame* pending) {
-    f->estimate = EstimateSurfaceError(TriangleBvh(f->mesh), source_bvh);
+    TriangleBvh frame_bvh(f->mesh);  // the tree of f->mesh, kept in step with it
+    f->estimate = EstimateSurfaceError(frame_bvh, source_bvh);
     EditOptions o = EditOptionsFor(gof, src);
     // This frame's share of the refinement room: the frames left in the GoF split it.
     const size_t left = std::max<size_t>(GofEnd(gof.first_frame) - current_frame_, 1);
@@ -460,14 +461,17 @@ class SequenceEncoder {
       EncodedFrame trial = *f;
       PendingFrame trial_pending = *pending;
       EDMC_ASSIGN_OR_RETURN(const EditStats stats, step == 0 ? PlanRefinementEdit(target, o, &trial, &trial_pending.chunk)
-                                                             : PlanCoverageEdits(src, source_bvh, o, &trial, &trial_pending.chunk));
+                                                             : PlanCoverageEdits(src, source_bvh, frame_bvh, o, &trial,
+                                                                                 &trial_pending.chunk));
       if (!stats.any()) continue;
-      trial.estimate = EstimateSurfaceError(TriangleBvh(trial.mesh), source_bvh);
+      TriangleBvh trial_bvh(trial.mesh);
+      trial.estimate = EstimateSurfaceError(trial_bvh, source_bvh);
       const bool always = step == 0 ? s_.refine_always : s_.patches_always;
       if (!always && cost(trial, trial_pending) >= cost(*f, *pending)) continue;
       const EditStats before = f->edits;
       *f = std::move(trial);
       *pending = std::move(trial_pending);
+      frame_bvh = std::move(trial_bvh);
       f->edits = before;
       f->edits.split_edges += stats.split_edges;
       f->edits.deleted_faces += stats.deleted_faces;

@@ -1,6 +1,7 @@
 #include "codec/frame_edits.h"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 
 #include "codec/geometry/topology.h"
@@ -132,8 +133,8 @@ Expected<EditStats> PlanRefinementEdit(const SurfaceIndex& source_index, const E
   return stats;
 }
 
-Expected<EditStats> PlanCoverageEdits(const Mesh& source, const TriangleBvh& source_bvh, const EditOptions& o,
-                                      ReconstructedFrame* f, FrameChunk* chunk) {
+Expected<EditStats> PlanCoverageEdits(const Mesh& source, const TriangleBvh& source_bvh, const TriangleBvh& frame_bvh,
+                                      const EditOptions& o, ReconstructedFrame* f, FrameChunk* chunk) {
   EditStats stats;
   if (!o.patches) return stats;
   FrameEditor editor(f, chunk->source_vertices);
@@ -144,7 +145,10 @@ Expected<EditStats> PlanCoverageEdits(const Mesh& source, const TriangleBvh& sou
     EDMC_RETURN_IF_ERROR(editor.DeleteFaces(chunk->deletion));
     stats.deleted_faces = deleted;
   }
-  const TriangleBvh reconstruction(f->mesh);
+  // What is left of the reconstruction: the caller's tree unless faces were deleted.
+  std::optional<TriangleBvh> cleaned;
+  if (stats.deleted_faces) cleaned.emplace(f->mesh);
+  const TriangleBvh& reconstruction = cleaned ? *cleaned : frame_bvh;
   PatchOptions po;
   po.tau = o.tau;
   po.keep_beyond = o.keep_beyond;

@@ -89,9 +89,10 @@ struct EditStats {
 Expected<EditStats> PlanRefinementEdit(const SurfaceIndex& source_index, const EditOptions& o, ReconstructedFrame* frame,
                                        FrameChunk* chunk);
 // ... then coverage: the faces the rule finds farther than delete_tau from the source, and the
-// source regions farther than tau from what is left, as a patch.
-Expected<EditStats> PlanCoverageEdits(const Mesh& source, const TriangleBvh& source_bvh, const EditOptions& o,
-                                      ReconstructedFrame* frame, FrameChunk* chunk);
+// source regions farther than tau from what is left, as a patch. frame_bvh is the tree of
+// frame->mesh as it comes in (the encoder has it from its estimate).
+Expected<EditStats> PlanCoverageEdits(const Mesh& source, const TriangleBvh& source_bvh, const TriangleBvh& frame_bvh,
+                                      const EditOptions& o, ReconstructedFrame* frame, FrameChunk* chunk);
 
 // Per-frame counts read from the edit payloads' headers alone (`edmc info`, no mesh decoded).
 struct EditCounts {

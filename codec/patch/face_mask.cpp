@@ -14,14 +14,12 @@ namespace {
 
 constexpr size_t kGrain = 4096;
 
-template <typename Surface>
-float DistanceToSource(const Surface& source, const Vec3& p) {
+float DistanceToSource(const TriangleBvh& source, const Vec3& p) {
   const ClosestHit hit = source.Closest(p);
   return hit.found() ? hit.distance : std::numeric_limits<float>::infinity();
 }
 
-template <typename Surface>
-bool FaceIsOff(const Mesh& m, const Face& f, const std::vector<float>& vertex_distance, const Surface& source,
+bool FaceIsOff(const Mesh& m, const Face& f, const std::vector<float>& vertex_distance, const TriangleBvh& source,
                float tau, OffSurfaceRule rule) {
   const Vec3& a = m.positions[f[0]];
   const Vec3& b = m.positions[f[1]];
@@ -40,8 +38,14 @@ bool FaceIsOff(const Mesh& m, const Face& f, const std::vector<float>& vertex_di
   return false;
 }
 
-template <typename Surface>
-std::vector<uint8_t> OffSurfaceFaces(const Mesh& mesh, const Surface& source, float tau, OffSurfaceRule rule) {
+// Context of face i: the bits of the two faces before it.
+int ContextOf(const std::vector<uint8_t>& bits, size_t i) {
+  return (i >= 1 && bits[i - 1] ? 1 : 0) + (i >= 2 && bits[i - 2] ? 2 : 0);
+}
+
+}  // namespace
+
+std::vector<uint8_t> FindOffSurfaceFaces(const Mesh& mesh, const TriangleBvh& source, float tau, OffSurfaceRule rule) {
   std::vector<float> vertex_distance(mesh.vertex_count(), 0.0f);
   if (rule != OffSurfaceRule::kCentroid) {
     ForEachChunk(mesh.vertex_count(), kGrain, [&](size_t, size_t begin, size_t end) {
@@ -53,21 +57,6 @@ std::vector<uint8_t> OffSurfaceFaces(const Mesh& mesh, const Surface& source, fl
     for (size_t i = begin; i < end; ++i) off[i] = FaceIsOff(mesh, mesh.faces[i], vertex_distance, source, tau, rule);
   });
   return off;
-}
-
-// Context of face i: the bits of the two faces before it.
-int ContextOf(const std::vector<uint8_t>& bits, size_t i) {
-  return (i >= 1 && bits[i - 1] ? 1 : 0) + (i >= 2 && bits[i - 2] ? 2 : 0);
-}
-
-}  // namespace
-
-std::vector<uint8_t> FindOffSurfaceFaces(const Mesh& mesh, const SurfaceIndex& source, float tau, OffSurfaceRule rule) {
-  return OffSurfaceFaces(mesh, source, tau, rule);
-}
-
-std::vector<uint8_t> FindOffSurfaceFaces(const Mesh& mesh, const TriangleBvh& source, float tau, OffSurfaceRule rule) {
-  return OffSurfaceFaces(mesh, source, tau, rule);
 }
 
 std::vector<uint8_t> EncodeFaceMask(const std::vector<uint8_t>& deleted) {

@@ -13,7 +13,6 @@
 #include "codec/core/status.h"
 #include "codec/geometry/bvh.h"
 #include "codec/geometry/mesh.h"
-#include "codec/geometry/surface_index.h"
 
 namespace edmc {
 
@@ -25,11 +24,10 @@ enum class OffSurfaceRule : uint8_t {
 };
 
 // Encoder: 1 for every face of `mesh` that the rule finds farther than `tau` (scene units) from
-// the source surface. Parallel over fixed chunks: the same for any thread count.
-std::vector<uint8_t> FindOffSurfaceFaces(const Mesh& mesh, const SurfaceIndex& source, float tau, OffSurfaceRule rule);
-// The same with exact closest points. The encoder's choice: SurfaceIndex's closest point (the
-// nearest vertex's one-ring) can overstate a distance by a fraction of an edge, about the
-// threshold itself, and a face deleted for that is a hole in a surface that was fine.
+// the source surface, by exact closest points (SurfaceIndex's nearest-vertex one-ring can
+// overstate a distance by a fraction of an edge, about the threshold itself, and a face deleted
+// for that is a hole in a surface that was fine). Parallel over fixed chunks: the same for any
+// thread count.
 std::vector<uint8_t> FindOffSurfaceFaces(const Mesh& mesh, const TriangleBvh& source, float tau, OffSurfaceRule rule);
 
 // The DELF payload: `varint` face count, `varint` deleted count (> 0), then one adaptive

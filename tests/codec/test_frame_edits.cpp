@@ -94,7 +94,9 @@ TEST(FaceMask, ExactDistancesKeepASurfaceTessellatedDifferently) {
   for (size_t f = 0; f < off.size(); ++f) {
     size_t moved = 0;
     for (uint32_t v : recon.faces[f]) moved += std::find(lifted.begin(), lifted.end(), v) != lifted.end();
-    if (moved == 0) EXPECT_FALSE(off[f]) << "face " << f << " touches no lifted vertex";
+    if (moved == 0) {
+      EXPECT_FALSE(off[f]) << "face " << f << " touches no lifted vertex";
+    }
   }
 }
 
@@ -103,7 +105,7 @@ TEST(FaceMask, DeletesOnlyFacesOffTheSource) {
   const Mesh source = test::MakeIcosphere(3, 1.0f);
   const Mesh extra = test::MakeIcosphere(2, 0.3f, Vec3(3, 0, 0));
   Mesh recon = test::MergeMeshes({test::MakeIcosphere(3, 1.002f), extra});
-  const SurfaceIndex index(source);
+  const TriangleBvh index(source);
   for (OffSurfaceRule rule : {OffSurfaceRule::kAnyVertex, OffSurfaceRule::kCentroid, OffSurfaceRule::kSamples}) {
     const std::vector<uint8_t> off = FindOffSurfaceFaces(recon, index, 0.05f, rule);
     size_t deleted = 0;

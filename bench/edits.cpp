@@ -194,17 +194,15 @@ std::string Report(const std::string& name, const std::vector<Mesh>& frames, boo
 }  // namespace
 
 std::string EditsReport(const Options& o) {
-  std::string report =
+  return PerSequence(
+      o, "edits",
       "The CLI's defaults (GoF 10 with mode decision, 150 uniform nodes, qp 11, residual auto) unless said. RMSE is\n"
       "the sequence's symmetric METRO RMS (method.md 8); S->D and D->S are the frames' mean per direction; the mode\n"
       "counts are frames whose stream carries a refinement, a patch or deleted faces; vertices are the decoded\n"
-      "frames' (ghosts dropped) over the source's, largest frame; P times are per P-frame, every core.\n";
-  for (const std::string& name : o.sequences) {
-    Expected<Sequence> seq = LoadSequence(o.data + "/" + name, FrameRange{0, o.frames, 1});
-    if (!seq.ok()) return "edits: " + seq.status().message() + "\n";
-    report += Report(name, seq->frames, name.find("dancer") != std::string::npos);
-  }
-  return report;
+      "frames' (ghosts dropped) over the source's, largest frame; P times are per P-frame, every core.\n",
+      [](const std::string& name, const Sequence& seq) {
+        return Report(name, seq.frames, name.find("dancer") != std::string::npos);
+      });
 }
 
 }  // namespace edmc::bench

@@ -31,4 +31,14 @@ double MeanMs(const std::vector<Frame>& frames) {
 double MeanPFrameMs(const std::vector<EncodedFrame>& frames) { return MeanMs(frames); }
 double MeanPFrameMs(const std::vector<ReconstructedFrame>& frames) { return MeanMs(frames); }
 
+std::string PerSequence(const Options& o, const std::string& what, std::string intro,
+                        const std::function<std::string(const std::string& name, const Sequence& seq)>& section) {
+  for (const std::string& name : o.sequences) {
+    Expected<Sequence> seq = LoadSequence(o.data + "/" + name, FrameRange{0, o.frames, 1});
+    if (!seq.ok()) return what + ": " + seq.status().message() + "\n";
+    intro += section(name, *seq);
+  }
+  return intro;
+}
+
 }  // namespace edmc::bench

@@ -1,10 +1,14 @@
 // One encode + decode + evaluation, the unit every edmc-bench table is made of.
 #pragma once
 
+#include <functional>
+#include <string>
 #include <vector>
 
+#include "bench/bench.h"
 #include "codec/decoder.h"
 #include "codec/encoder.h"
+#include "codec/io/sequence.h"
 #include "codec/metrics/evaluation.h"
 
 namespace edmc::bench {
@@ -22,5 +26,10 @@ Expected<Measured> EncodeDecodeEvaluate(const std::vector<Mesh>& source, const E
 // Mean over P-frames of the encoder's and decoder's time per frame, in ms.
 double MeanPFrameMs(const std::vector<EncodedFrame>& frames);
 double MeanPFrameMs(const std::vector<ReconstructedFrame>& frames);
+
+// A report over o.sequences: `intro`, then `section(name, sequence)` for the first o.frames frames
+// of each; "`what`: <error>" alone when one does not load.
+std::string PerSequence(const Options& o, const std::string& what, std::string intro,
+                        const std::function<std::string(const std::string& name, const Sequence& seq)>& section);
 
 }  // namespace edmc::bench

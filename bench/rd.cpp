@@ -96,15 +96,11 @@ std::string Table(const std::string& name, const Sequence& seq, const Options& o
 }  // namespace
 
 std::string RdReport(const Options& o) {
-  std::string report = "RMSE is the paper's sequence RMSE (method.md 8) over the bbox diagonal; P-frame times are per\n"
-                       "frame on this machine (2 cores). The last column is the largest, over P-frames, of the frame's\n"
-                       "symmetric RMS error divided by that of repeating the previous reconstructed frame.\n";
-  for (const std::string& name : o.sequences) {
-    Expected<Sequence> seq = LoadSequence(o.data + "/" + name, FrameRange{0, o.frames, 1});
-    if (!seq.ok()) return "rd: " + seq.status().message() + "\n";
-    report += Table(name, *seq, o);
-  }
-  return report;
+  return PerSequence(o, "rd",
+                     "RMSE is the paper's sequence RMSE (method.md 8) over the bbox diagonal; P-frame times are per\n"
+                     "frame on this machine (2 cores). The last column is the largest, over P-frames, of the frame's\n"
+                     "symmetric RMS error divided by that of repeating the previous reconstructed frame.\n",
+                     [&](const std::string& name, const Sequence& seq) { return Table(name, seq, o); });
 }
 
 }  // namespace edmc::bench

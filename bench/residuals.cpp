@@ -145,16 +145,12 @@ std::string Report(const std::string& name, const std::vector<Mesh>& frames) {
 }  // namespace
 
 std::string ResidualsReport(const Options& o) {
-  std::string report =
+  return PerSequence(
+      o, "residuals",
       "GoF 10 (the longest; the mode decision may cut it), qp 10, 150 nodes unless said, adaptive R/T, uniform\n"
       "nodes. bpvf = I-frames + P motion (node sets, R/T) + P residual, plus headers; drift = mean over GoFs of the last P-frame's\n"
-      "symmetric RMS over the first's; P times are per frame, all threads.\n";
-  for (const std::string& name : o.sequences) {
-    Expected<Sequence> seq = LoadSequence(o.data + "/" + name, FrameRange{0, o.frames, 1});
-    if (!seq.ok()) return "residuals: " + seq.status().message() + "\n";
-    report += Report(name, seq->frames);
-  }
-  return report;
+      "symmetric RMS over the first's; P times are per frame, all threads.\n",
+      [](const std::string& name, const Sequence& seq) { return Report(name, seq.frames); });
 }
 
 }  // namespace edmc::bench

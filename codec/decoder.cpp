@@ -8,6 +8,7 @@
 #include "codec/iframe/draco_iframe.h"
 #include "codec/plausibility.h"
 #include "codec/residual/residual_coding.h"
+#include "codec/residual/tangential.h"
 
 namespace edmc {
 
@@ -88,6 +89,11 @@ Expected<ReconstructedFrame> DecodePredicted(const ParsedStream& s, const FrameC
     const std::vector<Vec3> normals = WeldedNormals(f.mesh, *f.topology);
     f.predicted = f.mesh.positions;
     ApplyResiduals(&f.mesh, normals, r.q, r.step, *f.topology);
+    if (!chunk.tangential.empty()) {  // 1.3: the tangent-plane part, in the same normals' frames
+      Expected<TangentialFrame> t = DecodeTangentialPayload(chunk.tangential, r.q, *f.topology);
+      if (!t.ok()) return t.status().WithContext("RTAN");
+      ApplyTangentialResiduals(&f.mesh, normals, *t, *f.topology);
+    }
     f.residual = std::move(r.q);
     f.residual_step = r.step;
   }
@@ -110,7 +116,7 @@ Expected<ParsedStream> ParseStream(const uint8_t* data, size_t size) {
 
 // One frame's facts; `gof` is the index of the GoF that holds it.
 static FrameInfo DescribeFrame(const FrameChunk& c, uint32_t gof) {
-  FrameInfo i{c.type, c.index, gof, c.source_vertices, c.chunk_bytes * 8, c.residual_bytes * 8,
+  FrameInfo i{c.type, c.index, gof, c.source_vertices, c.chunk_bytes * 8, (c.residual_bytes + c.tangential_bytes) * 8,
               c.type == format::FrameType::kPredicted ? c.node_set : 0};
   i.refinement_bits = c.refinement_bytes * 8;
   i.deletion_bits = c.deletion_bytes * 8;

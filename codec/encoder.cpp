@@ -22,6 +22,7 @@
 #include "codec/metrics/metro.h"
 #include "codec/residual/residual.h"
 #include "codec/residual/residual_coding.h"
+#include "codec/residual/tangential.h"
 #include "codec/stream/container.h"
 #include "codec/stream/stream_writer.h"
 
@@ -418,10 +419,10 @@ class SequenceEncoder {
     f.transforms = QuantizeTransforms(solved.transforms, header_.rt());
     f.mesh = PredictFrame(previous_.mesh, *f.model, f.transforms);
     pending->motion_bytes = MotionBytes(f.transforms, gof.last.empty() ? nullptr : &gof.last, header_.rt());
-    if (Residuals() && QualityTarget()) EDMC_RETURN_IF_ERROR(CodeResidualsForTarget(src, target, gof, &f, pending));
-    else if (Residuals()) CodeResiduals(target, gof, ResidualStep(), &f, pending);
     std::optional<TriangleBvh> source_bvh;  // exact closest points on the source, built once
     auto exact_source = [&]() -> const TriangleBvh& { return source_bvh ? *source_bvh : source_bvh.emplace(src); };
+    if (Residuals() && QualityTarget()) EDMC_RETURN_IF_ERROR(CodeResidualsForTarget(target, exact_source(), gof, &f, pending));
+    else if (Residuals()) CodeResiduals(target, s_.tangential ? &exact_source() : nullptr, gof, ResidualStep(), &f, pending);
     if (s_.Edits()) EDMC_RETURN_IF_ERROR(CodeEdits(src, target, exact_source(), gof, &f, pending));
     else if (Residuals() || DriftControl()) f.estimate = EstimateSurfaceError(TriangleBvh(f.mesh), exact_source());
     if (QualityTarget() && f.edits.any()) f.target_met = CheckedError(f.mesh, exact_source()) <= TargetError();
@@ -508,7 +509,8 @@ class SequenceEncoder {
 
   // Residuals (method.md 7): measured on the prediction, coded, and applied to it, so the
   // corrected frame is the reconstruction (and the next frame's reference).
-  void CodeResiduals(const SurfaceIndex& source, GofCoder& gof, float step, EncodedFrame* f, PendingFrame* pending) {
+  void CodeResiduals(const SurfaceIndex& source, const TriangleBvh* source_bvh, GofCoder& gof, float step, EncodedFrame* f,
+                     PendingFrame* pending) {
     const ResidualTopology& topo = *f->topology;
     const std::vector<Vec3> normals = WeldedNormals(f->mesh, topo);
     ResidualOptions o;
@@ -520,22 +522,33 @@ class SequenceEncoder {
         EncodeResidualPayload(r, gof.last_residual.empty() ? nullptr : &gof.last_residual, topo);
     f->predicted = f->mesh.positions;
     ApplyResiduals(&f->mesh, normals, r.q, r.step, topo);
+    if (s_.tangential && source_bvh) CodeTangential(*source_bvh, normals, r, o, *f, pending);
     f->residual = std::move(r.q);
     f->residual_step = r.step;
+  }
+
+  // Tangential residuals (residual/tangential.h): the corrected frame's remaining offset to the
+  // source in each vertex's tangent plane, applied with the normals the normal values used.
+  void CodeTangential(const TriangleBvh& source_bvh, const std::vector<Vec3>& normals, const ResidualFrame& r,
+                      ResidualOptions o, EncodedFrame& f, PendingFrame* pending) const {
+    o.step = r.step * s_.tangential_step_factor;
+    const TangentialFrame t = ComputeTangentialResiduals(f.mesh, normals, source_bvh, *f.topology, o);
+    if (t.nonzero() == 0) return;
+    pending->chunk.tangential = EncodeTangentialPayload(t, r.q, *f.topology);
+    ApplyTangentialResiduals(&f.mesh, normals, t, *f.topology);
   }
 
   // The quality target: the largest residual step whose frame meets it, starting from the
   // GoF's last step (steps change slowly) and moving by factors of 1.6; the frame keeps the
   // finest step tried when none does (the mode decision then makes it an I-frame).
-  Status CodeResidualsForTarget(const Mesh& src, const SurfaceIndex& source, GofCoder& gof, EncodedFrame* f,
+  Status CodeResidualsForTarget(const SurfaceIndex& source, const TriangleBvh& source_bvh, GofCoder& gof, EncodedFrame* f,
                                 PendingFrame* pending) {
-    const TriangleBvh source_bvh(src);
     const EncodedFrame predicted = *f;
     float step = gof.target_step > 0 ? gof.target_step : float(1.5 * TargetError());
     auto attempt = [&](float s, EncodedFrame* out, PendingFrame* p) {
       *out = predicted;
       *p = *pending;
-      CodeResiduals(source, gof, s, out, p);
+      CodeResiduals(source, &source_bvh, gof, s, out, p);
       return CheckedError(out->mesh, source_bvh);
     };
     EncodedFrame best;
@@ -581,7 +594,7 @@ class SequenceEncoder {
       result_.frames[p.frame].info.bits = bytes * 8;
       auto bits = [](const std::vector<uint8_t>& c) { return c.empty() ? 0 : (c.size() + kChunkOverheadBytes) * 8; };
       FrameInfo& info = result_.frames[p.frame].info;
-      info.residual_bits = bits(p.chunk.residual);
+      info.residual_bits = bits(p.chunk.residual) + bits(p.chunk.tangential);
       info.refinement_bits = bits(p.chunk.refinement);
       info.deletion_bits = bits(p.chunk.deletion);
       info.patch_bits = bits(p.chunk.patch);

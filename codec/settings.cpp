@@ -24,6 +24,8 @@ Status ValidateSettings(const EncoderSettings& s) {
       !(s.residual_step_over_diag > 1e-7f && s.residual_step_over_diag < 0.1f))
     return UsageError("--residual STEP must be in (1e-7, 0.1) of the bbox diagonal");
   if (!(s.residual_rounding > 0 && s.residual_rounding <= 0.5f)) return UsageError("residual rounding must be in (0, 0.5]");
+  if (!(s.tangential_step_factor >= 0.25f && s.tangential_step_factor <= 16))
+    return UsageError("--tangential-step must be in [0.25, 16] (times the normal residuals' step)");
   if (!(s.max_error_over_diag >= 0 && s.max_error_over_diag < 0.1f))
     return UsageError("--max-error must be in [0, 0.1) of the bbox diagonal (0 = off)");
   if (s.max_error_over_diag > 0 && s.residual == EncoderSettings::Residual::kOff)

@@ -74,6 +74,12 @@ struct EncoderSettings {
   Residual residual = Residual::kAuto;  // kAuto: the step of the I-frames' position quantisation
   float residual_step_over_diag = 0;    // kStep: the step as a fraction of the bbox diagonal
   float residual_rounding = 1.0f / 3;   // dead zone (residual/residual.h)
+  // Tangential residuals (residual/tangential.h, issue 23): after the normal value, the offset
+  // to the closest source point in the vertex's tangent plane, at tangential_step_factor times
+  // the normal step with the same dead zone, so only vertices that slid by more than
+  // (1 - rounding) tangential steps send a value (--tangential off|on, --tangential-step F).
+  bool tangential = false;
+  float tangential_step_factor = 2.0f;
   // Mode decision (with residuals), as a video encoder's: a P-frame is kept when its error plus
   // lambda times its rate is no more than the I-frame's, D_P + lambda R_P <= D_I + lambda R_I
   // (errors from the encoder's estimate, rates in bits per vertex), else the frame becomes an

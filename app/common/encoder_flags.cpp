@@ -29,6 +29,9 @@ std::vector<FlagSpec> EncoderFlagSpecs() {
       {"--residual", "", "off|auto|STEP", "per-vertex residuals along the normal after each prediction: auto (default) takes the\n"
                                            "I-frames' quantisation step; STEP is a step relative to the bbox diagonal (e.g. 0.0005);\n"
                                            "off is the paper's codec"},
+      {"--tangential", "", "on|off", "with residuals: also send each vertex's offset to the source in its tangent plane\n"
+                                      "(3-D displacements) where it passes the dead zone of its own step (default off)"},
+      {"--tangential-step", "", "F", "the tangential residuals' step, F times the normal residuals' (default 2)"},
       {"--max-error", "", "X", "quality target: every frame's symmetric RMS error at most X * bbox diagonal; the encoder\n"
                                "picks residual steps, I-frames and I-frame qp (default 0 = off)"},
       {"--max-drift", "", "X", "safety net / drift control: a P-frame whose RMS error passes X * bbox diagonal becomes an\n"
@@ -114,6 +117,11 @@ Status ApplyEncoderFlags(const Args& args, EncoderSettings* s) {
     EDMC_ASSIGN_OR_RETURN(s->refine_levels, args.GetInt("--refine", s->refine_levels));
     if (s->refine_levels < 1 || s->refine_levels > 4) return UsageError("--refine must be auto, off or a level count 1..4");
   }
+  const std::string tangential = args.get("--tangential", "");
+  if (tangential == "on") s->tangential = true;
+  else if (tangential == "off") s->tangential = false;
+  else if (!tangential.empty()) return UsageError("--tangential must be on or off (got '" + tangential + "')");
+  EDMC_RETURN_IF_ERROR(GetFloat(args, "--tangential-step", &s->tangential_step_factor));
   EDMC_RETURN_IF_ERROR(GetFloat(args, "--patch-threshold", &s->patch_threshold_over_diag));
   EDMC_RETURN_IF_ERROR(GetFloat(args, "--delete-threshold", &s->delete_threshold_over_diag));
   std::string rt = args.get("--rt", "");

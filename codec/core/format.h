@@ -12,7 +12,10 @@ inline constexpr uint16_t kVersionMajor = 1;  // a reader rejects any other majo
 // Minors add fields and chunks; a reader decodes every older minor (tests/fixtures/streams).
 // 1.1: SEQH first frame and segment length, one TABL per segment, RSDL residual chunks.
 // 1.2: reconstructions that change inside a GoF: RFIN refinement, DELF deleted faces, PTCH patches.
-inline constexpr uint16_t kVersionMinor = 2;
+// 1.3: RTAN tangential residuals (3-D displacements).
+inline constexpr uint16_t kVersionMinor = 3;
+// What a writer stamps when the stream uses nothing of a later minor (stream_writer.h).
+inline constexpr uint16_t kVersionMinorBase = 2;
 
 constexpr uint32_t FourCC(char a, char b, char c, char d) {
   return uint32_t(uint8_t(a)) | uint32_t(uint8_t(b)) << 8 | uint32_t(uint8_t(c)) << 16 |
@@ -27,6 +30,7 @@ inline constexpr uint32_t kChunkNodeSet = FourCC('N', 'O', 'D', 'E');
 inline constexpr uint32_t kChunkIFrame = FourCC('I', 'F', 'R', 'M');
 inline constexpr uint32_t kChunkPFrame = FourCC('P', 'F', 'R', 'M');
 inline constexpr uint32_t kChunkResidual = FourCC('R', 'S', 'D', 'L');  // 1.1: after its PFRM
+inline constexpr uint32_t kChunkTangential = FourCC('R', 'T', 'A', 'N');  // 1.3: after its RSDL
 // 1.2, after a PFRM (and its RSDL), in this order: the edits of that P-frame's reconstruction.
 inline constexpr uint32_t kChunkRefinement = FourCC('R', 'F', 'I', 'N');
 inline constexpr uint32_t kChunkDeletedFaces = FourCC('D', 'E', 'L', 'F');

@@ -17,7 +17,7 @@ uint32_t ChunkCrc(const uint8_t* type_and_length, const uint8_t* payload, size_t
 bool IsKnownChunk(uint32_t type) {
   using namespace format;
   for (uint32_t t : {kChunkSequenceHeader, kChunkGofIndex, kChunkEntropyTables, kChunkNodeSet,
-                     kChunkIFrame, kChunkPFrame, kChunkResidual, kChunkRefinement, kChunkDeletedFaces,
+                     kChunkIFrame, kChunkPFrame, kChunkResidual, kChunkTangential, kChunkRefinement, kChunkDeletedFaces,
                      kChunkPatch, kChunkEnd})
     if (t == type) return true;
   return false;
@@ -57,11 +57,11 @@ std::string ChunkTypeName(uint32_t type) {
   return name;
 }
 
-std::vector<uint8_t> FileHeaderBytes() {
+std::vector<uint8_t> FileHeaderBytes(uint16_t minor) {
   ByteWriter w;
   w.Bytes(format::kMagic, 8);
   w.U16(format::kVersionMajor);
-  w.U16(format::kVersionMinor);
+  w.U16(minor);
   w.U32(Crc32(w.bytes().data(), 12));
   return w.take();
 }

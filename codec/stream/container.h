@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "codec/core/format.h"
 #include "codec/core/status.h"
 
 namespace edmc {
@@ -25,7 +26,7 @@ struct ChunkView {
 std::string ChunkTypeName(uint32_t type);  // "SEQH", or hex for unprintable
 
 // The 16-byte file header, and one chunk as it is laid out on disk (type, length, payload, CRC).
-std::vector<uint8_t> FileHeaderBytes();
+std::vector<uint8_t> FileHeaderBytes(uint16_t minor = format::kVersionMinor);
 std::vector<uint8_t> ChunkBytes(uint32_t type, const std::vector<uint8_t>& payload);
 
 class ContainerWriter {

@@ -56,15 +56,15 @@ bool NeedsTables(const StreamContent& s, const FrameChunk* iframe, uint32_t inde
 }
 
 // The chunks that may follow a PFRM, in the order they must come (each at most once).
-constexpr uint32_t kFrameEdits[] = {kChunkResidual, kChunkRefinement, kChunkDeletedFaces, kChunkPatch};
+constexpr uint32_t kFrameEdits[] = {kChunkResidual, kChunkTangential, kChunkRefinement, kChunkDeletedFaces, kChunkPatch};
 int EditRank(uint32_t type) {
-  for (int k = 0; k < 4; ++k)
+  for (int k = 0; k < 5; ++k)
     if (kFrameEdits[k] == type) return k;
   return -1;
 }
 bool IsFrameEdit(uint32_t type) { return EditRank(type) >= 0; }
 
-// Attaches chunk i (RSDL, RFIN, DELF or PTCH) to the P-frame it follows.
+// Attaches chunk i (RSDL, RTAN, RFIN, DELF or PTCH) to the P-frame it follows.
 Status AttachEdit(const std::vector<ChunkView>& chunks, size_t i, StreamContent& s) {
   const ChunkView& c = chunks[i];
   const uint32_t before = chunks[i - 1].type;
@@ -72,12 +72,14 @@ Status AttachEdit(const std::vector<ChunkView>& chunks, size_t i, StreamContent&
                        (before == kChunkPFrame || EditRank(before) < EditRank(c.type));
   if (!follows)
     return CorruptStream(ChunkTypeName(c.type) + " chunk at byte " + std::to_string(c.offset) +
-                         " does not follow a P-frame (or its edits in the order RSDL, RFIN, DELF, PTCH)");
+                         " does not follow a P-frame (or its edits in the order RSDL, RTAN, RFIN, DELF, PTCH)");
   FrameChunk& f = s.frames.back();
-  std::vector<uint8_t>* payload[] = {&f.residual, &f.refinement, &f.deletion, &f.patch};
-  uint64_t* bytes[] = {&f.residual_bytes, &f.refinement_bytes, &f.deletion_bytes, &f.patch_bytes};
+  std::vector<uint8_t>* payload[] = {&f.residual, &f.tangential, &f.refinement, &f.deletion, &f.patch};
+  uint64_t* bytes[] = {&f.residual_bytes, &f.tangential_bytes, &f.refinement_bytes, &f.deletion_bytes, &f.patch_bytes};
   const int k = EditRank(c.type);
   if (c.size == 0) return CorruptStream(ChunkTypeName(c.type) + " chunk at byte " + std::to_string(c.offset) + " is empty");
+  if (c.type == kChunkTangential && before != kChunkResidual)
+    return CorruptStream("RTAN chunk at byte " + std::to_string(c.offset) + " does not follow its P-frame's RSDL");
   payload[k]->assign(c.data, c.data + c.size);
   *bytes[k] = c.total_bytes();
   f.chunk_bytes += c.total_bytes();
@@ -122,6 +124,7 @@ std::vector<uint8_t> WriteStream(StreamContent& s) {
     f.chunk_bytes = *out.AddFrame(f);
     auto on_disk = [](const std::vector<uint8_t>& p) { return p.empty() ? 0 : p.size() + kChunkOverheadBytes; };
     f.residual_bytes = on_disk(f.residual);
+    f.tangential_bytes = on_disk(f.tangential);
     f.refinement_bytes = on_disk(f.refinement);
     f.deletion_bytes = on_disk(f.deletion);
     f.patch_bytes = on_disk(f.patch);

@@ -57,10 +57,12 @@ struct FrameChunk {
   uint32_t tables = 0;           // P-frames: 1-based index into StreamContent::tables, 0 = none
   std::vector<uint8_t> payload;  // Draco bytes (I) or coded R/T (P)
   std::vector<uint8_t> residual; // P-frames: the RSDL chunk's payload, empty = no residuals
+  std::vector<uint8_t> tangential; // P-frames since 1.3: the RTAN payload (needs an RSDL), empty = none
   // P-frames since 1.2, each empty when absent: the RFIN, DELF and PTCH payloads (method.md 7).
   std::vector<uint8_t> refinement, deletion, patch;
   uint64_t chunk_bytes = 0;      // on disk, with chunk overhead (filled by ReadStream/WriteStream)
   uint64_t residual_bytes = 0;   // of them, the RSDL chunk
+  uint64_t tangential_bytes = 0; // the RTAN chunk
   uint64_t refinement_bytes = 0, deletion_bytes = 0, patch_bytes = 0;  // and the edit chunks
 };
 

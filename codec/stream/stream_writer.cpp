@@ -1,5 +1,6 @@
 #include "codec/stream/stream_writer.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "codec/core/file_util.h"
@@ -56,6 +57,10 @@ Expected<uint64_t> StreamWriter::AddFrame(const FrameChunk& f) {
   const uint64_t before = body_bytes_;
   EDMC_RETURN_IF_ERROR(Append(intra ? kChunkIFrame : kChunkPFrame, chunks::EncodeFrame(f)));
   if (!intra && !f.residual.empty()) EDMC_RETURN_IF_ERROR(Append(kChunkResidual, f.residual));
+  if (!intra && !f.tangential.empty()) {
+    EDMC_RETURN_IF_ERROR(Append(kChunkTangential, f.tangential));
+    minor_ = std::max<uint16_t>(minor_, 3);
+  }
   if (!intra && !f.refinement.empty()) EDMC_RETURN_IF_ERROR(Append(kChunkRefinement, f.refinement));
   if (!intra && !f.deletion.empty()) EDMC_RETURN_IF_ERROR(Append(kChunkDeletedFaces, f.deletion));
   if (!intra && !f.patch.empty()) EDMC_RETURN_IF_ERROR(Append(kChunkPatch, f.patch));
@@ -68,7 +73,7 @@ Expected<uint64_t> StreamWriter::AddFrame(const FrameChunk& f) {
 
 // File header, SEQH and GOFX, with the GoF offsets moved from body to file positions.
 std::vector<uint8_t> StreamWriter::Prefix(const SequenceHeader& header) const {
-  std::vector<uint8_t> prefix = FileHeaderBytes();
+  std::vector<uint8_t> prefix = FileHeaderBytes(minor_);
   const std::vector<uint8_t> seqh = ChunkBytes(kChunkSequenceHeader, chunks::EncodeHeader(header));
   prefix.insert(prefix.end(), seqh.begin(), seqh.end());
   const uint64_t body_start =

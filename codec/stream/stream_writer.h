@@ -51,6 +51,9 @@ class StreamWriter {
   uint64_t body_bytes_ = 0;
   uint64_t pending_bytes_ = 0;  // chunks charged to the next frame
   uint32_t frames_ = 0;
+  // The lowest minor version that reads what was written: 1.2 unless a 1.3 chunk (RTAN) was
+  // added, so a stream that uses nothing new stays readable by older decoders, byte for byte.
+  uint16_t minor_ = format::kVersionMinorBase;
   std::vector<GofEntry> gofs_;  // offsets relative to the body until Finish
 };
 

@@ -492,7 +492,7 @@ class SequenceEncoder {
     o.split_threshold = (1 - o.rounding) * o.refine_step;
     o.level_length = gof.level_length;
     o.patches = s_.patches;
-    o.tau = float(s_.patch_threshold_over_diag * diag);
+    o.tau = float(s_.PatchThreshold() * diag);
     o.rule = s_.deletion_rule;
     o.max_distance = float(0.05 * diag);
     o.grid.qp = s_.iframe.qp;
@@ -500,7 +500,7 @@ class SequenceEncoder {
     o.grid.origin = header_.bbox.min;
     const Vec3 e = header_.bbox.extent();
     o.grid.range = std::max({e.x(), e.y(), e.z()});
-    o.delete_tau = float(s_.delete_threshold_over_diag * diag);
+    o.delete_tau = float(s_.DeleteThreshold() * diag);
     o.keep_beyond = std::max(o.delete_tau, o.tau);
     o.max_live_vertices = size_t(double(s_.max_vertex_growth) * double(src.vertex_count()));
     o.max_vertices = MaxReconstructionVertices(src.vertex_count()) * 3 / 4;  // the decoder's bound, with a margin

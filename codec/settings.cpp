@@ -36,10 +36,10 @@ Status ValidateSettings(const EncoderSettings& s) {
   if (s.bbox.valid() && !(s.bbox.min.allFinite() && s.bbox.max.allFinite() && s.bbox.diagonal() > 0))
     return UsageError("the bounding box must be finite and not empty");
   if (s.refine_levels < 0 || s.refine_levels > 4) return UsageError("--refine must be off, auto or a level count 1..4");
-  if (!(s.patch_threshold_over_diag > 1e-6f && s.patch_threshold_over_diag < 0.1f))
-    return UsageError("--patch-threshold must be in (1e-6, 0.1) of the bbox diagonal");
-  if (!(s.delete_threshold_over_diag > 1e-6f && s.delete_threshold_over_diag < 0.1f))
-    return UsageError("--delete-threshold must be in (1e-6, 0.1) of the bbox diagonal");
+  if (!(s.patch_threshold_over_diag == 0 || (s.patch_threshold_over_diag > 1e-6f && s.patch_threshold_over_diag < 0.1f)))
+    return UsageError("--patch-threshold must be auto or in (1e-6, 0.1) of the bbox diagonal");
+  if (!(s.delete_threshold_over_diag == 0 || (s.delete_threshold_over_diag > 1e-6f && s.delete_threshold_over_diag < 0.1f)))
+    return UsageError("--delete-threshold must be auto or in (1e-6, 0.1) of the bbox diagonal");
   if (!(s.max_vertex_growth >= 1 && s.max_vertex_growth <= 3))
     return UsageError("the vertex growth bound must be in [1, 3] times the source's vertices");
   if (s.threads < 0 || s.threads > 1024) return UsageError("--threads must be in 0..1024 (0 = every core)");

@@ -1,6 +1,7 @@
 // One settings struct for the whole encoder, filled by CLI flags and studio widgets alike.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "codec/deform/admm_settings.h"
@@ -110,16 +111,33 @@ struct EncoderSettings {
   // --patches always, --refine always: sent wherever found, without weighing D + lambda R.
   bool patches_always = false, refine_always = false;
   // A source vertex farther than this fraction of the bbox diagonal from the reconstruction is
-  // uncovered (--patch-threshold). 1.2e-3 on dancer: at 4e-4 patches chase the decimation
-  // noise of the capture (cost 18-30 bits per vertex for little error), at 2e-3 they miss arms.
-  float patch_threshold_over_diag = 1.2e-3f;
+  // uncovered (--patch-threshold). 0 = follow the quality knob: kPatchThresholdAtQp11 at qp 11,
+  // times QualityScale() (issue 23). 1.2e-3 on dancer at qp 11: at 4e-4 patches chase the
+  // decimation noise of the capture (cost 18-30 bits per vertex for little error), at 2e-3
+  // they miss arms.
+  float patch_threshold_over_diag = 0;
   // A reconstructed face whose centroid is farther than this from the source is off it and
-  // deleted (--delete-threshold). The centroid rule at 2e-3 measured best on dancer: deleting
-  // faces with any far vertex, or at smaller distances, opens holes the patches do not close.
-  float delete_threshold_over_diag = 2e-3f;
+  // deleted (--delete-threshold; 0 = kDeleteThresholdAtQp11 times QualityScale()). The centroid
+  // rule at 2e-3 measured best on dancer at qp 11: deleting faces with any far vertex, or at
+  // smaller distances, opens holes the patches do not close.
+  float delete_threshold_over_diag = 0;
+  static constexpr float kPatchThresholdAtQp11 = 1.2e-3f, kDeleteThresholdAtQp11 = 2e-3f;
   OffSurfaceRule deletion_rule = OffSurfaceRule::kCentroid;
   float max_vertex_growth = 2.0f;
   bool Edits() const { return patches || refine_levels > 0; }
+
+  // The one quality knob (issue 23): --qp sets the I-frames' step, and with it every P-frame
+  // step (residuals and refinement take the I-frames' step, `auto`) and threshold. The edit
+  // thresholds scale by sqrt(2) per qp, half as fast as the step: measured on dancer at qp 12,
+  // thresholds halved (the step's rate) gave 6.75 bpvf at 1.85e-4 and sqrt(2) 6.44 at 1.90e-4,
+  // against 7.29 at 1.82e-4 with one I-frame more when they stay at their qp-11 values.
+  float QualityScale() const { return std::pow(2.0f, 0.5f * float(11 - iframe.qp)); }
+  float PatchThreshold() const {
+    return patch_threshold_over_diag > 0 ? patch_threshold_over_diag : kPatchThresholdAtQp11 * QualityScale();
+  }
+  float DeleteThreshold() const {
+    return delete_threshold_over_diag > 0 ? delete_threshold_over_diag : kDeleteThresholdAtQp11 * QualityScale();
+  }
 };
 
 Status ValidateSettings(const EncoderSettings& s);

@@ -41,10 +41,10 @@ std::vector<FlagSpec> EncoderFlagSpecs() {
                                             "surface they do not cover: when that pays (auto, default), wherever found (always)"},
       {"--refine", "", "auto|always|off|N", "P-frames may refine their reconstruction (midpoint subdivision with displacements)\n"
                                               "where that pays, up to N levels (auto = 1; always: wherever found)"},
-      {"--patch-threshold", "", "X", "source surface farther than X * bbox diagonal from the reconstruction is uncovered\n"
-                                     "and patched (default 0.0012)"},
-      {"--delete-threshold", "", "X", "reconstructed faces whose centroid is farther than X * bbox diagonal from the source\n"
-                                      "are off it and deleted (default 0.002)"},
+      {"--patch-threshold", "", "auto|X", "source surface farther than X * bbox diagonal from the reconstruction is uncovered\n"
+                                          "and patched (auto, default: 0.0012 at --qp 11, / sqrt(2) per qp above)"},
+      {"--delete-threshold", "", "auto|X", "reconstructed faces whose centroid is farther than X * bbox diagonal from the source\n"
+                                           "are off it and deleted (auto, default: 0.002 at --qp 11, / sqrt(2) per qp above)"},
       {"--rt", "", "MODE", "R/T coding: adaptive (quantised, temporally predicted; default) or huffman (the paper's float32)"},
       {"--segment", "", "N", "a segment (no state carried into it) starts every N frames; shards cut there join byte for byte (default 300, 0 = one)"},
       {"--threads", "", "N", "worker threads, 0 = every core (default 0); the output is the same for any N"},
@@ -122,8 +122,13 @@ Status ApplyEncoderFlags(const Args& args, EncoderSettings* s) {
   else if (tangential == "off") s->tangential = false;
   else if (!tangential.empty()) return UsageError("--tangential must be on or off (got '" + tangential + "')");
   EDMC_RETURN_IF_ERROR(GetFloat(args, "--tangential-step", &s->tangential_step_factor));
-  EDMC_RETURN_IF_ERROR(GetFloat(args, "--patch-threshold", &s->patch_threshold_over_diag));
-  EDMC_RETURN_IF_ERROR(GetFloat(args, "--delete-threshold", &s->delete_threshold_over_diag));
+  for (const auto& [flag, value] : {std::pair{"--patch-threshold", &s->patch_threshold_over_diag},
+                                    std::pair{"--delete-threshold", &s->delete_threshold_over_diag}}) {
+    if (args.get(flag, "") == "auto") *value = 0;
+    else EDMC_RETURN_IF_ERROR(GetFloat(args, flag, value));
+    if (args.has(flag) && *value <= 0 && args.get(flag, "") != "auto")
+      return UsageError(std::string(flag) + " must be auto or a positive fraction of the bbox diagonal");
+  }
   std::string rt = args.get("--rt", "");
   if (rt == "huffman") s->rt_coding = format::RtCoding::kHuffmanFloat;
   else if (rt == "adaptive") s->rt_coding = format::RtCoding::kQuantizedAdaptive;

@@ -21,8 +21,7 @@
 #include "codec/metrics/frame_estimate.h"
 #include "codec/metrics/metro.h"
 #include "codec/residual/residual.h"
-#include "codec/residual/residual_coding.h"
-#include "codec/residual/tangential.h"
+#include "codec/residual/frame_residuals.h"
 #include "codec/stream/container.h"
 #include "codec/stream/stream_writer.h"
 
@@ -443,7 +442,7 @@ class SequenceEncoder {
                    EncodedFrame* f, PendingFrame* pending) {
     TriangleBvh frame_bvh(f->mesh);  // the tree of f->mesh, kept in step with it
     f->estimate = EstimateSurfaceError(frame_bvh, source_bvh);
-    EditOptions o = EditOptionsFor(gof, src);
+    EditOptions o = EditOptionsFor(s_, header_.bbox, ResidualStep(), gof.level_length, src.vertex_count());
     // This frame's share of the refinement room: the frames left in the GoF split it.
     const size_t left = std::max<size_t>(GofEnd(gof.first_frame) - current_frame_, 1);
     o.refine_share = 2.0f / float(left + 1);
@@ -483,59 +482,22 @@ class SequenceEncoder {
     return Status::Ok();
   }
 
-  EditOptions EditOptionsFor(const GofCoder& gof, const Mesh& src) const {
-    EditOptions o;
-    const double diag = header_.bbox.diagonal();
-    o.refine_levels = s_.refine_levels;
-    o.refine_step = ResidualStep();
-    o.rounding = s_.residual_rounding;
-    o.split_threshold = (1 - o.rounding) * o.refine_step;
-    o.level_length = gof.level_length;
-    o.patches = s_.patches;
-    o.tau = float(s_.PatchThreshold() * diag);
-    o.rule = s_.deletion_rule;
-    o.max_distance = float(0.05 * diag);
-    o.grid.qp = s_.iframe.qp;
-    o.grid.level = s_.iframe.level;
-    o.grid.origin = header_.bbox.min;
-    const Vec3 e = header_.bbox.extent();
-    o.grid.range = std::max({e.x(), e.y(), e.z()});
-    o.delete_tau = float(s_.DeleteThreshold() * diag);
-    o.keep_beyond = std::max(o.delete_tau, o.tau);
-    o.max_live_vertices = size_t(double(s_.max_vertex_growth) * double(src.vertex_count()));
-    o.max_vertices = MaxReconstructionVertices(src.vertex_count()) * 3 / 4;  // the decoder's bound, with a margin
-    return o;
-  }
-
   // Residuals (method.md 7): measured on the prediction, coded, and applied to it, so the
   // corrected frame is the reconstruction (and the next frame's reference).
   void CodeResiduals(const SurfaceIndex& source, const TriangleBvh* source_bvh, GofCoder& gof, float step, EncodedFrame* f,
-                     PendingFrame* pending) {
-    const ResidualTopology& topo = *f->topology;
-    const std::vector<Vec3> normals = WeldedNormals(f->mesh, topo);
-    ResidualOptions o;
-    o.step = step;
-    o.rounding = s_.residual_rounding;
-    o.max_distance = 0.05f * header_.bbox.diagonal();
-    ResidualFrame r{o.step, ComputeResiduals(f->mesh, normals, source, topo, o)};
-    pending->chunk.residual =
-        EncodeResidualPayload(r, gof.last_residual.empty() ? nullptr : &gof.last_residual, topo);
-    f->predicted = f->mesh.positions;
-    ApplyResiduals(&f->mesh, normals, r.q, r.step, topo);
-    if (s_.tangential && source_bvh) CodeTangential(*source_bvh, normals, r, o, *f, pending);
+                     PendingFrame* pending) const {
+    FrameResidualSettings rs;
+    rs.normal.step = step;
+    rs.normal.rounding = s_.residual_rounding;
+    rs.normal.max_distance = 0.05f * header_.bbox.diagonal();
+    rs.tangential_step_factor = s_.tangential ? s_.tangential_step_factor : 0;
+    CodedResiduals r = CodeFrameResiduals(&f->mesh, *f->topology, source, source_bvh,
+                                          gof.last_residual.empty() ? nullptr : &gof.last_residual, rs);
+    pending->chunk.residual = std::move(r.payload);
+    pending->chunk.tangential = std::move(r.tangential_payload);
+    f->predicted = std::move(r.predicted);
     f->residual = std::move(r.q);
     f->residual_step = r.step;
-  }
-
-  // Tangential residuals (residual/tangential.h): the corrected frame's remaining offset to the
-  // source in each vertex's tangent plane, applied with the normals the normal values used.
-  void CodeTangential(const TriangleBvh& source_bvh, const std::vector<Vec3>& normals, const ResidualFrame& r,
-                      ResidualOptions o, EncodedFrame& f, PendingFrame* pending) const {
-    o.step = r.step * s_.tangential_step_factor;
-    const TangentialFrame t = ComputeTangentialResiduals(f.mesh, normals, source_bvh, *f.topology, o);
-    if (t.nonzero() == 0) return;
-    pending->chunk.tangential = EncodeTangentialPayload(t, r.q, *f.topology);
-    ApplyTangentialResiduals(&f.mesh, normals, t, *f.topology);
   }
 
   // The quality target: the largest residual step whose frame meets it, starting from the

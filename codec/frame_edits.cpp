@@ -115,6 +115,31 @@ size_t Room(const Mesh& m, const EditOptions& o) {
 
 }  // namespace
 
+EditOptions EditOptionsFor(const EncoderSettings& s, const Aabb& bbox, float step, float level_length,
+                           size_t source_vertices) {
+  EditOptions o;
+  const double diag = bbox.diagonal();
+  o.refine_levels = s.refine_levels;
+  o.refine_step = step;
+  o.rounding = s.residual_rounding;
+  o.split_threshold = (1 - o.rounding) * o.refine_step;
+  o.level_length = level_length;
+  o.patches = s.patches;
+  o.tau = float(s.PatchThreshold() * diag);
+  o.rule = s.deletion_rule;
+  o.max_distance = float(0.05 * diag);
+  o.grid.qp = s.iframe.qp;
+  o.grid.level = s.iframe.level;
+  o.grid.origin = bbox.min;
+  const Vec3 e = bbox.extent();
+  o.grid.range = std::max({e.x(), e.y(), e.z()});
+  o.delete_tau = float(s.DeleteThreshold() * diag);
+  o.keep_beyond = std::max(o.delete_tau, o.tau);
+  o.max_live_vertices = size_t(double(s.max_vertex_growth) * double(source_vertices));
+  o.max_vertices = MaxReconstructionVertices(source_vertices) * 3 / 4;  // the decoder's bound, with a margin
+  return o;
+}
+
 Expected<EditStats> PlanRefinementEdit(const SurfaceIndex& source_index, const EditOptions& o, ReconstructedFrame* f,
                                        FrameChunk* chunk) {
   EditStats stats;

@@ -14,6 +14,7 @@
 #include "codec/iframe/draco_iframe.h"
 #include "codec/patch/face_mask.h"
 #include "codec/reconstruction.h"
+#include "codec/settings.h"
 #include "codec/stream/stream.h"
 
 namespace edmc {
@@ -74,6 +75,13 @@ struct EditOptions {
   size_t max_live_vertices = 0;   // live vertices after the edits, at most
   size_t max_vertices = 0;        // every vertex (ghosts too), at most
 };
+
+// The edit options of a P-frame of a source with `source_vertices` vertices, from the settings
+// (levels, thresholds that follow the quality knob, the vertex rule), the sequence's bbox (the
+// patches' grid, the diagonal the thresholds are fractions of), the displacement step (the
+// residuals') and the GoF's level-0 edge length.
+EditOptions EditOptionsFor(const EncoderSettings& s, const Aabb& bbox, float step, float level_length,
+                           size_t source_vertices);
 
 // What one frame's edits did (the encoder's report; `edmc info` reads the same from the stream).
 struct EditStats {

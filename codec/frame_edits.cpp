@@ -137,6 +137,13 @@ EditOptions EditOptionsFor(const EncoderSettings& s, const Aabb& bbox, float ste
   o.keep_beyond = std::max(o.delete_tau, o.tau);
   o.max_live_vertices = size_t(double(s.max_vertex_growth) * double(source_vertices));
   o.max_vertices = MaxReconstructionVertices(source_vertices) * 3 / 4;  // the decoder's bound, with a margin
+  // --refine always: wherever found, within the vertex rule. On dancer at --qp 12 with 3x the
+  // source's vertices this puts the P-frames at 1.3-1.4e-4 of the diagonal (against 1.9-2.5e-4
+  // rationed), 11.6 bpvf at 1.07e-4 for the sequence (docs/results.md, issue 23).
+  if (s.refine_always) {
+    o.refine_whole_room = true;
+    o.max_vertices = MaxReconstructionVertices(source_vertices);
+  }
   return o;
 }
 
@@ -148,7 +155,8 @@ Expected<EditStats> PlanRefinementEdit(const SurfaceIndex& source_index, const E
   // Half the room stays for patches (new surface matters more per vertex than resolution), and
   // the frame takes its share of the rest: a GoF's first frames would otherwise spend the whole
   // bound on refinement and leave its later frames nothing to patch with.
-  const size_t budget = size_t(double(Room(f->mesh, o)) / 2 * std::clamp(o.refine_share, 0.0f, 1.0f));
+  const double room = double(Room(f->mesh, o)) * (o.refine_whole_room ? 1.0 : 0.5);
+  const size_t budget = size_t(room * std::clamp(o.refine_share, 0.0f, 1.0f));
   EDMC_ASSIGN_OR_RETURN(chunk->refinement, PlanRefinement(source_index, o, budget, *f));
   if (chunk->refinement.empty()) return stats;
   EDMC_RETURN_IF_ERROR(editor.Refine(chunk->refinement));

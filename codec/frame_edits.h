@@ -72,6 +72,9 @@ struct EditOptions {
   float max_distance = 0;      // a closest point farther than this is not trusted (displacements)
   GridSettings grid;           // the patches' Draco grid
   float refine_share = 1;      // of the room for refinement, the share this frame may use
+  // false: half the room stays for patches (the gated default); true (--refine always): the
+  // refinement takes every split it finds within the vertex bound.
+  bool refine_whole_room = false;
   size_t max_live_vertices = 0;   // live vertices after the edits, at most
   size_t max_vertices = 0;        // every vertex (ghosts too), at most
 };

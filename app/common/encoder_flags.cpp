@@ -40,7 +40,9 @@ std::vector<FlagSpec> EncoderFlagSpecs() {
       {"--patches", "", "auto|always|off", "P-frames may delete faces that lie off the source and add patches of the source\n"
                                             "surface they do not cover: when that pays (auto, default), wherever found (always)"},
       {"--refine", "", "auto|always|off|N", "P-frames may refine their reconstruction (midpoint subdivision with displacements)\n"
-                                              "where that pays, up to N levels (auto = 1; always: wherever found)"},
+                                              "where that pays, up to N levels (auto = 1; always: wherever found, within --vertex-growth)"},
+      {"--vertex-growth", "", "X", "the vertex rule: a reconstruction's live vertices stay at most X times its source frame's\n"
+                                   "(1..3, default 2); refinement and patches share that room"},
       {"--patch-threshold", "", "auto|X", "source surface farther than X * bbox diagonal from the reconstruction is uncovered\n"
                                           "and patched (auto, default: 0.0012 at --qp 11, / sqrt(2) per qp above)"},
       {"--delete-threshold", "", "auto|X", "reconstructed faces whose centroid is farther than X * bbox diagonal from the source\n"
@@ -117,6 +119,7 @@ Status ApplyEncoderFlags(const Args& args, EncoderSettings* s) {
     EDMC_ASSIGN_OR_RETURN(s->refine_levels, args.GetInt("--refine", s->refine_levels));
     if (s->refine_levels < 1 || s->refine_levels > 4) return UsageError("--refine must be auto, off or a level count 1..4");
   }
+  EDMC_RETURN_IF_ERROR(GetFloat(args, "--vertex-growth", &s->max_vertex_growth));
   const std::string tangential = args.get("--tangential", "");
   if (tangential == "on") s->tangential = true;
   else if (tangential == "off") s->tangential = false;

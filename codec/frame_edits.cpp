@@ -135,12 +135,12 @@ EditOptions EditOptionsFor(const EncoderSettings& s, const Aabb& bbox, float ste
   o.grid.range = std::max({e.x(), e.y(), e.z()});
   o.delete_tau = float(s.DeleteThreshold() * diag);
   o.keep_beyond = std::max(o.delete_tau, o.tau);
-  o.max_live_vertices = size_t(double(s.max_vertex_growth) * double(source_vertices));
+  o.max_live_vertices = size_t(double(s.VertexGrowth()) * double(source_vertices));
   o.max_vertices = MaxReconstructionVertices(source_vertices) * 3 / 4;  // the decoder's bound, with a margin
   // --refine always: wherever found, within the vertex rule. On dancer at --qp 12 with 3x the
   // source's vertices this puts the P-frames at 1.3-1.4e-4 of the diagonal (against 1.9-2.5e-4
   // rationed), 11.6 bpvf at 1.07e-4 for the sequence (docs/results.md, issue 23).
-  if (s.refine_always) {
+  if (s.RefineEverywhere()) {
     o.refine_whole_room = true;
     o.max_vertices = MaxReconstructionVertices(source_vertices);
   }

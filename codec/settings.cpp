@@ -40,7 +40,7 @@ Status ValidateSettings(const EncoderSettings& s) {
     return UsageError("--patch-threshold must be auto or in (1e-6, 0.1) of the bbox diagonal");
   if (!(s.delete_threshold_over_diag == 0 || (s.delete_threshold_over_diag > 1e-6f && s.delete_threshold_over_diag < 0.1f)))
     return UsageError("--delete-threshold must be auto or in (1e-6, 0.1) of the bbox diagonal");
-  if (!(s.max_vertex_growth >= 1 && s.max_vertex_growth <= 3))
+  if (!(s.max_vertex_growth == 0 || (s.max_vertex_growth >= 1 && s.max_vertex_growth <= 3)))
     return UsageError("--vertex-growth must be in [1, 3] times the source's vertices");
   if (s.threads < 0 || s.threads > 1024) return UsageError("--threads must be in 0..1024 (0 = every core)");
   return Status::Ok();

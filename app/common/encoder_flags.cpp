@@ -40,9 +40,10 @@ std::vector<FlagSpec> EncoderFlagSpecs() {
       {"--patches", "", "auto|always|off", "P-frames may delete faces that lie off the source and add patches of the source\n"
                                             "surface they do not cover: when that pays (auto, default), wherever found (always)"},
       {"--refine", "", "auto|always|off|N", "P-frames may refine their reconstruction (midpoint subdivision with displacements)\n"
-                                              "where that pays, up to N levels (auto = 1; always: wherever found, within --vertex-growth)"},
+                                              "where that pays, up to N levels (auto = 1 level, gated below --qp 12 and wherever found from 12 up;\n"
+                                              "always: wherever found, within --vertex-growth)"},
       {"--vertex-growth", "", "X", "the vertex rule: a reconstruction's live vertices stay at most X times its source frame's\n"
-                                   "(1..3, default 2); refinement and patches share that room"},
+                                   "(1..3; default 2, 3 from --qp 12 up); refinement and patches share that room"},
       {"--patch-threshold", "", "auto|X", "source surface farther than X * bbox diagonal from the reconstruction is uncovered\n"
                                           "and patched (auto, default: 0.0012 at --qp 11, / sqrt(2) per qp above)"},
       {"--delete-threshold", "", "auto|X", "reconstructed faces whose centroid is farther than X * bbox diagonal from the source\n"
@@ -112,6 +113,7 @@ Status ApplyEncoderFlags(const Args& args, EncoderSettings* s) {
   else if (patches == "always") s->patches = s->patches_always = true;
   else if (!patches.empty()) return UsageError("--patches must be auto, always or off (got '" + patches + "')");
   const std::string refine = args.get("--refine", "");
+  if (!refine.empty() && refine != "auto") s->refine_follows_qp = false;
   if (refine == "off") s->refine_levels = 0;
   else if (refine == "auto") s->refine_levels = EncoderSettings{}.refine_levels;
   else if (refine == "always") s->refine_levels = EncoderSettings{}.refine_levels, s->refine_always = true;

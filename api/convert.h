@@ -14,11 +14,13 @@
 
 namespace edmc::api {
 
+// A nested class reaches Progress's private impl_: callers of the API get no accessor to it.
 struct Progress::Impl {
   edmc::Progress progress;
+  static edmc::Progress* Of(Progress* p) { return p ? &p->impl_->progress : nullptr; }
 };
 
-inline edmc::Progress* Internal(Progress* p) { return p ? &p->impl()->progress : nullptr; }
+inline edmc::Progress* Internal(Progress* p) { return Progress::Impl::Of(p); }
 
 Status ToApi(const edmc::Status& s);
 template <typename T>

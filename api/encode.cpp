@@ -1,11 +1,13 @@
 // The public API's encoder (include/edmc/encode.h): options onto EncoderSettings as the CLI's
-// flags map them (app/common/encoder_flags.cpp), then the codec's EncodeSequence.
+// flags do (one option table: api/encode_options.h), then the codec's EncodeSequence.
 #include "edmc/encode.h"
 
-#include <cmath>
-#include <cstdlib>
+#include <algorithm>
+#include <charconv>
+#include <functional>
 
 #include "api/convert.h"
+#include "api/encode_options.h"
 #include "codec/core/parallel.h"
 #include "codec/encoder.h"
 #include "codec/io/sequence.h"
@@ -13,62 +15,60 @@
 namespace edmc::api {
 namespace {
 
-edmc::Status ParseLayout(const std::string& name, EncoderSettings* s) {
-  for (auto l : {EncoderSettings::NodeLayout::kUniform, EncoderSettings::NodeLayout::kSimplify,
-                 EncoderSettings::NodeLayout::kAdmm})
-    if (name == NodeLayoutName(l)) return s->node_layout = l, edmc::Status::Ok();
-  return UsageError("node_layout must be uniform, simplify or admm (got '" + name + "')");
+// An option's value as the flag's text (the table parses that); nullopt = not given.
+std::optional<std::string> Text(const std::optional<std::string>& v) { return v; }
+std::optional<std::string> Text(bool on) { return on ? std::optional<std::string>("") : std::nullopt; }
+std::optional<std::string> Text(const std::optional<int>& v) {
+  return v ? std::optional<std::string>(std::to_string(*v)) : std::nullopt;
+}
+std::optional<std::string> Text(const std::optional<double>& v) {
+  if (!v) return std::nullopt;
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, *v);  // the shortest text that reads back as *v
+  return std::string(buf, r.ptr);
 }
 
-edmc::Status ParseResidual(const std::string& text, EncoderSettings* s) {
-  if (text == "off") s->residual = EncoderSettings::Residual::kOff;
-  else if (text == "auto") s->residual = EncoderSettings::Residual::kAuto;
-  else {
-    char* end = nullptr;
-    const float step = std::strtof(text.c_str(), &end);
-    if (text.empty() || *end || !std::isfinite(step)) return UsageError("residual must be off, auto or a step (got '" + text + "')");
-    s->residual = EncoderSettings::Residual::kStep;
-    s->residual_step_over_diag = step;
-  }
-  return edmc::Status::Ok();
+edmc::Status Apply(const char* name, const std::optional<std::string>& text, EncodeJob* job) {
+  if (!text) return edmc::Status::Ok();
+  const EncoderOption* row = FindEncoderOption(name);
+  if (!row) return InternalError(std::string("encode option '") + name + "' has no row in the option table");
+  return row->apply(*text, job);
 }
 
-template <typename T, typename U>
-void Set(const std::optional<U>& value, T* field) {
-  if (value) *field = T(*value);
+edmc::Expected<EncodeJob> Job(const EncodeOptions& o) {
+  EncodeJob job;
+  job.settings.vertex_errors = false;  // nothing here shows per-vertex errors or keeps reconstructions
+  job.settings.keep_frames = false;
+#define EDMC_APPLY_OPTION(type, name) EDMC_RETURN_IF_ERROR(Apply(#name, Text(o.name), &job));
+  EDMC_ENCODE_OPTIONS(EDMC_APPLY_OPTION)
+#undef EDMC_APPLY_OPTION
+  if (o.nodes) job.settings.max_node_share = 0.25;  // as the CLI does for an explicit --nodes
+  EDMC_RETURN_IF_ERROR(ValidateSettings(job.settings));
+  return job;
 }
 
-edmc::Expected<EncoderSettings> Settings(const EncodeOptions& o) {
-  EncoderSettings s;
-  s.vertex_errors = false;  // nothing here shows per-vertex errors or keeps reconstructions
-  s.keep_frames = false;
-  Set(o.gof, &s.gof_size);
-  Set(o.nodes, &s.nodes);
-  if (o.nodes) s.max_node_share = 0.25;  // as the CLI does for an explicit --nodes
-  Set(o.qp, &s.iframe.qp);
-  Set(o.level, &s.iframe.level);
-  s.intra_only = o.intra;
-  if (o.node_layout) EDMC_RETURN_IF_ERROR(ParseLayout(*o.node_layout, &s));
-  if (o.lambda) s.lambda = double(float(*o.lambda));  // the CLI reads --lambda as a float
-  if (o.key_frame) {
-    if (*o.key_frame == "middle") s.key_frame = EncoderSettings::KeyFrame::kMiddle;
-    else if (*o.key_frame == "farthest") s.key_frame = EncoderSettings::KeyFrame::kFarthest;
-    else return UsageError("key_frame must be middle or farthest (got '" + *o.key_frame + "')");
-  }
-  Set(o.node_reuse, &s.node_reuse);
-  if (o.residual) EDMC_RETURN_IF_ERROR(ParseResidual(*o.residual, &s));
-  Set(o.max_error, &s.max_error_over_diag);
-  Set(o.max_drift, &s.max_drift_over_diag);
-  if (o.no_mode_decision) s.mode_decision = false;
-  if (o.rt) {
-    if (*o.rt == "adaptive") s.rt_coding = format::RtCoding::kQuantizedAdaptive;
-    else if (*o.rt == "huffman") s.rt_coding = format::RtCoding::kHuffmanFloat;
-    else return UsageError("rt must be adaptive or huffman (got '" + *o.rt + "')");
-  }
-  Set(o.segment, &s.segment_frames);
-  s.threads = o.threads;
-  EDMC_RETURN_IF_ERROR(ValidateSettings(s));
-  return s;
+// frames [first, end) every step-th, as ListSequenceFrames picks files.
+edmc::Expected<std::vector<Mesh>> Select(std::vector<Mesh> meshes, const FrameRange& r) {
+  const int64_t end = r.end < 0 ? int64_t(meshes.size()) : std::min<int64_t>(r.end, meshes.size());
+  std::vector<Mesh> out;
+  for (int64_t t = r.first; t < end; t += r.step) out.push_back(std::move(meshes[size_t(t)]));
+  if (out.empty()) return BadInput("--frames selects none of the " + std::to_string(meshes.size()) + " frames");
+  return out;
+}
+
+// --bbox-from, then the encode, on the job's threads.
+edmc::Expected<EncodeResult> Run(EncodeJob& job, Progress* progress,
+                                 const std::function<edmc::Expected<EncodeResult>(const EncoderSettings&)>& encode) {
+  edmc::Expected<EncodeResult> r = InternalError("not run");
+  RunWithThreads(job.settings.threads, [&] {
+    if (!job.bbox_from.empty()) {
+      edmc::Expected<Aabb> box = SequenceBoundingBox(job.bbox_from, Internal(progress));
+      if (!box.ok()) return void(r = box.status().WithContext("--bbox-from"));
+      job.settings.bbox = *box;
+    }
+    r = encode(job.settings);
+  });
+  return r;
 }
 
 Encoded Summary(EncodeResult&& r) {
@@ -84,27 +84,37 @@ Encoded Summary(EncodeResult&& r) {
 
 }  // namespace
 
+std::vector<EncodeOptionInfo> EncodeOptionTable() {
+  static const char* const kKinds[] = {"int", "number", "text", "switch"};
+  std::vector<EncodeOptionInfo> out;
+  for (const EncoderOption& o : EncoderOptions())
+    out.push_back({o.name, o.flag(), kKinds[int(o.kind)], o.metavar, o.fallback, o.help,
+                   o.scope == EncoderOption::Scope::kInput});
+  return out;
+}
+
 Result<Encoded> Encode(const std::vector<Frame>& frames, const EncodeOptions& options, Progress* progress) {
-  edmc::Expected<EncoderSettings> s = Settings(options);
-  if (!s.ok()) return ToApi(s.status());
+  edmc::Expected<EncodeJob> job = Job(options);
+  if (!job.ok()) return ToApi(job.status());
   edmc::Expected<std::vector<Mesh>> meshes = ToMeshes(frames, "encode");
+  if (meshes.ok()) meshes = Select(std::move(meshes).value(), job->range);
   if (!meshes.ok()) return ToApi(meshes.status());
-  edmc::Expected<EncodeResult> r = InternalError("not run");
-  RunWithThreads(s->threads, [&] { r = edmc::EncodeSequence(*meshes, *s, Internal(progress)); });
+  edmc::Expected<EncodeResult> r = Run(*job, progress, [&](const EncoderSettings& s) {
+    return edmc::EncodeSequence(*meshes, s, Internal(progress));
+  });
   if (!r.ok()) return ToApi(r.status());
   return Summary(std::move(r).value());
 }
 
 Result<Encoded> EncodeSequence(const std::string& input, const EncodeOptions& options, const std::string& output,
                                bool overwrite, Progress* progress) {
-  edmc::Expected<EncoderSettings> s = Settings(options);
-  if (!s.ok()) return ToApi(s.status());
-  edmc::Expected<std::vector<std::string>> paths = ListSequenceFrames(input, FrameRange{});
+  edmc::Expected<EncodeJob> job = Job(options);
+  if (!job.ok()) return ToApi(job.status());
+  edmc::Expected<std::vector<std::string>> paths = ListSequenceFrames(input, job->range);
   if (!paths.ok()) return ToApi(paths.status());
-  edmc::Expected<EncodeResult> r = InternalError("not run");
-  RunWithThreads(s->threads, [&] {
-    FileFrames frames(*paths, size_t(s->gof_size) + 1);
-    r = edmc::EncodeSequence(frames, *s, EncodeTarget{output, overwrite}, Internal(progress));
+  edmc::Expected<EncodeResult> r = Run(*job, progress, [&](const EncoderSettings& s) {
+    FileFrames frames(*paths, size_t(s.gof_size) + 1);
+    return edmc::EncodeSequence(frames, s, EncodeTarget{output, overwrite}, Internal(progress));
   });
   if (!r.ok()) return ToApi(r.status());
   return Summary(std::move(r).value());

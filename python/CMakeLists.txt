@@ -21,8 +21,8 @@ set_target_properties(edmc_python PROPERTIES OUTPUT_NAME _edmc LIBRARY_OUTPUT_DI
 # The static library's objects are position-independent with hidden symbols: the module carries
 # the codec inside and exports nothing else.
 target_link_libraries(edmc_python PRIVATE edmc_codec edmc_warnings)
-add_custom_command(TARGET edmc_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/edmc/__init__.py ${EDMC_PYTHON_DIR}/__init__.py)
+# Copied at configure time; an edit of __init__.py re-runs the configure step on the next build.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/edmc/__init__.py ${EDMC_PYTHON_DIR}/__init__.py COPYONLY)
 set(EDMC_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
 
 install(TARGETS edmc_python LIBRARY DESTINATION lib/python3/dist-packages/edmc)

@@ -91,10 +91,16 @@ T RunCancellable(Fn&& fn) {
 
 // --- numpy <-> Frame
 
+// Faces must be integers: a float array of indices is a caller's mistake (a mesh read into the
+// wrong dtype), refused rather than truncated.
 Frame ToFrame(const py::handle& vertices, const py::handle& faces, size_t t) {
+  const std::string name = "frame " + std::to_string(t);
+  const py::array faces_any = py::array::ensure(faces);
+  if (faces_any && faces_any.size() > 0 && faces_any.dtype().kind() != 'i' && faces_any.dtype().kind() != 'u')
+    Throw({ErrorCode::kBadInput, name + ": faces must be an integer array (got dtype " +
+                                     py::str(faces_any.dtype()).cast<std::string>() + ")"});
   const auto v = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(vertices);
   const auto f = py::array_t<int64_t, py::array::c_style | py::array::forcecast>::ensure(faces);
-  const std::string name = "frame " + std::to_string(t);
   if (!v || v.ndim() != 2 || v.shape(1) != 3) Throw({ErrorCode::kBadInput, name + ": vertices must be an (n, 3) float array"});
   if (!f || f.ndim() != 2 || f.shape(1) != 3) Throw({ErrorCode::kBadInput, name + ": faces must be an (m, 3) integer array"});
   Frame frame;
@@ -125,9 +131,10 @@ py::tuple ToPython(const DecodedFrame& f) {
   const Frame& m = f.mesh;
   py::array_t<float> v({py::ssize_t(m.vertex_count()), py::ssize_t(3)});
   if (!m.positions.empty()) std::memcpy(v.mutable_data(), m.positions.data(), m.positions.size() * sizeof(float));
-  py::array_t<int64_t> faces({py::ssize_t(m.face_count()), py::ssize_t(3)});
-  int64_t* out = faces.mutable_data();
-  for (size_t i = 0; i < m.faces.size(); ++i) out[i] = m.faces[i];
+  // int32, as Open3D and DracoPy hold faces (a frame has far fewer than 2^31 vertices).
+  py::array_t<int32_t> faces({py::ssize_t(m.face_count()), py::ssize_t(3)});
+  int32_t* out = faces.mutable_data();
+  for (size_t i = 0; i < m.faces.size(); ++i) out[i] = int32_t(m.faces[i]);
   return py::make_tuple(v, faces, std::string(1, char(f.facts.type)));
 }
 
@@ -141,31 +148,45 @@ void Take(py::dict& opts, const char* key, std::optional<T>* field) {
   if (!v.is_none()) *field = v.cast<T>();
 }
 
+void Take(py::dict& opts, const char* key, bool* field) {
+  std::optional<bool> v;
+  Take(opts, key, &v);
+  *field = v.value_or(false);
+}
+
+// Text options take any value as its str(): residual=0.0005 and refine=2 as the CLI reads them.
+void Take(py::dict& opts, const char* key, std::optional<std::string>* field) {
+  if (!opts.contains(key)) return;
+  py::object v = opts[key];
+  PyDict_DelItemString(opts.ptr(), key);
+  if (!v.is_none()) *field = py::str(v).cast<std::string>();
+}
+
+// Every field of EncodeOptions, by its name (include/edmc/encode.h's list): nothing to add here
+// for a new option.
 EncodeOptions ToEncodeOptions(py::dict opts) {
   EncodeOptions o;
-  Take(opts, "gof", &o.gof);
-  Take(opts, "nodes", &o.nodes);
-  Take(opts, "qp", &o.qp);
-  Take(opts, "level", &o.level);
-  Take(opts, "node_layout", &o.node_layout);
-  Take(opts, "lambda_", &o.lambda);
-  Take(opts, "key_frame", &o.key_frame);
-  Take(opts, "node_reuse", &o.node_reuse);
-  Take(opts, "residual", &o.residual);
-  Take(opts, "max_error", &o.max_error);
-  Take(opts, "max_drift", &o.max_drift);
-  Take(opts, "rt", &o.rt);
-  Take(opts, "segment", &o.segment);
-  std::optional<bool> intra, mode_decision;
-  std::optional<int> threads;
-  Take(opts, "intra", &intra);
-  Take(opts, "mode_decision", &mode_decision);
-  Take(opts, "threads", &threads);
-  o.intra = intra.value_or(false);
-  o.no_mode_decision = !mode_decision.value_or(true);
-  o.threads = threads.value_or(0);
+#define EDMC_TAKE_OPTION(type, name) Take(opts, #name, &o.name);
+  EDMC_ENCODE_OPTIONS(EDMC_TAKE_OPTION)
+#undef EDMC_TAKE_OPTION
   if (!opts.empty()) Throw({ErrorCode::kUsage, "unknown encode option '" + py::str(opts.begin()->first).cast<std::string>() + "'"});
   return o;
+}
+
+py::list OptionTable() {
+  py::list out;
+  for (const EncodeOptionInfo& i : EncodeOptionTable()) {
+    py::dict d;
+    d["name"] = i.name;
+    d["flag"] = i.flag;
+    d["kind"] = i.kind;
+    d["metavar"] = i.metavar;
+    d["default"] = i.fallback;
+    d["help"] = i.help;
+    d["input"] = i.input;
+    out.append(d);
+  }
+  return out;
 }
 
 EvalOptions ToEvalOptions(py::dict opts) {
@@ -338,6 +359,7 @@ PYBIND11_MODULE(_edmc, m) {
     Encoded e = RunCancellable<Encoded>([&](Progress* p) { return Encode(f, o, p); });
     return py::bytes(reinterpret_cast<const char*>(e.stream.data()), e.stream.size());
   });
+  m.def("encode_options", &OptionTable);
   m.def("encode_path", [](const std::string& input, py::dict opts) {
     EncodeOptions o = ToEncodeOptions(opts);
     Encoded e = RunCancellable<Encoded>([&](Progress* p) { return EncodeSequence(input, o, "", false, p); });

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "api/encode_options.h"
 #include "app/cli/commands.h"
 #include "app/cli/output_folder.h"
 #include "app/cli/progress_printer.h"
@@ -23,22 +24,9 @@ CommandSpec EncodeSpec() {
                    "dir/frame_%04d.obj, or one mesh file. Frames are taken in numeric order.",
                    1, EncoderFlagSpecs()};
   spec.flags.push_back({"--output", "-o", "OUT.edm", "the stream to write (required)"});
-  spec.flags.push_back({"--frames", "", "A:B[:STEP]", "frames [A, B) of the sorted list, every STEP-th"});
-  spec.flags.push_back({"--bbox-from", "", "SEQ", "bounding box (so every bbox-relative step) of the whole sequence SEQ, for shards (docs/scaling.md)"});
+  for (const FlagSpec& f : EncoderInputFlagSpecs()) spec.flags.push_back(f);  // --frames, --bbox-from
   spec.flags.push_back({"--yes", "-y", "", "overwrite OUT.edm if it exists"});
   return spec;
-}
-
-// --bbox-from SEQ: the bounding box of a whole capture, read frame by frame (nothing is held),
-// so that every shard of it quantises with the same steps.
-Expected<Aabb> BoundingBoxOf(const std::string& input, Progress* progress) {
-  EDMC_ASSIGN_OR_RETURN(std::vector<std::string> paths, ListSequenceFrames(input, FrameRange{}));
-  FileFrames frames(std::move(paths), size_t(std::max(HardwareThreads(), 2)));
-  EDMC_ASSIGN_OR_RETURN(SequenceExtent extent, MeasureExtent(frames, [&](size_t done, size_t total) {
-    progress->Set(Stage::kLoading, int(done), int(total));
-    return true;
-  }));
-  return extent.bbox;
 }
 
 // Frames the GoF size made P-frames but the encoder sent as I-frames: the safety net is a
@@ -87,7 +75,7 @@ int RunEncode(int argc, char** argv) {
     Expected<EncodeResult> r = InternalError("not run");
     RunWithThreads(settings.threads, [&] {
       if (args->has("--bbox-from")) {
-        Expected<Aabb> box = BoundingBoxOf(args->get("--bbox-from"), &progress);
+        Expected<Aabb> box = SequenceBoundingBox(args->get("--bbox-from"), &progress);
         if (!box.ok()) return void(r = box.status().WithContext("--bbox-from"));
         settings.bbox = *box;
       }

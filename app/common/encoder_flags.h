@@ -1,5 +1,6 @@
 // The encoder's flags, shared by `edmc encode` and `edmc-studio --encode` so both read the same
-// options into the same EncoderSettings.
+// options into the same EncoderSettings. Both come from the one option table (api/encode_options.h)
+// that the C++ API and Python's edmc.encode read too: a new option is a row there, not here.
 #pragma once
 
 #include <vector>
@@ -9,8 +10,11 @@
 
 namespace edmc::cli {
 
+// The flags of the settings (--gof, --qp, ...), in the table's order.
 std::vector<FlagSpec> EncoderFlagSpecs();
-// Reads the encoder flags of `args` into `settings` (defaults kept where a flag is absent).
+// The flags of the input, `edmc encode` only: --frames, --bbox-from.
+std::vector<FlagSpec> EncoderInputFlagSpecs();
+// Reads the settings flags of `args` into `settings` (defaults kept where a flag is absent).
 Status ApplyEncoderFlags(const Args& args, EncoderSettings* settings);
 
 }  // namespace edmc::cli

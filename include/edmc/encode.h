@@ -22,24 +22,57 @@
 
 namespace edmc::api {
 
+// Every `edmc encode` option, as X(type, name): the field EncodeOptions holds (and Python's
+// edmc.encode keyword), the flag --name with '-' for '_' (`edmc encode --help` explains each).
+// A switch is a bool; the others are unset (the codec's default) until given. Text options take
+// the flag's words ("admm", "always", a residual step "0.0005"); frames is "A:B[:STEP]" of the
+// input's sorted frames, bbox_from a sequence whose bounding box sets every bbox-relative step
+// (shards, docs/scaling.md). The library checks at run time that each has a row in its option
+// table (api/encode_options.cpp); tests/codec/test_encode_options.cpp that the two agree.
+#define EDMC_ENCODE_OPTIONS(X)                                                              \
+  X(std::optional<int>, gof)                /* frames per group of frames */                \
+  X(bool, intra)                            /* every frame a Draco I-frame (all-intra) */   \
+  X(std::optional<int>, nodes)              /* key nodes per GoF */                         \
+  X(std::optional<std::string>, node_layout)   /* "uniform", "simplify" or "admm" */         \
+  X(std::optional<int>, node_seed)          /* first vertex of farthest-point sampling */   \
+  X(std::optional<double>, lambda)          /* admm: the price of one node */               \
+  X(std::optional<std::string>, admm_schedule) /* "balanced", "fine" or "single" */          \
+  X(std::optional<std::string>, key_frame)  /* admm: "middle" or "farthest" */              \
+  X(std::optional<int>, node_reuse)         /* a fresh node set at most every K GoFs */     \
+  X(std::optional<double>, reuse_tolerance) /* admm reuse: how much worse a carried set */  \
+  X(std::optional<int>, qp)                 /* I-frame quantisation bits (1..20) */         \
+  X(std::optional<int>, level)              /* Draco compression level (0..10) */           \
+  X(std::optional<std::string>, residual)   /* "off", "auto" or a step ("0.0005") */        \
+  X(std::optional<double>, max_error)       /* quality target (x bbox diagonal; 0 = off) */ \
+  X(std::optional<double>, max_drift)       /* safety net (x bbox diagonal; 0 = off) */     \
+  X(bool, no_mode_decision)                 /* keep every P-frame the GoF size gives */     \
+  X(std::optional<std::string>, patches)    /* "auto", "always" or "off" */                 \
+  X(std::optional<std::string>, refine)     /* "auto", "always", "off" or levels "1".."4" */\
+  X(std::optional<double>, patch_threshold) /* uncovered beyond (x bbox diagonal) */        \
+  X(std::optional<double>, delete_threshold) /* off the source beyond (x bbox diagonal) */  \
+  X(std::optional<std::string>, rt)         /* "adaptive" or "huffman" */                   \
+  X(std::optional<int>, segment)            /* a segment every N frames (0 = one) */        \
+  X(std::optional<int>, threads)            /* 0 = every core; the bytes do not depend on it */ \
+  X(std::optional<std::string>, frames)     /* "A:B[:STEP]" of the input's frames */        \
+  X(std::optional<std::string>, bbox_from)  /* the sequence whose box the steps use */
+
 struct EncodeOptions {
-  std::optional<int> gof;              // --gof: frames per group of frames
-  std::optional<int> nodes;            // --nodes: key nodes per GoF
-  std::optional<int> qp;               // --qp: I-frame position quantisation bits (1..20)
-  std::optional<int> level;            // --level: Draco compression level (0..10)
-  bool intra = false;                  // --intra: every frame a Draco I-frame (the all-intra baseline)
-  std::optional<std::string> node_layout;  // --node-layout: "uniform", "simplify" or "admm"
-  std::optional<double> lambda;        // --lambda (admm)
-  std::optional<std::string> key_frame;    // --key-frame: "middle" or "farthest" (admm)
-  std::optional<int> node_reuse;       // --node-reuse K
-  std::optional<std::string> residual; // --residual: "off", "auto" or a step relative to the bbox diagonal ("0.0005")
-  std::optional<double> max_error;     // --max-error X (fraction of the bbox diagonal; 0 = off)
-  std::optional<double> max_drift;     // --max-drift X (0 = off)
-  bool no_mode_decision = false;       // --no-mode-decision
-  std::optional<std::string> rt;       // --rt: "adaptive" or "huffman"
-  std::optional<int> segment;          // --segment N
-  int threads = 0;                     // --threads (0 = every core; the bytes do not depend on it)
+#define EDMC_ENCODE_OPTION_FIELD(type, name) type name{};
+  EDMC_ENCODE_OPTIONS(EDMC_ENCODE_OPTION_FIELD)
+#undef EDMC_ENCODE_OPTION_FIELD
 };
+
+// The option table behind EncodeOptions, for help and front ends (Python's edmc.encode_options).
+struct EncodeOptionInfo {
+  std::string name;      // "patch_threshold": the EncodeOptions field
+  std::string flag;      // "--patch-threshold"
+  std::string kind;      // "int", "number", "text" or "switch"
+  std::string metavar;   // "X" (empty for a switch)
+  std::string fallback;  // the default as the flag's text (empty: off / none)
+  std::string help;      // the flag's help in `edmc encode --help`
+  bool input = false;    // frames, bbox_from: which input frames and box, not the codec's settings
+};
+EDMC_API std::vector<EncodeOptionInfo> EncodeOptionTable();
 
 struct Encoded {
   std::vector<uint8_t> stream;  // the .edm bytes (empty when written to a file)

@@ -60,8 +60,7 @@ class EDMC_API Progress {
   int done() const;           // frames finished in this stage
   int total() const;          // frames in this stage
 
-  struct Impl;
-  Impl* impl() const { return impl_.get(); }
+  struct Impl;  // opaque: the library's own (api/convert.h), reached through impl_ only
 
  private:
   std::unique_ptr<Impl> impl_;

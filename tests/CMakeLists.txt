@@ -53,14 +53,6 @@ set_tests_properties(CodecLayering.UpwardAndGlIncludesFail PROPERTIES
   PASS_REGULAR_EXPRESSION "core/gl.h: front-end or GL include.*geometry/upward.h: geometry \\(level 1\\) includes top \\(level 5\\)")
 set_tests_properties(CodecLayering.CodecTreePasses CodecLayering.UpwardAndGlIncludesFail PROPERTIES LABELS codec)
 
-# The Python module against the CLI (label python): pytest with the interpreter it was built for.
-if(TARGET edmc_python)
-  add_test(NAME Python.Pytest
-           COMMAND ${EDMC_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(Python.Pytest PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT
-    "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;EDMC_CLI=$<TARGET_FILE:edmc>;EDMC_ASSETS=${EDMC_ASSETS_DIR};EDMC_SHARED_DATA=${EDMC_SHARED_DATA_DIR}")
-endif()
-
 # The installed library from a consumer outside the tree, shared and static (label install;
 # tests/install/run_consumer.cmake): dancer when ../shared/data has it, else CesiumMan.
 if(EXISTS ${EDMC_SHARED_DATA_DIR}/tvm/dancer)
@@ -71,6 +63,15 @@ endif()
 # PREFIX lies outside the source and build trees (a folder of its own under /tmp per build tree).
 string(MD5 EDMC_BUILD_ID ${CMAKE_BINARY_DIR})
 string(SUBSTRING ${EDMC_BUILD_ID} 0 12 EDMC_BUILD_ID)
+# The Python package against the CLI (label python): pip-installed into a fresh venv outside the
+# trees (tests/python/run_installed.sh), then pytest with the interpreter it was built for.
+if(TARGET edmc_python)
+  add_test(NAME Python.Pytest
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_installed.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   /tmp/edmc-python-test-${EDMC_BUILD_ID} ${EDMC_PYTHON_EXECUTABLE})
+  set_tests_properties(Python.Pytest PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT
+    "PYTHONDONTWRITEBYTECODE=1;EDMC_CLI=$<TARGET_FILE:edmc>;EDMC_ASSETS=${EDMC_ASSETS_DIR};EDMC_SHARED_DATA=${EDMC_SHARED_DATA_DIR}")
+endif()
 foreach(kind Shared Static)
   if(kind STREQUAL "Shared" AND NOT EDMC_BUILD_SHARED)
     continue()

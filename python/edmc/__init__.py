@@ -58,10 +58,10 @@ def encode_options():
     return _edmc.encode_options()
 
 
-def encode(frames, **options):
+def encode(source, /, **options):
     """Encodes a sequence and returns the .edm stream as bytes.
 
-    frames: a list of (vertices, faces) pairs or mesh objects, or a path (folder of .obj/.ply
+    source: a list of (vertices, faces) pairs or mesh objects, or a path (folder of .obj/.ply
     frames, printf pattern, or one mesh file). Every `edmc encode` flag is a keyword, named as
     the flag with '_' for '-' (gof, nodes, qp, patches, refine, node_seed, frames, bbox_from, ...;
     edmc.encode_options() lists them with their help); lambda is also spelt lambda_. Unset
@@ -73,9 +73,9 @@ def encode(frames, **options):
         options["lambda"] = options.pop("lambda_")
     if "mode_decision" in options:  # the spelling of earlier versions
         options["no_mode_decision"] = not options.pop("mode_decision")
-    if _is_path(frames):
-        return _edmc.encode_path(os.fspath(frames), options)
-    return _edmc.encode_frames(_pairs(frames), options)
+    if _is_path(source):
+        return _edmc.encode_path(os.fspath(source), options)
+    return _edmc.encode_frames(_pairs(source), options)
 
 
 def _open(stream):

@@ -1,6 +1,7 @@
-"""pytest suite of the Python module (python/, docs/python.md): run by ctest (label python) with
-PYTHONPATH pointing at the build's python/ folder and EDMC_CLI at the edmc binary, so that
-every result can be checked against the CLI's, byte for byte where the CLI writes bytes."""
+"""pytest suite of the Python package (python/, docs/python.md): run by ctest (label python)
+against the package pip-installed into a fresh venv (tests/python/run_installed.sh; or with
+PYTHONPATH=build/python against the build tree), with EDMC_CLI at the edmc binary, so that every
+result can be checked against the CLI's, byte for byte where the CLI writes bytes."""
 import json
 import os
 import signal
@@ -42,7 +43,7 @@ def folder(tmp_path_factory, frames):
 def test_read_gives_numpy_frames(frames):
     v, f = frames[0]
     assert v.dtype == np.float32 and v.ndim == 2 and v.shape[1] == 3
-    assert f.dtype == np.int64 and f.shape[1] == 3
+    assert f.dtype == np.int32 and f.shape[1] == 3  # as Open3D and DracoPy hold faces
     assert f.min() >= 0 and f.max() < len(v)
 
 
@@ -172,3 +173,85 @@ def test_ctrl_c_cancels_an_encode():
     elapsed = time.monotonic() - start
     timer.cancel()
     assert elapsed < 4, f"the encode stopped {elapsed:.1f} s after start"
+
+
+def test_mesh_shaped_inputs(frames):
+    """trimesh (.vertices, .faces), Open3D (.vertices, .triangles) and DracoPy (.points, .faces,
+    possibly flat) objects encode as the pairs they hold."""
+    class Open3D:
+        def __init__(self, v, f):
+            self.vertices, self.triangles = v.astype(float), f
+
+    class DracoPy:
+        def __init__(self, v, f):
+            self.points, self.faces = v.ravel().tolist(), f.astype(np.uint32).ravel()
+
+    expected = edmc.encode(frames, gof=4, nodes=40)
+    assert edmc.encode([Open3D(v, f) for v, f in frames], gof=4, nodes=40) == expected
+    assert edmc.encode([DracoPy(v, f) for v, f in frames], gof=4, nodes=40) == expected
+    decoded = list(edmc.decode(expected))
+    assert edmc.evaluate(frames, decoded)["rmse_seq"] == edmc.evaluate(frames, [(d.vertices, d.faces) for d in decoded])["rmse_seq"]
+
+
+def test_float_faces_are_refused(frames):
+    v, f = frames[0]
+    with pytest.raises(edmc.BadInputError, match=r"faces must be an integer array \(got dtype float64\)"):
+        edmc.encode([(v, f.astype(np.float64))])
+    with pytest.raises(edmc.BadInputError, match="integer array"):
+        edmc.write("/nonexistent/x.obj", v, f + 0.5)
+
+
+def test_decoded_faces_are_int32_unless_asked(frames):
+    data = edmc.encode(frames, gof=4, nodes=40)
+    first = next(edmc.decode(data))
+    assert first.faces.dtype == np.int32 and first.vertices.dtype == np.float32 and first.type == "I"
+    wide = next(edmc.decode(data, face_dtype=np.int64))
+    assert wide.faces.dtype == np.int64 and np.array_equal(wide.faces, first.faces)
+
+
+class CountingDecoder:
+    """Wraps a Sequence's decoder to count the GoFs it decodes."""
+
+    def __init__(self, inner):
+        self.inner, self.decoded = inner, []
+
+    def decode_gof(self, g):
+        self.decoded.append(g)
+        return self.inner.decode_gof(g)
+
+
+def test_open_gives_len_indexing_and_ranges(frames, tmp_path):
+    data = edmc.encode(frames * 3, gof=4, nodes=40)  # 12 frames, 3+ GoFs
+    everything = list(edmc.decode(data))
+    seq = edmc.open(data)
+    assert len(seq) == len(everything) == 12
+    table = seq.info["frame_table"]
+    for i in (0, 5, 11, -1, -12):
+        want = everything[i]
+        got = seq[i]
+        assert got.type == want.type and np.array_equal(got.vertices, want.vertices)
+        assert np.array_equal(got.faces, want.faces)
+    assert [f.type for f in seq[2:9:3]] == [f.type for f in everything[2:9:3]]
+    assert [np.array_equal(a.vertices, b.vertices) for a, b in zip(seq.frames(3, 7), everything[3:7])] == [True] * 4
+    with pytest.raises(IndexError):
+        seq[12]
+    # Only the GoFs holding the frames asked for are decoded, each once when walking forward.
+    path = tmp_path / "s.edm"
+    path.write_bytes(data)
+    seq = edmc.open(path)
+    seq._decoder = CountingDecoder(seq._decoder)
+    seq[-1]
+    assert seq._decoder.decoded == [table[-1]["gof"]]
+    seq._decoder.decoded.clear()
+    seq[0:12]
+    assert seq._decoder.decoded == sorted(set(f["gof"] for f in table))
+
+
+def test_runs_the_installed_package():
+    """Under ctest the suite runs against the pip-installed package, not the source or build tree."""
+    prefix = os.environ.get("EDMC_INSTALLED_PREFIX")
+    if not prefix:
+        pytest.skip("run against a build tree (PYTHONPATH), not an installed package")
+    here = os.path.realpath(edmc.__file__)
+    assert here.startswith(os.path.realpath(prefix) + os.sep), here
+    assert os.path.exists(os.path.join(os.path.dirname(here), os.path.basename(edmc._edmc.__file__)))

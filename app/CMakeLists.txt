@@ -13,7 +13,8 @@ if(EDMC_BUILD_STUDIO)
 endif()
 
 # `cmake --install`: the programs (they link the static library, so they need nothing of edmc's).
-install(TARGETS edmc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Components Programs and Studio (cmake/install.cmake lists them): a library install brings neither.
+install(TARGETS edmc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Programs)
 if(EDMC_BUILD_STUDIO)
-  install(TARGETS edmc-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(TARGETS edmc-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Studio)
 endif()

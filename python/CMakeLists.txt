@@ -25,5 +25,5 @@ target_link_libraries(edmc_python PRIVATE edmc_codec edmc_warnings)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/edmc/__init__.py ${EDMC_PYTHON_DIR}/__init__.py COPYONLY)
 set(EDMC_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
 
-install(TARGETS edmc_python LIBRARY DESTINATION lib/python3/dist-packages/edmc)
-install(FILES edmc/__init__.py DESTINATION lib/python3/dist-packages/edmc)
+install(TARGETS edmc_python LIBRARY DESTINATION lib/python3/dist-packages/edmc COMPONENT Python)
+install(FILES edmc/__init__.py DESTINATION lib/python3/dist-packages/edmc COMPONENT Python)

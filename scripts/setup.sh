@@ -15,6 +15,7 @@ PACKAGES=(
   xvfb xauth fonts-dejavu-core parallel ffmpeg
   clang-14 libclang-rt-14-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-scipy
+  python3-setuptools python3-wheel python3-venv python3-pip
 )
 
 missing=()

@@ -21,7 +21,6 @@ const char kUsage[] =
     "  info IN.edm                 header, GoFs, frame types and sizes\n"
     "  concat A.edm B.edm -o OUT   join shards encoded from consecutive frame ranges\n"
     "  bdrate A.csv B.csv          Bjontegaard delta rate and PSNR between two RD curves\n"
-    "  bench [options]             rate-distortion and speed tables (needs ../shared/data)\n"
     "\n"
     "'edmc <command> --help' describes each. Exit codes: 0 ok, 1 usage, 2 bad input,\n"
     "3 corrupt or unsupported stream, 4 cannot write output, 5 cancelled, 6 internal error.\n";

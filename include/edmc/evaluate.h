@@ -2,7 +2,9 @@
 // `edmc eval` prints (README.md names every field; the JSON keys are these member names):
 // METRO surface distances in both directions (source_to_decoded shows missing surface,
 // decoded_to_source surface that should not be there), the paper's sequence RMSE, Hausdorff,
-// bpvf, and with `mpeg` MPEG's D1/D2 MSE and PSNR (docs/results_issue18.md).
+// bpvf, and with `mpeg` MPEG's D1/D2 MSE and PSNR on V-DMC's grid sampling (docs/results.md,
+// "Issue 18: MPEG D1/D2 PSNR": D1 on random samples of the same meshes reads 2-17 dB
+// differently, D2 agrees; so every D1 edmc reports is the grid's).
 #pragma once
 
 #include <cstdint>

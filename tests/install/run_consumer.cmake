@@ -57,6 +57,41 @@ if(NOT EXISTS "${pc_include}/edmc/edmc.h" OR NOT EXISTS "${pc_lib}/libedmc_codec
   message(FATAL_ERROR "pkg-config edmc does not point into PREFIX: ${run_output}")
 endif()
 
+# Components: the library's (Library, Development) bring no program, studio or Python module.
+set(libonly ${WORK}/library-only)
+foreach(component Library Development)
+  run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${libonly} --component ${component})
+endforeach()
+file(GLOB_RECURSE libonly_a ${libonly}/lib*/libedmc_codec.a)
+if(EXISTS ${libonly}/bin OR EXISTS ${libonly}/lib/python3 OR NOT EXISTS ${libonly}/include/edmc/edmc.h OR NOT libonly_a)
+  message(FATAL_ERROR "the Library and Development components must hold the library, headers and package only")
+endif()
+
+# A program built with pkg-config alone, as a Makefile would: edmc (the .so, with the rpath it
+# needs) or edmc-static (the archive). It must load the library and run: the version check,
+# then a missing input is exit 2.
+get_filename_component(pc_dir ${pc} DIRECTORY)
+if(STATIC)
+  run(${CMAKE_COMMAND} -E env PKG_CONFIG_PATH=${pc_dir} pkg-config --static --cflags --libs edmc-static)
+  set(rpath "")
+else()
+  run(${CMAKE_COMMAND} -E env PKG_CONFIG_PATH=${pc_dir} pkg-config --cflags --libs edmc)
+  set(rpath -Wl,-rpath,${pc_lib})
+endif()
+string(STRIP "${run_output}" pc_flags)
+separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
+run(c++ -std=c++17 ${SOURCE_DIR}/tests/install/consumer/consumer.cpp -o ${WORK}/pc_consumer ${pc_flags} ${rpath})
+run(ldd ${WORK}/pc_consumer)
+if(STATIC AND run_output MATCHES "libedmc_codec")
+  message(FATAL_ERROR "pkg-config --static edmc-static links libedmc_codec.so:\n${run_output}")
+elseif(NOT STATIC AND NOT run_output MATCHES "libedmc_codec.so.0.1 => ${prefix}/")
+  message(FATAL_ERROR "the pkg-config consumer does not load PREFIX's libedmc_codec.so:\n${run_output}")
+endif()
+execute_process(COMMAND ${WORK}/pc_consumer ${WORK}/missing ${WORK}/pc.edm ${WORK}/pc RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "the pkg-config consumer did not run the library (exit ${rc}): ${err}")
+endif()
+
 # The consumer, against PREFIX only.
 set(static_flag -DEDMC_USE_STATIC_LIBS=OFF)
 if(STATIC)

@@ -4,7 +4,7 @@
 #     pip install --no-build-isolation --no-index SOURCE
 # with EDMC_BUILD_DIR=BUILD, so setup.py reuses the build tree's module (no second build: the
 # install costs ~4 s), then pytest from WORK (outside the source tree, no PYTHONPATH).
-#   run_installed.sh SOURCE BUILD WORK PYTHON
+#   run_installed.sh SOURCE BUILD WORK PYTHON [PYTEST ARGS...]
 set -euo pipefail
 src=$1 build=$2 work=$3 python=$4
 rm -rf "$work"
@@ -13,5 +13,5 @@ mkdir -p "$work"
 EDMC_BUILD_DIR="$build" "$work/venv/bin/pip" install -q --no-build-isolation --no-index "$src"
 cd "$work"
 unset PYTHONPATH
-EDMC_INSTALLED_PREFIX="$work/venv" "$work/venv/bin/python" -m pytest -q -p no:cacheprovider "$src/tests/python"
+EDMC_INSTALLED_PREFIX="$work/venv" "$work/venv/bin/python" -m pytest -q -rs -p no:cacheprovider "$src/tests/python" "${@:5}"
 rm -rf "$work"  # kept only when a step fails, to look at

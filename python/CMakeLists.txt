@@ -2,8 +2,9 @@
 # interpreter python3-dev and python3-numpy belong to (the first python3 on PATH may be another:
 # docs/platform-facts). In the build tree the package is build/python/edmc, so
 #     PYTHONPATH=build/python /usr/bin/python3 -c "import edmc"
-# works; `cmake --install` puts it in PREFIX/lib/python3/dist-packages/edmc (Debian's layout:
-# with --prefix /usr that is where /usr/bin/python3 looks).
+# works; `cmake --install --component Python` puts it in PREFIX/lib/python3/dist-packages/edmc
+# (Debian's layout: with --prefix /usr that is where /usr/bin/python3 looks). For a venv, pip
+# installs it (pyproject.toml, setup.py: setuptools builds this target and copies the module).
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
 endif()

@@ -148,6 +148,12 @@ void Take(py::dict& opts, const char* key, std::optional<T>* field) {
   if (!v.is_none()) *field = v.cast<T>();
 }
 
+// Take removes every key it knows: one left over is a misspelt option.
+void RejectUnknown(const py::dict& opts, const char* call) {
+  if (!opts.empty())
+    Throw({ErrorCode::kUsage, std::string("unknown ") + call + " option '" + py::str(opts.begin()->first).cast<std::string>() + "'"});
+}
+
 void Take(py::dict& opts, const char* key, bool* field) {
   std::optional<bool> v;
   Take(opts, key, &v);
@@ -169,7 +175,7 @@ EncodeOptions ToEncodeOptions(py::dict opts) {
 #define EDMC_TAKE_OPTION(type, name) Take(opts, #name, &o.name);
   EDMC_ENCODE_OPTIONS(EDMC_TAKE_OPTION)
 #undef EDMC_TAKE_OPTION
-  if (!opts.empty()) Throw({ErrorCode::kUsage, "unknown encode option '" + py::str(opts.begin()->first).cast<std::string>() + "'"});
+  RejectUnknown(opts, "encode");
   return o;
 }
 
@@ -199,7 +205,7 @@ EvalOptions ToEvalOptions(py::dict opts) {
   Take(opts, "peak", &peak);
   Take(opts, "mpeg_grid", &grid);
   Take(opts, "threads", &threads);
-  if (!opts.empty()) Throw({ErrorCode::kUsage, "unknown evaluate option '" + py::str(opts.begin()->first).cast<std::string>() + "'"});
+  RejectUnknown(opts, "evaluate");
   o.samples = samples.value_or(o.samples);
   o.mpeg = mpeg.value_or(false);
   o.peak = peak.value_or(o.peak);

@@ -58,7 +58,7 @@ def encode_options():
     return _edmc.encode_options()
 
 
-def encode(source, /, **options):
+def encode(source, /, gof=None, nodes=None, **options):
     """Encodes a sequence and returns the .edm stream as bytes.
 
     source: a list of (vertices, faces) pairs or mesh objects, or a path (folder of .obj/.ply
@@ -69,6 +69,7 @@ def encode(source, /, **options):
     "always", refine=2, residual=0.0005); switches take True. The same input and options give
     the same bytes as the CLI.
     """
+    options.update(gof=gof, nodes=nodes)  # positional too, as in earlier versions: encode(seq, 10, 150)
     if "lambda_" in options:
         options["lambda"] = options.pop("lambda_")
     if "mode_decision" in options:  # the spelling of earlier versions

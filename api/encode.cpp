@@ -47,12 +47,13 @@ edmc::Expected<EncodeJob> Job(const EncodeOptions& o) {
   return job;
 }
 
-// frames [first, end) every step-th, as ListSequenceFrames picks files.
-edmc::Expected<std::vector<Mesh>> Select(std::vector<Mesh> meshes, const FrameRange& r) {
-  const int64_t end = r.end < 0 ? int64_t(meshes.size()) : std::min<int64_t>(r.end, meshes.size());
-  std::vector<Mesh> out;
-  for (int64_t t = r.first; t < end; t += r.step) out.push_back(std::move(meshes[size_t(t)]));
-  if (out.empty()) return BadInput("--frames selects none of the " + std::to_string(meshes.size()) + " frames");
+// frames [first, end) every step-th, as ListSequenceFrames picks files (before they are read, so
+// a frame left out is neither cleaned nor checked there either).
+edmc::Expected<std::vector<Frame>> Select(const std::vector<Frame>& frames, const FrameRange& r) {
+  const int64_t end = r.end < 0 ? int64_t(frames.size()) : std::min<int64_t>(r.end, frames.size());
+  std::vector<Frame> out;
+  for (int64_t t = r.first; t < end; t += r.step) out.push_back(frames[size_t(t)]);
+  if (out.empty()) return BadInput("--frames selects none of the " + std::to_string(frames.size()) + " frames");
   return out;
 }
 
@@ -96,8 +97,10 @@ std::vector<EncodeOptionInfo> EncodeOptionTable() {
 Result<Encoded> Encode(const std::vector<Frame>& frames, const EncodeOptions& options, Progress* progress) {
   edmc::Expected<EncodeJob> job = Job(options);
   if (!job.ok()) return ToApi(job.status());
-  edmc::Expected<std::vector<Mesh>> meshes = ToMeshes(frames, "encode");
-  if (meshes.ok()) meshes = Select(std::move(meshes).value(), job->range);
+  const bool all = job->range.first == 0 && job->range.end < 0 && job->range.step == 1;
+  edmc::Expected<std::vector<Frame>> picked = all ? std::vector<Frame>{} : Select(frames, job->range);
+  if (!picked.ok()) return ToApi(picked.status());
+  edmc::Expected<std::vector<Mesh>> meshes = ToMeshes(all ? frames : *picked, "encode");
   if (!meshes.ok()) return ToApi(meshes.status());
   edmc::Expected<EncodeResult> r = Run(*job, progress, [&](const EncoderSettings& s) {
     return edmc::EncodeSequence(*meshes, s, Internal(progress));

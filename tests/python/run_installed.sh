@@ -2,8 +2,9 @@
 # ctest Python.Pytest (label python): the pytest suite against the *installed* package, as a user
 # gets it. A fresh venv (system site packages: Debian's numpy and pytest) under WORK, then
 #     pip install --no-build-isolation --no-index SOURCE
-# with EDMC_BUILD_DIR=BUILD, so setup.py reuses the build tree's module (no second build: the
-# install costs ~4 s), then pytest from WORK (outside the source tree, no PYTHONPATH).
+# with EDMC_BUILD_DIR=BUILD, so setup.py reuses the build tree's module (no second build: venv
+# and install cost ~4 CPU-seconds, 13 s wall at load 12), then pytest from WORK (outside the
+# source tree, no PYTHONPATH).
 #   run_installed.sh SOURCE BUILD WORK PYTHON [PYTEST ARGS...]
 set -euo pipefail
 src=$1 build=$2 work=$3 python=$4

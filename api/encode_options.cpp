@@ -163,6 +163,15 @@ const std::vector<EncoderOption> kRows = {
      "I-frames' quantisation step; STEP is a step relative to the bbox diagonal (e.g. 0.0005);\n"
      "off is the paper's codec",
      Residual},
+    {"tangential", Kind::kText, Scope::kSettings, "on|off", "off",
+     "with residuals: also send each vertex's offset to the source in its tangent plane\n"
+     "(3-D displacements) where it passes the dead zone of its own step (default off)",
+     [](const std::string& t, EncodeJob* j) {
+       return Pick("--tangential", t, {std::pair{"on", true}, {"off", false}}, &j->settings.tangential);
+     }},
+    {"tangential_step", Kind::kNumber, Scope::kSettings, "F", "2",
+     "the tangential residuals' step, F times the normal residuals' (default 2)",
+     EDMC_FLOAT("--tangential-step", settings.tangential_step_factor)},
     {"max_error", Kind::kNumber, Scope::kSettings, "X", "0",
      "quality target: every frame's symmetric RMS error at most X * bbox diagonal; the encoder\n"
      "picks residual steps, I-frames and I-frame qp (default 0 = off)",

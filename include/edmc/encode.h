@@ -43,6 +43,8 @@ namespace edmc::api {
   X(std::optional<int>, qp)                 /* I-frame quantisation bits (1..20) */         \
   X(std::optional<int>, level)              /* Draco compression level (0..10) */           \
   X(std::optional<std::string>, residual)   /* "off", "auto" or a step ("0.0005") */        \
+  X(std::optional<std::string>, tangential) /* "on" or "off": 3-D residuals, with residuals */ \
+  X(std::optional<double>, tangential_step) /* their step over the normal residuals' */      \
   X(std::optional<double>, max_error)       /* quality target (x bbox diagonal; 0 = off) */ \
   X(std::optional<double>, max_drift)       /* safety net (x bbox diagonal; 0 = off) */     \
   X(bool, no_mode_decision)                 /* keep every P-frame the GoF size gives */     \

@@ -53,16 +53,10 @@ set_tests_properties(CodecLayering.UpwardAndGlIncludesFail PROPERTIES
   PASS_REGULAR_EXPRESSION "core/gl.h: front-end or GL include.*geometry/upward.h: geometry \\(level 1\\) includes top \\(level 5\\)")
 set_tests_properties(CodecLayering.CodecTreePasses CodecLayering.UpwardAndGlIncludesFail PROPERTIES LABELS codec)
 
-# The installed library from a consumer outside the tree, shared and static (label install;
-# tests/install/run_consumer.cmake): dancer when ../shared/data has it, else CesiumMan.
-if(EXISTS ${EDMC_SHARED_DATA_DIR}/tvm/dancer)
-  set(EDMC_INSTALL_TEST_INPUT ${EDMC_SHARED_DATA_DIR}/tvm/dancer)
-else()
-  set(EDMC_INSTALL_TEST_INPUT ${EDMC_ASSETS_DIR}/cesiumman)
-endif()
-# PREFIX lies outside the source and build trees (a folder of its own under /tmp per build tree).
+# Scratch folders outside the source and build trees: one of its own under /tmp per build tree.
 string(MD5 EDMC_BUILD_ID ${CMAKE_BINARY_DIR})
 string(SUBSTRING ${EDMC_BUILD_ID} 0 12 EDMC_BUILD_ID)
+
 # The Python package against the CLI (label python): pip-installed into a fresh venv outside the
 # trees (tests/python/run_installed.sh), then pytest with the interpreter it was built for.
 if(TARGET edmc_python)
@@ -71,6 +65,14 @@ if(TARGET edmc_python)
                    /tmp/edmc-python-test-${EDMC_BUILD_ID} ${EDMC_PYTHON_EXECUTABLE})
   set_tests_properties(Python.Pytest PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT
     "PYTHONDONTWRITEBYTECODE=1;EDMC_CLI=$<TARGET_FILE:edmc>;EDMC_ASSETS=${EDMC_ASSETS_DIR};EDMC_SHARED_DATA=${EDMC_SHARED_DATA_DIR}")
+endif()
+
+# The installed library from a consumer outside the tree, shared and static (label install;
+# tests/install/run_consumer.cmake): dancer when ../shared/data has it, else CesiumMan.
+if(EXISTS ${EDMC_SHARED_DATA_DIR}/tvm/dancer)
+  set(EDMC_INSTALL_TEST_INPUT ${EDMC_SHARED_DATA_DIR}/tvm/dancer)
+else()
+  set(EDMC_INSTALL_TEST_INPUT ${EDMC_ASSETS_DIR}/cesiumman)
 endif()
 foreach(kind Shared Static)
   if(kind STREQUAL "Shared" AND NOT EDMC_BUILD_SHARED)

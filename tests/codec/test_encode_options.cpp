@@ -51,6 +51,15 @@ std::vector<Field> PublicFields() {
 TEST(EncodeOptions, PublicListAndTableAgree) {
   const std::vector<Field> fields = PublicFields();
   const std::vector<EncoderOption>& rows = EncoderOptions();
+  for (const EncoderOption& o : rows) {
+    bool listed = false;
+    for (const Field& f : fields) listed = listed || f.name == o.name;
+    EXPECT_TRUE(listed) << "option '" << o.name << "' has a table row but no X(type, " << o.name
+                        << ") line in EDMC_ENCODE_OPTIONS (include/edmc/encode.h)";
+  }
+  for (const Field& f : fields)
+    EXPECT_NE(FindEncoderOption(f.name), nullptr)
+        << "EncodeOptions::" << f.name << " has no row in api/encode_options.cpp";
   ASSERT_EQ(fields.size(), rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
     EXPECT_EQ(fields[i].name, rows[i].name) << "row " << i;

@@ -3,6 +3,7 @@
 //   edmc::api::EncodeOptions o;
 //   o.gof = 10;
 //   o.nodes = 150;
+//   o.patches = "always";   // any `edmc encode` flag: --patches always
 //   edmc::api::Result<edmc::api::Encoded> r = edmc::api::Encode(frames, o);
 //   if (!r.ok()) std::cerr << r.status().message() << "\n";
 //

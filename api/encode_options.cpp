@@ -103,6 +103,18 @@ Status Refine(const std::string& t, EncodeJob* j) {
   return Status::Ok();
 }
 
+// An edit threshold: auto (0: it follows --qp, EncoderSettings::PatchThreshold) or a positive
+// fraction of the bbox diagonal.
+Status Threshold(const char* flag, const std::string& t, float* out) {
+  float x = 0;
+  if (t != "auto") {
+    EDMC_RETURN_IF_ERROR(Float(flag, t, &x));
+    if (x <= 0) return UsageError(std::string(flag) + " must be auto or a positive fraction of the bbox diagonal");
+  }
+  *out = x;
+  return Status::Ok();
+}
+
 Status Rt(const std::string& t, EncodeJob* j) {
   using R = format::RtCoding;
   return Pick("--rt", t, {std::pair{"huffman", R::kHuffmanFloat}, {"adaptive", R::kQuantizedAdaptive}},
@@ -191,14 +203,18 @@ const std::vector<EncoderOption> kRows = {
      "P-frames may refine their reconstruction (midpoint subdivision with displacements)\n"
      "where that pays, up to N levels (auto = 1; always: wherever found)",
      Refine},
-    {"patch_threshold", Kind::kNumber, Scope::kSettings, "X", "0.0012",
+    {"patch_threshold", Kind::kText, Scope::kSettings, "auto|X", "auto",
      "source surface farther than X * bbox diagonal from the reconstruction is uncovered\n"
-     "and patched (default 0.0012)",
-     EDMC_FLOAT("--patch-threshold", settings.patch_threshold_over_diag)},
-    {"delete_threshold", Kind::kNumber, Scope::kSettings, "X", "0.002",
+     "and patched (auto, default: 0.0012 at --qp 11, / sqrt(2) per qp above)",
+     [](const std::string& t, EncodeJob* j) {
+       return Threshold("--patch-threshold", t, &j->settings.patch_threshold_over_diag);
+     }},
+    {"delete_threshold", Kind::kText, Scope::kSettings, "auto|X", "auto",
      "reconstructed faces whose centroid is farther than X * bbox diagonal from the source\n"
-     "are off it and deleted (default 0.002)",
-     EDMC_FLOAT("--delete-threshold", settings.delete_threshold_over_diag)},
+     "are off it and deleted (auto, default: 0.002 at --qp 11, / sqrt(2) per qp above)",
+     [](const std::string& t, EncodeJob* j) {
+       return Threshold("--delete-threshold", t, &j->settings.delete_threshold_over_diag);
+     }},
     {"rt", Kind::kText, Scope::kSettings, "MODE", "adaptive",
      "R/T coding: adaptive (quantised, temporally predicted; default) or huffman (the paper's float32)", Rt},
     {"segment", Kind::kInt, Scope::kSettings, "N", "300",

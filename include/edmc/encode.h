@@ -51,8 +51,8 @@ namespace edmc::api {
   X(bool, no_mode_decision)                 /* keep every P-frame the GoF size gives */     \
   X(std::optional<std::string>, patches)    /* "auto", "always" or "off" */                 \
   X(std::optional<std::string>, refine)     /* "auto", "always", "off" or levels "1".."4" */\
-  X(std::optional<double>, patch_threshold) /* uncovered beyond (x bbox diagonal) */        \
-  X(std::optional<double>, delete_threshold) /* off the source beyond (x bbox diagonal) */  \
+  X(std::optional<std::string>, patch_threshold)  /* "auto" or X: uncovered beyond X diag */  \
+  X(std::optional<std::string>, delete_threshold) /* "auto" or X: off the source beyond */    \
   X(std::optional<std::string>, rt)         /* "adaptive" or "huffman" */                   \
   X(std::optional<int>, segment)            /* a segment every N frames (0 = one) */        \
   X(std::optional<int>, threads)            /* 0 = every core; the bytes do not depend on it */ \

@@ -122,6 +122,8 @@ TEST(EncodeOptions, BadValuesNameTheFlag) {
   EXPECT_EQ(FindEncoderOption("gof")->apply("ten", &job).message(), "--gof expects an integer, got 'ten'");
   EXPECT_EQ(FindEncoderOption("patch_threshold")->apply("1e999", &job).message(),
             "--patch-threshold expects a number, got '1e999'");
+  EXPECT_EQ(FindEncoderOption("delete_threshold")->apply("0", &job).message(),
+            "--delete-threshold must be auto or a positive fraction of the bbox diagonal");
   EXPECT_EQ(FindEncoderOption("refine")->apply("7", &job).code(), ErrorCode::kUsage);
   EXPECT_EQ(FindEncoderOption("frames")->apply("5:2", &job).code(), ErrorCode::kUsage);
   EXPECT_EQ(job.settings.gof_size, EncoderSettings{}.gof_size);  // a refused value changes nothing
@@ -135,6 +137,10 @@ TEST(EncodeOptions, ValuesReachTheirFields) {
   ASSERT_TRUE(FindEncoderOption("frames")->apply("4:20:2", &job).ok());
   ASSERT_TRUE(FindEncoderOption("no_mode_decision")->apply("", &job).ok());
   ASSERT_TRUE(FindEncoderOption("bbox_from")->apply("seq/", &job).ok());
+  ASSERT_TRUE(FindEncoderOption("patch_threshold")->apply("0.003", &job).ok());
+  EXPECT_FLOAT_EQ(job.settings.PatchThreshold(), 0.003f);
+  ASSERT_TRUE(FindEncoderOption("patch_threshold")->apply("auto", &job).ok());
+  EXPECT_FLOAT_EQ(job.settings.PatchThreshold(), EncoderSettings::kPatchThresholdAtQp11);  // qp 11
   EXPECT_TRUE(job.settings.patches && job.settings.patches_always);
   EXPECT_EQ(job.settings.refine_levels, 3);
   EXPECT_EQ(job.settings.residual, EncoderSettings::Residual::kStep);

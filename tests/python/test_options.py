@@ -52,7 +52,7 @@ def test_defaults_spelt_out_are_the_defaults(tmp_path):
 @pytest.mark.parametrize("options", [
     dict(gof=5, nodes=40, patches="always", refine="off", patch_threshold=0.002, delete_threshold=0.003,
          node_seed=5, frames="2:12"),
-    dict(gof=4, nodes=30, refine=2, patches="off", frames="0:16:2", bbox_from=CESIUM, max_drift=0.02,
+    dict(gof=4, nodes=30, qp=12, refine=2, patches="auto", frames="0:16:2", bbox_from=CESIUM, max_drift=0.02,
          tangential="on", tangential_step=1.5),
     dict(gof=2, nodes=20, node_layout="admm", admm_schedule="balanced", node_reuse=2, reuse_tolerance=1.2,
          frames="0:4", key_frame="farthest", rt="huffman", no_mode_decision=True),

@@ -92,7 +92,6 @@ Status Patches(const std::string& t, EncodeJob* j) {
 
 Status Refine(const std::string& t, EncodeJob* j) {
   EncoderSettings& s = j->settings;
-  s.refine_follows_qp = t == "auto";  // auto follows the quality knob (EncoderSettings::RefineEverywhere)
   if (t == "off") return s.refine_levels = 0, Status::Ok();
   if (t == "auto" || t == "always") {
     s.refine_levels = EncoderSettings{}.refine_levels;
@@ -202,12 +201,11 @@ const std::vector<EncoderOption> kRows = {
      Patches},
     {"refine", Kind::kText, Scope::kSettings, "auto|always|off|N", "auto",
      "P-frames may refine their reconstruction (midpoint subdivision with displacements)\n"
-     "where that pays, up to N levels (auto = 1 level, gated below --qp 12 and wherever found from\n"
-     "12 up; always: wherever found, within --vertex-growth)",
+     "where that pays, up to N levels (auto = 1; always: wherever found, within --vertex-growth)",
      Refine},
     {"vertex_growth", Kind::kText, Scope::kSettings, "auto|X", "auto",
      "the vertex rule: a reconstruction's live vertices stay at most X times its source frame's\n"
-     "(1..3; auto, default: 2, and 3 from --qp 12 up); refinement and patches share that room",
+     "(1..3; auto, default: 2); refinement and patches share that room",
      [](const std::string& t, EncodeJob* j) {
        if (t == "auto") return j->settings.max_vertex_growth = 0, Status::Ok();
        EDMC_RETURN_IF_ERROR(Float("--vertex-growth", t, &j->settings.max_vertex_growth));

@@ -123,10 +123,7 @@ struct EncoderSettings {
   float delete_threshold_over_diag = 0;
   static constexpr float kPatchThresholdAtQp11 = 1.2e-3f, kDeleteThresholdAtQp11 = 2e-3f;
   OffSurfaceRule deletion_rule = OffSurfaceRule::kCentroid;
-  float max_vertex_growth = 0;  // --vertex-growth; 0 = follow the quality knob (VertexGrowth())
-  // --refine auto (the default): the refinement follows the quality knob (RefineEverywhere());
-  // the CLI clears it when --refine says N, always or off.
-  bool refine_follows_qp = true;
+  float max_vertex_growth = 0;  // --vertex-growth; 0 = auto (VertexGrowth(): 2)
   bool Edits() const { return patches || refine_levels > 0; }
 
   // The one quality knob (issue 23): --qp sets the I-frames' step, and with it every P-frame
@@ -141,17 +138,15 @@ struct EncoderSettings {
   float DeleteThreshold() const {
     return delete_threshold_over_diag > 0 ? delete_threshold_over_diag : kDeleteThresholdAtQp11 * QualityScale();
   }
-  // The vertex rule and the refinement's reach follow the knob too: from qp 12 up, P-frames need
-  // the resolution to follow Draco-qp-10-and-finer surfaces, so refinement is sent wherever the
-  // midpoints miss by a step, within 3x the source's vertices (2x below). Measured (dancer,
-  // basketball, docs/results.md, issue 23): qp 12 at 10.97 / 9.90 bpvf and 1.15 / 1.16e-4
-  // of the diagonal (P-frames 1.0-1.6e-4) against 6.42 / 6.97 at 1.90 / 1.73e-4 rationed:
-  // METRO BD-rate against Draco qp 8..12 -62.3% / -65.6% over 63% / 65% of Draco's quality
-  // interval, against -70.1% / -70.6% over 45% / 51%.
-  static constexpr int kHighQualityQp = 12;
-  bool HighQuality() const { return iframe.qp >= kHighQualityQp; }
-  float VertexGrowth() const { return max_vertex_growth > 0 ? max_vertex_growth : HighQuality() ? 3.0f : 2.0f; }
-  bool RefineEverywhere() const { return refine_levels > 0 && (refine_always || (refine_follows_qp && HighQuality())); }
+  // The vertex rule and the refinement's reach do NOT follow the knob: from qp 12 up, refinement
+  // wherever found within 3x the source's vertices lifts the captures (dancer, basketball: METRO
+  // BD-rate against Draco qp 8..12 -62.3% / -65.6% over 63% / 65% of Draco's quality interval,
+  // against -70.1% / -70.6% over 45% / 51%), but on the fixed topologies it only costs: samba
+  // (20 frames) 3.72 bpvf at 7.8e-5 against 3.05 at 5.8e-5, cesiumman 16.7 at 7.4e-5 (most
+  // frames I) against 6.0 at 1.5e-4 (docs/results.md, issue 23). It stays an explicit choice:
+  // --refine always --vertex-growth 3.
+  float VertexGrowth() const { return max_vertex_growth > 0 ? max_vertex_growth : 2.0f; }
+  bool RefineEverywhere() const { return refine_levels > 0 && refine_always; }
 };
 
 Status ValidateSettings(const EncoderSettings& s);

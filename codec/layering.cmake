@@ -7,8 +7,9 @@
 #   level 0  core                    status, byte/bit I/O, CRC, files, progress, stream constants
 #   level 1  geometry                mesh, normals, topology, rotations, BVH, surface sampling
 #   level 2  io, iframe, entropy     mesh files and sequences; Draco I-frames; entropy coders
-#   level 3  deform, stream, residual  key nodes, binding, GT, the solver D, ADMM; .edm chunks;
-#                                     per-vertex residuals
+#   level 3  deform, stream, residual, export  key nodes, binding, GT, the solver D, ADMM; .edm
+#                                     chunks; per-vertex residuals; frames out to players
+#                                     (.drc, .glb, manifest) and atomic output folders
 #   level 4  metrics, refine, patch  METRO distances, sequence evaluation; refined references
 #                                     (subdivision + displacements); topology patches and
 #                                     deleted faces (method.md 7)
@@ -26,6 +27,7 @@ set(level_entropy 2)
 set(level_deform 3)
 set(level_stream 3)
 set(level_residual 3)
+set(level_export 3)
 set(level_metrics 4)
 set(level_refine 4)
 set(level_patch 4)

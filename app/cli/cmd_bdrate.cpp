@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "app/cli/commands.h"
-#include "app/cli/output_folder.h"
+#include "codec/export/output_folder.h"
 #include "app/common/args.h"
 #include "app/common/exit_codes.h"
 #include "codec/core/file_util.h"

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "app/cli/commands.h"
-#include "app/cli/output_folder.h"
+#include "codec/export/output_folder.h"
 #include "app/common/args.h"
 #include "app/common/exit_codes.h"
 #include "codec/core/file_util.h"

@@ -1,18 +1,18 @@
-// edmc decode IN.edm -o OUTDIR | --null
+// edmc decode IN.edm -o OUTDIR [--format obj|ply|drc|glb] | --null
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 
 #include "app/cli/commands.h"
-#include "app/cli/output_folder.h"
 #include "app/cli/progress_printer.h"
 #include "app/common/args.h"
 #include "app/common/exit_codes.h"
 #include "codec/core/file_util.h"
 #include "codec/core/parallel.h"
 #include "codec/decoder.h"
+#include "codec/export/frame_export.h"
+#include "codec/export/output_folder.h"
 #include "codec/geometry/topology.h"
-#include "codec/io/mesh_io.h"
 #include "codec/io/sequence.h"
 
 namespace edmc::cli {
@@ -24,20 +24,23 @@ CommandSpec DecodeSpec() {
           "Decodes the frames of a stream into OUTDIR as frame_0000.obj, frame_0001.obj, ... (numbered by\n"
           "their position in the stream). OUTDIR is created if missing (its parent must exist); the frames\n"
           "appear all at once, and a decode that fails leaves nothing behind. GoFs are decoded one at a\n"
-          "time, so memory does not grow with the stream.",
+          "time, so memory does not grow with the stream.\n"
+          "For players (docs/export.md): drc writes each frame as a Draco bitstream, glb as a glTF 2.0\n"
+          "binary (with --glb-draco its data Draco-compressed, KHR_draco_mesh_compression). Draco codes\n"
+          "at the stream's own I-frame quantisation (qp bits) and level unless --draco-qp/--draco-level say\n"
+          "otherwise: an I-frame then re-codes to the same grid, a P-frame is quantised on its own box.",
           1,
           {{"--output", "-o", "OUTDIR", "folder for the frames (required unless --null)"},
-           {"--format", "", "obj|ply", "mesh format of the frames (default obj; ply is binary)"},
+           {"--format", "", "obj|ply|drc|glb", "file format of the frames (default obj; ply is binary)"},
+           {"--glb-draco", "--draco", "", "glb: compress each frame's mesh with Draco (KHR_draco_mesh_compression)"},
+           {"--draco-qp", "", "N", "drc, --glb-draco: position quantisation bits (default: the stream's qp)"},
+           {"--draco-level", "", "N", "drc, --glb-draco: Draco compression level 0..10 (default: the stream's)"},
+           {"--manifest", "", "", "also write manifest.json: the frame files in order, their times and types"},
+           {"--fps", "", "F", "frame rate the manifest states (default 30; the stream records none)"},
            {"--frames", "", "A:B", "decode only frames [A, B) of the stream: only the GoFs that hold them"},
            {"--null", "", "", "decode and write nothing; print the decoding speed (benchmarks)"},
            {"--threads", "", "N", "worker threads, 0 = every core (default 0)"},
            {"--yes", "-y", "", "overwrite existing frame files"}}};
-}
-
-std::string FrameName(size_t t, const std::string& ext) {
-  char name[64];
-  std::snprintf(name, sizeof name, "frame_%04zu.%s", t, ext.c_str());
-  return name;
 }
 
 struct Range {
@@ -54,16 +57,61 @@ Expected<Range> FramesToDecode(const std::string& text, size_t frames) {
   return Range{size_t(r.first), end};
 }
 
+// What to write: format, Draco settings (the stream's I-frame settings by default), manifest.
+struct Output {
+  ExportSettings settings;
+  bool manifest = false;
+  double fps = 30;
+};
+
+Expected<Output> OutputFlags(const Args& args, const SequenceHeader& header) {
+  Output o;
+  EDMC_ASSIGN_OR_RETURN(o.settings.format, ParseExportFormat(args.get("--format", "obj")));
+  o.settings.glb_draco = args.has("--glb-draco");
+  const bool draco = o.settings.format == ExportFormat::kDrc || o.settings.glb_draco;
+  for (const char* flag : {"--draco-qp", "--draco-level"})
+    if (args.has(flag) && !draco) return UsageError(std::string(flag) + " needs --format drc or --glb-draco");
+  EDMC_ASSIGN_OR_RETURN(o.settings.draco.qp, args.GetInt("--draco-qp", header.qp));
+  EDMC_ASSIGN_OR_RETURN(o.settings.draco.level, args.GetInt("--draco-level", header.level));
+  // A stream may hold I-frames finer than the encoder takes today (up to qp 30): cap the default.
+  if (!args.has("--draco-qp")) o.settings.draco.qp = std::min(o.settings.draco.qp, kMaxEncoderQp);
+  EDMC_RETURN_IF_ERROR(ValidateExportSettings(o.settings));
+  o.manifest = args.has("--manifest");
+  if (args.has("--fps") && !o.manifest) return UsageError("--fps needs --manifest");
+  EDMC_ASSIGN_OR_RETURN(o.fps, args.GetNumber("--fps", o.fps));
+  if (!(o.fps > 0)) return UsageError("--fps expects a positive number");
+  return o;
+}
+
+// Decodes [range) into `folder` (none: --null), listing each written frame.
+Status DecodeInto(const ParsedStream& stream, Range range, int threads, const Output& out, OutputFolder* folder,
+                  Progress* progress, std::vector<ManifestFrame>* written, size_t* decoded) {
+  Status status = Status::Ok();
+  RunWithThreads(threads, [&] {
+    status = DecodeFrames(stream, range.first, range.end, [&](ReconstructedFrame&& f) -> Status {
+      ++*decoded;
+      if (!folder) return Status::Ok();
+      const std::string name = ExportFileName(f.info.index, out.settings.format);
+      EDMC_ASSIGN_OR_RETURN(std::string path, folder->PathFor(name));
+      written->push_back({f.info.index, name, FrameTypeLetter(f.info.type)});
+      // Ghost vertices (in no face since its faces were deleted, method.md 7) are not output.
+      return WriteExportedFrame(path, WithoutUnreferencedVertices(f.mesh), out.settings, true,
+                                /*sync=*/false);  // the folder is synced at Commit
+    }, progress);
+  });
+  return status;
+}
+
 }  // namespace
 
 int RunDecode(int argc, char** argv) {
   int exit_code = kExitOk;
   std::optional<Args> args = ParseCommand(DecodeSpec(), argc, argv, &exit_code);
   if (!args) return exit_code;
-  const std::string dir = args->get("--output"), ext = args->get("--format", "obj"), in = args->positionals()[0];
+  const std::string dir = args->get("--output"), in = args->positionals()[0];
   const bool null_sink = args->has("--null"), overwrite = args->has("--yes"), quiet = args->has("--quiet");
   if (dir.empty() && !null_sink) return Fail(UsageError("edmc decode: -o OUTDIR is required (or --null)"));
-  if (ext != "obj" && ext != "ply") return Fail(UsageError("--format must be obj or ply (got '" + ext + "')"));
+  if (Expected<ExportFormat> f = ParseExportFormat(args->get("--format", "obj")); !f.ok()) return Fail(f.status());
   Expected<int> threads = args->GetInt("--threads", 0);
   if (!threads.ok() || *threads < 0) return Fail(UsageError("--threads expects a count >= 0"));
 
@@ -71,6 +119,8 @@ int RunDecode(int argc, char** argv) {
   if (!file.ok()) return Fail(file.status());
   Expected<ParsedStream> stream = ParseStream(file->data(), file->size());
   if (!stream.ok()) return Fail(stream.status().WithContext(in));
+  Expected<Output> out = OutputFlags(*args, stream->content.header);
+  if (!out.ok()) return Fail(out.status());
   Expected<Range> range = FramesToDecode(args->get("--frames"), stream->content.frames.size());
   if (!range.ok()) return Fail(range.status());
   std::optional<OutputFolder> folder;
@@ -82,19 +132,17 @@ int RunDecode(int argc, char** argv) {
 
   Progress progress;
   size_t decoded = 0;
+  std::vector<ManifestFrame> written;
   const auto t0 = std::chrono::steady_clock::now();
   Status status = Status::Ok();
   {
     ProgressPrinter printer("decode", &progress, quiet || null_sink);
-    RunWithThreads(*threads, [&] {
-      status = DecodeFrames(*stream, range->first, range->end, [&](ReconstructedFrame&& f) -> Status {
-        ++decoded;
-        if (!folder) return Status::Ok();
-        EDMC_ASSIGN_OR_RETURN(std::string path, folder->PathFor(FrameName(f.info.index, ext)));
-        // Ghost vertices (in no face since its faces were deleted, method.md 7) are not output.
-        return WriteMesh(path, WithoutUnreferencedVertices(f.mesh), true, /*sync=*/false);  // folder synced at Commit
-      }, &progress);
-    });
+    status = DecodeInto(*stream, *range, *threads, *out, folder ? &*folder : nullptr, &progress, &written, &decoded);
+  }
+  if (status.ok() && folder && out->manifest) {
+    Expected<std::string> path = folder->PathFor(kManifestName);
+    status = path.ok() ? WriteFileAtomic(*path, ManifestJson(written, out->settings, out->fps), true, /*sync=*/false)
+                       : path.status();
   }
   if (!status.ok()) return Fail(status.WithContext(in));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -4,7 +4,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/eval_report.h"
-#include "app/cli/output_folder.h"
+#include "codec/export/output_folder.h"
 #include "app/cli/progress_printer.h"
 #include "app/common/args.h"
 #include "app/common/exit_codes.h"

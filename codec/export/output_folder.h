@@ -13,7 +13,7 @@
 
 #include "codec/core/status.h"
 
-namespace edmc::cli {
+namespace edmc {
 
 // The output rule for a single file, checked before any work: kIoError "<path>: folder X does
 // not exist" when the folder that would hold `path` is missing, or "<path>: exists (use -y to
@@ -42,4 +42,4 @@ class OutputFolder {
   std::vector<std::string> names_;
 };
 
-}  // namespace edmc::cli
+}  // namespace edmc

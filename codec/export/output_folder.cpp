@@ -1,4 +1,4 @@
-#include "app/cli/output_folder.h"
+#include "codec/export/output_folder.h"
 
 #include <cerrno>
 #include <cstdlib>
@@ -9,7 +9,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-namespace edmc::cli {
+namespace edmc {
 
 namespace fs = std::filesystem;
 
@@ -80,4 +80,4 @@ Status OutputFolder::Commit() {
   return Status::Ok();
 }
 
-}  // namespace edmc::cli
+}  // namespace edmc

@@ -35,6 +35,12 @@ foreach(src ${cli_tests})
   target_compile_definitions(${name} PRIVATE EDMC_CLI_PATH="$<TARGET_FILE:edmc>")
   add_dependencies(${name} edmc)
 endforeach()
+# `edmc decode --format glb` under the Khronos glTF-Validator (label export; node + npm, else
+# skipped): tests/export/gltf_validator.sh installs the validator into the build tree.
+add_test(NAME Export.GltfValidator
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export/gltf_validator.sh $<TARGET_FILE:edmc> ${EDMC_ASSETS_DIR}/cesiumman
+                 ${CMAKE_CURRENT_BINARY_DIR}/tmp/gltf_validator)
+set_tests_properties(Export.GltfValidator PROPERTIES LABELS "export;cli" TIMEOUT 600 SKIP_RETURN_CODE 77)
 if(EDMC_BUILD_STUDIO)
   edmc_add_test_group(studio edmc_studio_core)
   edmc_add_test_group(render edmc_render)

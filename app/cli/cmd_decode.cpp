@@ -10,8 +10,7 @@
 #include "codec/core/file_util.h"
 #include "codec/core/parallel.h"
 #include "codec/decoder.h"
-#include "codec/export/frame_export.h"
-#include "codec/export/output_folder.h"
+#include "codec/export/export_folder.h"
 #include "codec/geometry/topology.h"
 #include "codec/io/sequence.h"
 
@@ -83,20 +82,16 @@ Expected<Output> OutputFlags(const Args& args, const SequenceHeader& header) {
   return o;
 }
 
-// Decodes [range) into `folder` (none: --null), listing each written frame.
-Status DecodeInto(const ParsedStream& stream, Range range, int threads, const Output& out, OutputFolder* folder,
-                  Progress* progress, std::vector<ManifestFrame>* written, size_t* decoded) {
+// Decodes [range) into `folder` (none: --null).
+Status DecodeInto(const ParsedStream& stream, Range range, int threads, ExportFolder* folder, Progress* progress,
+                  size_t* decoded) {
   Status status = Status::Ok();
   RunWithThreads(threads, [&] {
     status = DecodeFrames(stream, range.first, range.end, [&](ReconstructedFrame&& f) -> Status {
       ++*decoded;
       if (!folder) return Status::Ok();
-      const std::string name = ExportFileName(f.info.index, out.settings.format);
-      EDMC_ASSIGN_OR_RETURN(std::string path, folder->PathFor(name));
-      written->push_back({f.info.index, name, FrameTypeLetter(f.info.type)});
       // Ghost vertices (in no face since its faces were deleted, method.md 7) are not output.
-      return WriteExportedFrame(path, WithoutUnreferencedVertices(f.mesh), out.settings, true,
-                                /*sync=*/false);  // the folder is synced at Commit
+      return folder->Add(f.info.index, WithoutUnreferencedVertices(f.mesh), FrameTypeLetter(f.info.type));
     }, progress);
   });
   return status;
@@ -123,31 +118,25 @@ int RunDecode(int argc, char** argv) {
   if (!out.ok()) return Fail(out.status());
   Expected<Range> range = FramesToDecode(args->get("--frames"), stream->content.frames.size());
   if (!range.ok()) return Fail(range.status());
-  std::optional<OutputFolder> folder;
+  std::optional<ExportFolder> folder;
   if (!null_sink) {
-    Expected<OutputFolder> opened = OutputFolder::Open(dir, overwrite);
+    Expected<ExportFolder> opened = ExportFolder::Open(dir, out->settings, overwrite);
     if (!opened.ok()) return Fail(opened.status());
     folder.emplace(std::move(opened).value());
   }
 
   Progress progress;
   size_t decoded = 0;
-  std::vector<ManifestFrame> written;
   const auto t0 = std::chrono::steady_clock::now();
   Status status = Status::Ok();
   {
     ProgressPrinter printer("decode", &progress, quiet || null_sink);
-    status = DecodeInto(*stream, *range, *threads, *out, folder ? &*folder : nullptr, &progress, &written, &decoded);
-  }
-  if (status.ok() && folder && out->manifest) {
-    Expected<std::string> path = folder->PathFor(kManifestName);
-    status = path.ok() ? WriteFileAtomic(*path, ManifestJson(written, out->settings, out->fps), true, /*sync=*/false)
-                       : path.status();
+    status = DecodeInto(*stream, *range, *threads, folder ? &*folder : nullptr, &progress, &decoded);
   }
   if (!status.ok()) return Fail(status.WithContext(in));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (folder)
-    if (Status s = folder->Commit(); !s.ok()) return Fail(s);
+    if (Status s = folder->Commit(out->manifest ? std::optional<double>(out->fps) : std::nullopt); !s.ok()) return Fail(s);
   if (null_sink)
     std::printf("%zu frames decoded in %.3f s: %.1f frames/s\n", decoded, seconds, seconds > 0 ? decoded / seconds : 0.0);
   else if (!quiet)

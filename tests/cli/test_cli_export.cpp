@@ -16,6 +16,8 @@
 #include "codec/export/draco_export.h"
 #include "codec/iframe/draco_iframe.h"
 #include "codec/io/mesh_io.h"
+#include "edmc/decode.h"
+#include "edmc/export_frames.h"
 #include "tests/support/mesh_generators.h"
 #include "tests/support/run_command.h"
 #include "tests/support/test_data.h"
@@ -237,6 +239,55 @@ TEST(CliExport, RefusesBadFlagsAndOutputs) {
   EXPECT_EQ(again.code, 4);
   EXPECT_NE(again.output.find("exists (use -y to overwrite)"), std::string::npos) << again.output;
   EXPECT_EQ(Edmc(d + "/a --format glb --manifest -q -y").code, 0);
+}
+
+// edmc::api::ExportFrames on the API's decoded frames writes the CLI's bytes, file for file.
+TEST(ApiExport, WritesWhatTheCliWrites) {
+  const Encoded e = EncodeFigure("api_export");
+  api::Result<api::Decoder> decoder = api::Decoder::OpenFile(e.edm);
+  ASSERT_TRUE(decoder.ok()) << decoder.status().message();
+  std::vector<api::Frame> frames;
+  ASSERT_TRUE(decoder->DecodeAll([&](api::DecodedFrame&& f) { return frames.push_back(f.mesh), api::Status(); }).ok());
+  for (const char* flags : {"--format glb --glb-draco", "--format drc", "--format ply"}) {
+    const std::string format = std::string(flags).substr(9, 3);
+    ASSERT_EQ(Edmc("decode " + e.edm + " -o " + e.dir + "/cli_" + format + " -q --manifest " + flags).code, 0);
+    api::ExportOptions o;
+    o.glb_draco = format == "glb";
+    o.manifest = true;
+    const api::Status s = api::ExportFrames(frames, e.dir + "/api_" + format, format, o);
+    ASSERT_TRUE(s.ok()) << s.message();
+    for (int t = 0; t < kFrames; ++t)
+      EXPECT_EQ(ReadText(Frame(e.dir + "/api_" + format, t, format.c_str())),
+                ReadText(Frame(e.dir + "/cli_" + format, t, format.c_str())))
+          << format << " frame " << t;
+    // The API knows no frame types: the manifests differ in those only.
+    nlohmann::json a = nlohmann::json::parse(ReadText(e.dir + "/api_" + format + "/manifest.json"));
+    nlohmann::json c = nlohmann::json::parse(ReadText(e.dir + "/cli_" + format + "/manifest.json"));
+    for (nlohmann::json* m : {&a, &c})
+      for (nlohmann::json& f : (*m)["frames"]) f.erase("type");
+    EXPECT_EQ(a, c) << format;
+  }
+}
+
+TEST(ApiExport, RefusesWithTheCodesOfTheCli) {
+  const std::string dir = test::TempDir("api_export_bad");
+  api::Frame triangle{{0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}};
+  auto code = [&](const std::vector<api::Frame>& frames, const std::string& folder, const std::string& format,
+                  api::ExportOptions o = {}) { return api::ExportFrames(frames, folder, format, o).code(); };
+  EXPECT_EQ(code({triangle}, dir + "/a", "gltf"), api::ErrorCode::kUsage);
+  api::ExportOptions draco_on_drc;
+  draco_on_drc.glb_draco = true;
+  EXPECT_EQ(code({triangle}, dir + "/a", "drc", draco_on_drc), api::ErrorCode::kUsage);
+  api::ExportOptions bad_qp;
+  bad_qp.draco_qp = 31;
+  EXPECT_EQ(code({triangle}, dir + "/a", "drc", bad_qp), api::ErrorCode::kUsage);
+  EXPECT_EQ(code({}, dir + "/a", "glb"), api::ErrorCode::kBadInput);
+  EXPECT_EQ(code({api::Frame{{0, 0, 0}, {0, 1, 2}}}, dir + "/a", "glb"), api::ErrorCode::kBadInput);  // index 1 of 1 vertex
+  EXPECT_EQ(code({triangle}, dir + "/no/a", "glb"), api::ErrorCode::kIoError);
+  EXPECT_FALSE(fs::exists(dir + "/a"));
+  ASSERT_EQ(code({triangle, triangle}, dir + "/a", "glb"), api::ErrorCode::kOk);
+  EXPECT_TRUE(fs::exists(dir + "/a/frame_0001.glb"));
+  EXPECT_EQ(code({triangle}, dir + "/a", "glb"), api::ErrorCode::kIoError);  // exists, no overwrite
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "app/cli/commands.h"
 #include "app/common/exit_codes.h"
+#include "edmc/version.h"
 
 namespace {
 
@@ -16,15 +17,16 @@ const char kUsage[] =
     "\n"
     "commands:\n"
     "  encode INPUT -o OUT.edm     code a sequence (folder, printf pattern or mesh file)\n"
-    "  decode IN.edm -o OUTDIR     write every frame as frame_0000.obj ...\n"
+    "  decode IN.edm -o OUTDIR     write every frame as frame_0000.obj ... (--format obj|ply|drc|glb)\n"
     "  eval SOURCE DECODED         distortion and rate (DECODED: folder, pattern or .edm); --mpeg: D1/D2\n"
-    "  info IN.edm                 header, GoFs, frame types and sizes\n"
+    "  info IN.edm                 header, GoFs, frame types and sizes (--json)\n"
     "  concat A.edm B.edm -o OUT   join shards encoded from consecutive frame ranges\n"
     "  bdrate A.csv B.csv          Bjontegaard delta rate and PSNR between two RD curves\n"
     "  bench [options]             rate-distortion and speed tables (needs ../shared/data)\n"
     "\n"
-    "'edmc <command> --help' describes each. Exit codes: 0 ok, 1 usage, 2 bad input,\n"
-    "3 corrupt or unsupported stream, 4 cannot write output, 5 cancelled, 6 internal error.\n";
+    "'edmc <command> --help' describes each; 'edmc --version' prints the version. Exit codes: 0 ok,\n"
+    "1 usage, 2 bad input, 3 corrupt or unsupported stream, 4 cannot write output, 5 cancelled,\n"
+    "6 internal error.\n";
 
 }  // namespace
 
@@ -33,6 +35,10 @@ int main(int argc, char** argv) {
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? kExitUsage : kExitOk;
+  }
+  if (!std::strcmp(argv[1], "--version") || !std::strcmp(argv[1], "-V")) {
+    std::printf("edmc %s\n", EDMC_VERSION_STRING);  // the CMake project's version
+    return kExitOk;
   }
   struct Command { const char* name; int (*run)(int, char**); };
   const Command commands[] = {{"encode", RunEncode}, {"decode", RunDecode}, {"eval", RunEval},

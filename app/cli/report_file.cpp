@@ -1,0 +1,24 @@
+#include "app/cli/report_file.h"
+
+#include <cstdio>
+
+#include "codec/core/file_util.h"
+#include "codec/export/output_folder.h"
+
+namespace edmc::cli {
+
+Status CheckReportTarget(const std::string& target, bool overwrite) {
+  if (target.empty() || target == "-") return Status::Ok();
+  return CheckOutputFile(target, overwrite);
+}
+
+Status WriteReport(const std::string& target, const std::string& text, bool overwrite) {
+  if (target.empty()) return Status::Ok();
+  if (target == "-") {
+    if (std::fputs(text.c_str(), stdout) < 0 || std::fflush(stdout) != 0) return IoError("cannot write to stdout");
+    return Status::Ok();
+  }
+  return WriteFileAtomic(target, text, overwrite);
+}
+
+}  // namespace edmc::cli

@@ -6,8 +6,10 @@
 #include <optional>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "app/cli/commands.h"
-#include "codec/export/output_folder.h"
+#include "app/cli/report_file.h"
 #include "app/common/args.h"
 #include "app/common/exit_codes.h"
 #include "codec/core/file_util.h"
@@ -28,14 +30,16 @@ CommandSpec BdrateSpec() {
           "columns as Mbps at F frames per second instead (a constant factor: the BD-rate is the same).\n"
           "The quality column (dB, higher is better) is d1_psnr by default; --distortion COL takes an\n"
           "RMS error instead (e.g. rmse_seq_over_diag) as -20 log10(COL) dB. Interpolation: pchip, the\n"
-          "piecewise cubic of the JCT-VC/JVET common test conditions' sheets (default), or cubic,\n"
-          "VCEG-M33's single cubic.",
+          "piecewise cubic of the JCT-VC/JVET common test conditions' sheets (default), cubic,\n"
+          "VCEG-M33's single cubic, or akima (Akima's spline, as scipy and the bjontegaard package).\n"
+          "When the curves share less than 75 % of their quality (or log-rate) interval, a warning goes\n"
+          "to stderr and into the JSON's \"warning\": the delta then rests on extrapolated shape.",
           2,
           {{"--rate", "", "COL", "rate column (default bpvf)"},
            {"--fps", "", "F", "rate in Mbps from the bits and frames columns at F frames per second"},
            {"--quality", "", "COL", "quality column in dB (default d1_psnr)"},
            {"--distortion", "", "COL", "an RMS error column, used as -20 log10(COL) dB"},
-           {"--method", "", "pchip|cubic", "interpolation (default pchip)"},
+           {"--method", "", "pchip|cubic|akima", "interpolation (default pchip)"},
            {"--json", "", "FILE|-", "also write the result as JSON (- for stdout)"},
            {"--yes", "-y", "", "overwrite an existing JSON file"}}};
 }
@@ -145,19 +149,29 @@ std::string Summary(const BdResult& r, const Axes& axes, const std::string& meth
 }
 
 std::string Json(const BdResult& r, const Axes& axes, const std::string& method) {
-  auto number = [](const std::optional<double>& v) {
-    char b[64];
-    return v ? (std::snprintf(b, sizeof b, "%.9g", *v), std::string(b)) : std::string("null");
-  };
-  char buf[1024];
-  std::snprintf(buf, sizeof buf,
-                "{\"bd_rate_percent\": %s, \"bd_psnr_db\": %s, \"method\": \"%s\", \"rate\": \"%s\", "
-                "\"quality\": \"%s\", \"distortion\": %s, \"quality_lo\": %.9g, \"quality_hi\": %.9g, "
-                "\"rate_lo\": %.9g, \"rate_hi\": %.9g}\n",
-                number(r.rate_percent).c_str(), number(r.quality_delta).c_str(), method.c_str(),
-                axes.fps > 0 ? "mbps" : axes.rate.c_str(), axes.quality.c_str(), axes.distortion ? "true" : "false",
-                r.quality_lo, r.quality_hi, r.rate_lo, r.rate_hi);
-  return buf;
+  using Json = nlohmann::ordered_json;
+  auto number = [](const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); };
+  const Json j{{"bd_rate_percent", number(r.rate_percent)},
+               {"bd_psnr_db", number(r.quality_delta)},
+               {"method", method},
+               {"rate", axes.fps > 0 ? "mbps" : axes.rate},
+               {"quality", axes.quality},
+               {"distortion", axes.distortion},
+               {"quality_lo", r.quality_lo},
+               {"quality_hi", r.quality_hi},
+               {"rate_lo", r.rate_lo},
+               {"rate_hi", r.rate_hi},
+               {"quality_overlap", r.quality_overlap},
+               {"rate_overlap", r.rate_overlap},
+               {"warning", r.warning.empty() ? Json(nullptr) : Json(r.warning)}};
+  return j.dump(2) + "\n";
+}
+
+Expected<BdMethod> Method(const std::string& name) {
+  if (name == "pchip") return BdMethod::kPchip;
+  if (name == "cubic") return BdMethod::kCubic;
+  if (name == "akima") return BdMethod::kAkima;
+  return UsageError("--method expects pchip, cubic or akima (got '" + name + "')");
 }
 
 }  // namespace
@@ -177,21 +191,20 @@ int RunBdrate(int argc, char** argv) {
   if (args->has("--fps") && args->has("--rate")) return Fail(UsageError("give --rate or --fps, not both"));
   axes.fps = *fps;
   const std::string method = args->get("--method", "pchip");
-  if (method != "pchip" && method != "cubic") return Fail(UsageError("--method expects pchip or cubic"));
+  Expected<BdMethod> bd_method = Method(method);
+  if (!bd_method.ok()) return Fail(bd_method.status());
   const std::string json = args->get("--json");
-  if (!json.empty() && json != "-")
-    if (Status s = CheckOutputFile(json, args->has("--yes")); !s.ok()) return Fail(s);
+  if (Status s = CheckReportTarget(json, args->has("--yes")); !s.ok()) return Fail(s);
 
   Expected<std::vector<RdPoint>> anchor = ReadCurve(args->positionals()[0], axes);
   if (!anchor.ok()) return Fail(anchor.status());
   Expected<std::vector<RdPoint>> test = ReadCurve(args->positionals()[1], axes);
   if (!test.ok()) return Fail(test.status());
-  Expected<BdResult> r = Bjontegaard(*anchor, *test, method == "cubic" ? BdMethod::kCubic : BdMethod::kPchip);
+  Expected<BdResult> r = Bjontegaard(*anchor, *test, *bd_method);
   if (!r.ok()) return Fail(r.status());
+  if (!r->warning.empty()) std::fprintf(stderr, "edmc: warning: %s\n", r->warning.c_str());
   if (json != "-") std::fputs(Summary(*r, axes, method, anchor->size(), test->size()).c_str(), stdout);
-  if (json == "-") std::fputs(Json(*r, axes, method).c_str(), stdout);
-  else if (!json.empty())
-    if (Status s = WriteFileAtomic(json, Json(*r, axes, method), args->has("--yes")); !s.ok()) return Fail(s);
+  if (Status s = WriteReport(json, Json(*r, axes, method), args->has("--yes")); !s.ok()) return Fail(s);
   return kExitOk;
 }
 

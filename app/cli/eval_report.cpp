@@ -3,6 +3,8 @@
 #include <cstdarg>
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 namespace edmc::cli {
 
 namespace {
@@ -16,9 +18,9 @@ std::string Format(const char* fmt, ...) {
   return buf;
 }
 
-char TypeOf(const FrameEvaluation& f, const SequenceEvaluation& e) {
-  return e.bits ? FrameTypeLetter(f.info.type) : '-';
-}
+// A frame of a stream has bits of its own; one read from files (even with an external rate,
+// eval --bits) has no type.
+char TypeOf(const FrameEvaluation& f) { return f.info.bits ? FrameTypeLetter(f.info.type) : '-'; }
 
 // D1/D2 per frame, as pc_error prints them: both directions' MSE, the symmetric (larger) one and
 // its PSNR.
@@ -38,15 +40,33 @@ std::string MpegTable(const SequenceEvaluation& e) {
   return out;
 }
 
-std::string MpegJsonFrame(const FrameEvaluation& f) {
-  if (!f.mpeg) return "";
-  const MpegFrameError& d = *f.mpeg;
-  return Format(", \"source_points\": %llu, \"decoded_points\": %llu, \"d1_mse_source_to_decoded\": %.9g, "
-                "\"d1_mse_decoded_to_source\": %.9g, \"d1_mse\": %.9g, \"d1_psnr\": %.9g, \"d2_mse_source_to_decoded\": %.9g, "
-                "\"d2_mse_decoded_to_source\": %.9g, \"d2_mse\": %.9g, \"d2_psnr\": %.9g",
-                (unsigned long long)d.source_to_decoded.points, (unsigned long long)d.decoded_to_source.points,
-                d.source_to_decoded.d1, d.decoded_to_source.d1, d.d1_mse, d.d1_psnr, d.source_to_decoded.d2,
-                d.decoded_to_source.d2, d.d2_mse, d.d2_psnr);
+using Json = nlohmann::ordered_json;
+
+void AddMpeg(const MpegFrameError& d, Json& j) {
+  j["source_points"] = d.source_to_decoded.points;
+  j["decoded_points"] = d.decoded_to_source.points;
+  j["d1_mse_source_to_decoded"] = d.source_to_decoded.d1;
+  j["d1_mse_decoded_to_source"] = d.decoded_to_source.d1;
+  j["d1_mse"] = d.d1_mse;
+  j["d1_psnr"] = d.d1_psnr;
+  j["d2_mse_source_to_decoded"] = d.source_to_decoded.d2;
+  j["d2_mse_decoded_to_source"] = d.decoded_to_source.d2;
+  j["d2_mse"] = d.d2_mse;
+  j["d2_psnr"] = d.d2_psnr;
+}
+
+Json FrameJson(const FrameEvaluation& f) {
+  Json j{{"frame", f.info.index},
+         {"type", std::string(1, TypeOf(f))},
+         {"bits", f.info.bits},
+         {"vertices", f.info.source_vertices},
+         {"decoded_vertices", f.decoded_vertices},
+         {"rms_source_to_decoded", f.error.rms_source_to_decoded},
+         {"rms_decoded_to_source", f.error.rms_decoded_to_source},
+         {"rms_sym", f.error.rms_sym},
+         {"hausdorff", f.error.hausdorff}};
+  if (f.mpeg) AddMpeg(*f.mpeg, j);
+  return j;
 }
 
 }  // namespace
@@ -57,7 +77,7 @@ std::string EvalTable(const SequenceEvaluation& e) {
   std::string out =
       " frame type       bits  src_verts  dec_verts  source_to_decoded  decoded_to_source     rms_sym   hausdorff\n";
   for (const FrameEvaluation& f : e.frames)
-    out += Format("%6u    %c %10llu %10u %10u %18.4e %18.4e %11.4e %11.4e\n", f.info.index, TypeOf(f, e),
+    out += Format("%6u    %c %10llu %10u %10u %18.4e %18.4e %11.4e %11.4e\n", f.info.index, TypeOf(f),
                   (unsigned long long)f.info.bits, f.info.source_vertices, f.decoded_vertices, f.error.rms_source_to_decoded,
                   f.error.rms_decoded_to_source, f.error.rms_sym, f.error.hausdorff);
   if (e.mpeg) out += MpegTable(e);
@@ -73,27 +93,27 @@ std::string EvalTable(const SequenceEvaluation& e) {
 
 std::string EvalJson(const SequenceEvaluation& e) {
   const SequenceError& s = e.summary;
-  std::string out = "{\n";
-  out += Format("  \"frames\": %zu,\n  \"source_vertices\": %llu,\n  \"bits\": %llu,\n  \"bpvf\": %.9g,\n",
-                e.frames.size(), (unsigned long long)e.source_vertices, (unsigned long long)e.bits, e.bpvf());
-  out += Format("  \"diag\": %.9g,\n  \"rmse_seq\": %.9g,\n  \"rmse_seq_over_diag\": %.9g,\n", s.diag, s.rmse_seq,
-                s.rmse_seq_over_diag);
-  out += Format("  \"hausdorff\": %.9g,\n  \"hausdorff_over_diag\": %.9g,\n", s.hausdorff, s.hausdorff_over_diag);
-  if (e.mpeg)
-    out += Format("  \"peak\": %.9g,\n  \"grid_size\": %d,\n  \"d1_psnr\": %.9g,\n  \"d2_psnr\": %.9g,\n"
-                  "  \"d1_mse\": %.9g,\n  \"d2_mse\": %.9g,\n",
-                  e.mpeg->peak, e.mpeg->grid_size, e.mpeg->d1_psnr, e.mpeg->d2_psnr, e.mpeg->d1_mse, e.mpeg->d2_mse);
-  out += "  \"per_frame\": [\n";
-  for (size_t i = 0; i < e.frames.size(); ++i) {
-    const FrameEvaluation& f = e.frames[i];
-    out += Format("    {\"frame\": %u, \"type\": \"%c\", \"bits\": %llu, \"vertices\": %u, \"decoded_vertices\": %u, "
-                  "\"rms_source_to_decoded\": %.9g, \"rms_decoded_to_source\": %.9g, \"rms_sym\": %.9g, \"hausdorff\": %.9g",
-                  f.info.index, TypeOf(f, e), (unsigned long long)f.info.bits, f.info.source_vertices,
-                  f.decoded_vertices, f.error.rms_source_to_decoded, f.error.rms_decoded_to_source, f.error.rms_sym,
-                  f.error.hausdorff);
-    out += MpegJsonFrame(f) + (i + 1 < e.frames.size() ? "},\n" : "}\n");
+  Json j{{"frames", e.frames.size()},
+         {"source_vertices", e.source_vertices},
+         {"bits", e.bits},
+         {"bpvf", e.bpvf()},
+         {"diag", s.diag},
+         {"rmse_seq", s.rmse_seq},
+         {"rmse_seq_over_diag", s.rmse_seq_over_diag},
+         {"hausdorff", s.hausdorff},
+         {"hausdorff_over_diag", s.hausdorff_over_diag}};
+  if (e.mpeg) {
+    j["peak"] = e.mpeg->peak;
+    j["grid_size"] = e.mpeg->grid_size;
+    j["d1_psnr"] = e.mpeg->d1_psnr;
+    j["d2_psnr"] = e.mpeg->d2_psnr;
+    j["d1_mse"] = e.mpeg->d1_mse;
+    j["d2_mse"] = e.mpeg->d2_mse;
   }
-  return out + "  ]\n}\n";
+  Json frames = Json::array();
+  for (const FrameEvaluation& f : e.frames) frames.push_back(FrameJson(f));
+  j["per_frame"] = std::move(frames);
+  return j.dump(2) + "\n";
 }
 
 std::string EvalCsv(const SequenceEvaluation& e) {
@@ -103,7 +123,7 @@ std::string EvalCsv(const SequenceEvaluation& e) {
            "d2_mse_source_to_decoded,d2_mse_decoded_to_source,d2_mse,d2_psnr";
   out += "\n";
   for (const FrameEvaluation& f : e.frames) {
-    out += Format("%u,%c,%llu,%u,%u,%.9g,%.9g,%.9g,%.9g", f.info.index, TypeOf(f, e),
+    out += Format("%u,%c,%llu,%u,%u,%.9g,%.9g,%.9g,%.9g", f.info.index, TypeOf(f),
                   (unsigned long long)f.info.bits, f.info.source_vertices, f.decoded_vertices, f.error.rms_source_to_decoded,
                   f.error.rms_decoded_to_source, f.error.rms_sym, f.error.hausdorff);
     if (const auto& d = f.mpeg)

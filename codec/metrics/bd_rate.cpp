@@ -31,9 +31,57 @@ double HermiteIntegral(double t, double y0, double y1, double hd0, double hd1) {
 // An interpolant y(x) of a curve, and its integral over [a, b].
 using Integral = std::function<double(double a, double b)>;
 
-Integral PchipIntegral(const std::vector<double>& x, const std::vector<double>& y) {
-  const Pchip p(x, y);
+template <typename Spline>
+Integral SplineIntegral(const std::vector<double>& x, const std::vector<double>& y) {
+  const Spline p(x, y);
   return [p](double a, double b) { return p.Integral(a, b); };
+}
+
+std::vector<double> PchipSlopes(const std::vector<double>& x, const std::vector<double>& y) {
+  const size_t n = x.size();
+  std::vector<double> d(n, 0);
+  if (n < 2) return d;
+  std::vector<double> h(n - 1), m(n - 1);  // interval widths and secant slopes
+  for (size_t k = 0; k + 1 < n; ++k) {
+    h[k] = x[k + 1] - x[k];
+    m[k] = (y[k + 1] - y[k]) / h[k];
+  }
+  if (n == 2) return {m[0], m[0]};
+  // Interior: the weighted harmonic mean of the neighbouring secants, zero at a local extremum.
+  for (size_t k = 1; k + 1 < n; ++k) {
+    if (m[k - 1] * m[k] <= 0) continue;
+    const double w1 = 2 * h[k] + h[k - 1], w2 = h[k] + 2 * h[k - 1];
+    d[k] = (w1 + w2) / (w1 / m[k - 1] + w2 / m[k]);
+  }
+  d[0] = EndSlope(h[0], h[1], m[0], m[1]);
+  d[n - 1] = EndSlope(h[n - 2], h[n - 3], m[n - 2], m[n - 3]);
+  return d;
+}
+
+// Akima's slopes, as scipy's Akima1DInterpolator computes them: the secants s[2..n] padded with
+// two linear extrapolations at each end; at point i the mean of s[i+1] and s[i+2] weighted by
+// |s[i+3] - s[i+2]| and |s[i+1] - s[i]|, or (s[i] + s[i+3]) / 2 when both weights vanish.
+std::vector<double> AkimaSlopes(const std::vector<double>& x, const std::vector<double>& y) {
+  const size_t n = x.size();
+  if (n < 2) return std::vector<double>(n, 0);
+  std::vector<double> s(n + 3);
+  for (size_t k = 0; k + 1 < n; ++k) s[k + 2] = (y[k + 1] - y[k]) / (x[k + 1] - x[k]);
+  s[1] = 2 * s[2] - s[3 < n + 1 ? 3 : 2];
+  s[0] = 2 * s[1] - s[2];
+  s[n + 1] = 2 * s[n] - s[n - 1 >= 2 ? n - 1 : n];
+  s[n + 2] = 2 * s[n + 1] - s[n];
+  std::vector<double> w1(n), w2(n);
+  double largest = 0;
+  for (size_t i = 0; i < n; ++i) {
+    w1[i] = std::abs(s[i + 3] - s[i + 2]);
+    w2[i] = std::abs(s[i + 1] - s[i]);
+    largest = std::max(largest, w1[i] + w2[i]);
+  }
+  std::vector<double> d(n);
+  for (size_t i = 0; i < n; ++i)
+    d[i] = w1[i] + w2[i] > 1e-9 * largest ? (w1[i] * s[i + 1] + w2[i] * s[i + 2]) / (w1[i] + w2[i])
+                                          : 0.5 * (s[i] + s[i + 3]);
+  return d;
 }
 
 // VCEG-M33: the least-squares cubic through the points (exact through 4), integrated exactly.
@@ -80,35 +128,37 @@ Expected<double> MeanGap(const std::vector<double>& xa, const std::vector<double
   *lo = std::max(xa.front(), xt.front());
   *hi = std::min(xa.back(), xt.back());
   if (!(*hi > *lo)) return BadInput("the curves share no interval");
-  auto make = method == BdMethod::kPchip ? PchipIntegral : CubicIntegral;
+  auto make = method == BdMethod::kPchip   ? SplineIntegral<Pchip>
+              : method == BdMethod::kAkima ? SplineIntegral<Akima>
+                                           : CubicIntegral;
   return (make(xt, yt)(*lo, *hi) - make(xa, ya)(*lo, *hi)) / (*hi - *lo);
+}
+
+// The shared interval [lo, hi] over the longer of the two curves' intervals (x sorted).
+double Overlap(const std::vector<double>& xa, const std::vector<double>& xt, double lo, double hi) {
+  const double longer = std::max(xa.back() - xa.front(), xt.back() - xt.front());
+  return hi > lo && longer > 0 ? (hi - lo) / longer : 0;
+}
+
+std::string Percent(double fraction) { return std::to_string(int(std::floor(100 * fraction + 1e-9))) + " %"; }
+
+std::string OverlapWarning(const BdResult& r) {
+  std::string out;
+  if (r.rate_percent && r.quality_overlap < kMinBdOverlap)
+    out = "BD-rate: the curves share only " + Percent(r.quality_overlap) + " of their quality interval";
+  if (r.quality_delta && r.rate_overlap < kMinBdOverlap)
+    out += std::string(out.empty() ? "" : "; ") + "BD-PSNR: the curves share only " + Percent(r.rate_overlap) +
+           " of their log-rate interval";
+  if (!out.empty()) out += " (under " + Percent(kMinBdOverlap) + ": the delta extrapolates; add RD points)";
+  return out;
 }
 
 }  // namespace
 
-Pchip::Pchip(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)), d_(x_.size(), 0) {
-  const size_t n = x_.size();
-  if (n < 2) return;
-  std::vector<double> h(n - 1), m(n - 1);  // interval widths and secant slopes
-  for (size_t k = 0; k + 1 < n; ++k) {
-    h[k] = x_[k + 1] - x_[k];
-    m[k] = (y_[k + 1] - y_[k]) / h[k];
-  }
-  if (n == 2) {
-    d_[0] = d_[1] = m[0];
-    return;
-  }
-  // Interior: the weighted harmonic mean of the neighbouring secants, zero at a local extremum.
-  for (size_t k = 1; k + 1 < n; ++k) {
-    if (m[k - 1] * m[k] <= 0) continue;
-    const double w1 = 2 * h[k] + h[k - 1], w2 = h[k] + 2 * h[k - 1];
-    d_[k] = (w1 + w2) / (w1 / m[k - 1] + w2 / m[k]);
-  }
-  d_[0] = EndSlope(h[0], h[1], m[0], m[1]);
-  d_[n - 1] = EndSlope(h[n - 2], h[n - 3], m[n - 2], m[n - 3]);
-}
+Pchip::Pchip(std::vector<double> x, std::vector<double> y) : HermiteSpline(x, y, PchipSlopes(x, y)) {}
+Akima::Akima(std::vector<double> x, std::vector<double> y) : HermiteSpline(x, y, AkimaSlopes(x, y)) {}
 
-double Pchip::operator()(double x) const {
+double HermiteSpline::operator()(double x) const {
   const size_t k = std::min<size_t>(x_.size() - 2, size_t(std::max<ptrdiff_t>(
                                       0, std::upper_bound(x_.begin(), x_.end(), x) - x_.begin() - 1)));
   const double h = x_[k + 1] - x_[k], t = (x - x_[k]) / h, t2 = t * t, t3 = t2 * t;
@@ -116,7 +166,7 @@ double Pchip::operator()(double x) const {
          h * d_[k + 1] * (t3 - t2);
 }
 
-double Pchip::Integral(double a, double b) const {
+double HermiteSpline::Integral(double a, double b) const {
   double sum = 0;
   for (size_t k = 0; k + 1 < x_.size(); ++k) {
     const double lo = std::max(a, x_[k]), hi = std::min(b, x_[k + 1]);
@@ -150,6 +200,9 @@ Expected<BdResult> Bjontegaard(const std::vector<RdPoint>& anchor, const std::ve
     return BadInput(r.rate_missing + ", nor a rate interval" + r.quality_missing.substr(r.quality_missing.find(" (")));
   r.rate_lo = std::pow(10.0, log_lo);
   r.rate_hi = std::pow(10.0, log_hi);
+  r.quality_overlap = Overlap(a.quality, t.quality, r.quality_lo, r.quality_hi);
+  r.rate_overlap = Overlap(a.log_rate, t.log_rate, log_lo, log_hi);
+  r.warning = OverlapWarning(r);
   return r;
 }
 

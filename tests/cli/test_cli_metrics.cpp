@@ -157,7 +157,7 @@ TEST(CliMetrics, BdrateRefusals) {
   EXPECT_NE(r.output.find("ragged.csv:3"), std::string::npos) << r.output;
   EXPECT_EQ(Edmc("bdrate " + dir + "/a.csv " + dir + "/missing.csv").code, 2);
   EXPECT_EQ(Edmc("bdrate " + dir + "/a.csv " + dir + "/b.csv --quality d1_psnr --distortion rmse").code, 1);
-  EXPECT_EQ(Edmc("bdrate " + dir + "/a.csv " + dir + "/b.csv --method akima").code, 1);
+  EXPECT_EQ(Edmc("bdrate " + dir + "/a.csv " + dir + "/b.csv --method spline").code, 1);
   EXPECT_EQ(Edmc("bdrate " + dir + "/a.csv").code, 1);
 }
 

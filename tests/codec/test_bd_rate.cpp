@@ -98,6 +98,38 @@ TEST(BdRate, PchipIsShapePreservingAndExactOnLines) {
   EXPECT_NEAR(bent.slopes()[1], 27.0 / 19, 1e-12);
 }
 
+TEST(BdRate, AkimaSlopesAreAkimasAndExactOnLines) {
+  // Secants 1, 0, 1, 1.5, extended by 2, 3 before and 2, 2.5 after. At x = 1: weights
+  // |1 - 0| and |1 - 2|, so (1 + 0) / 2; the values scipy 1.10's Akima1DInterpolator gives.
+  const Akima a({0, 1, 3, 4, 6}, {0, 1, 1, 2, 5});
+  const std::vector<double> expected = {1.5, 0.5, 2.0 / 3, 4.0 / 3, 1.75};
+  for (size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(a.slopes()[i], expected[i], 1e-12) << i;
+  EXPECT_NEAR(a(2.2), 0.904, 1e-12);
+  EXPECT_NEAR(a.Integral(0.5, 5.5), 8.378797743055557, 1e-12);
+  for (double x : {0.0, 1.0, 3.0, 4.0, 6.0}) EXPECT_NEAR(a(x), Pchip({0, 1, 3, 4, 6}, {0, 1, 1, 2, 5})(x), 1e-12);
+  const Akima line({0, 1, 3, 4}, {1, 3, 7, 9});
+  EXPECT_NEAR(line(2.5), 6.0, 1e-12);
+  EXPECT_NEAR(line.Integral(0.5, 3.5), 15.0, 1e-12);
+}
+
+TEST(BdRate, OverlapIsTheSharedPartOfTheLongerInterval) {
+  Expected<BdResult> same = Bjontegaard(kAnchor, kAnchor);
+  ASSERT_TRUE(same.ok());
+  EXPECT_EQ(same->quality_overlap, 1.0);
+  EXPECT_EQ(same->rate_overlap, 1.0);
+  EXPECT_TRUE(same->warning.empty());
+  // The anchor's quality shifted up by 3/4 of its span: a quarter shared; BD-PSNR's rates all shared.
+  std::vector<RdPoint> up = kAnchor;
+  const double span = kAnchor.front().quality - kAnchor.back().quality;
+  for (RdPoint& p : up) p.quality += 0.75 * span;
+  Expected<BdResult> r = Bjontegaard(kAnchor, up);
+  ASSERT_TRUE(r.ok());
+  EXPECT_NEAR(r->quality_overlap, 0.25, 1e-12);
+  EXPECT_EQ(r->rate_overlap, 1.0);
+  EXPECT_NE(r->warning.find("BD-rate: the curves share only 25 % of their quality interval"), std::string::npos) << r->warning;
+  EXPECT_EQ(r->warning.find("BD-PSNR"), std::string::npos) << r->warning;
+}
+
 TEST(BdRate, EachDeltaNeedsOnlyItsOwnOverlap) {
   // A test curve far cheaper than the anchor, over the same qualities (edmc against Draco on
   // samba): BD-rate exists (equal quality), BD-PSNR does not (no rate both curves reach).

@@ -4,6 +4,10 @@
 # libFuzzer and sanitizer runtimes) build the fuzz harnesses (scripts/fuzz.sh). pybind11-dev and
 # python3-dev build the Python module; numpy and pytest run its tests; scipy runs the independent
 # D1/D2 checker (scripts/mpeg_check.py). They belong to /usr/bin/python3, which the build uses.
+# libtinygltf-dev and nlohmann-json3-dev (header-only) write glTF export and the CLI's JSON;
+# node and npm run the Khronos glTF-Validator in a test (tests/export/gltf_validator.sh, which
+# installs the validator from npm into the build tree): Debian's nodejs and npm are installed
+# only when no npm is on PATH, since a NodeSource node (which bundles npm) conflicts with them.
 set -euo pipefail
 
 PACKAGES=(
@@ -15,12 +19,15 @@ PACKAGES=(
   xvfb xauth fonts-dejavu-core parallel ffmpeg
   clang-14 libclang-rt-14-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-scipy
+  libtinygltf-dev nlohmann-json3-dev
 )
 
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+
+command -v npm >/dev/null || missing+=(nodejs npm)
 
 if ((${#missing[@]})); then
   SUDO=""

@@ -1,22 +1,14 @@
 #include "app/cli/eval_report.h"
 
-#include <cstdarg>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
 
+#include "app/cli/report_file.h"
+
 namespace edmc::cli {
 
 namespace {
-
-std::string Format(const char* fmt, ...) {
-  char buf[512];
-  va_list ap;
-  va_start(ap, fmt);
-  std::vsnprintf(buf, sizeof buf, fmt, ap);
-  va_end(ap);
-  return buf;
-}
 
 // A frame of a stream has bits of its own; one read from files (even with an external rate,
 // eval --bits) has no type.

@@ -1,5 +1,6 @@
 #include "app/cli/report_file.h"
 
+#include <cstdarg>
 #include <cstdio>
 
 #include "codec/core/file_util.h"
@@ -19,6 +20,15 @@ Status WriteReport(const std::string& target, const std::string& text, bool over
     return Status::Ok();
   }
   return WriteFileAtomic(target, text, overwrite);
+}
+
+std::string Format(const char* fmt, ...) {
+  char buf[512];
+  va_list ap;
+  va_start(ap, fmt);
+  std::vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  return buf;
 }
 
 }  // namespace edmc::cli

@@ -13,4 +13,7 @@ Status CheckReportTarget(const std::string& target, bool overwrite);
 // Nothing for "", stdout for "-", else WriteFileAtomic.
 Status WriteReport(const std::string& target, const std::string& text, bool overwrite);
 
+// printf into a string, for the lines of a report's table (at most 511 characters).
+std::string Format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+
 }  // namespace edmc::cli

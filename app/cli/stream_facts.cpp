@@ -1,24 +1,16 @@
 #include "app/cli/stream_facts.h"
 
-#include <cstdarg>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
+
+#include "app/cli/report_file.h"
 
 namespace edmc::cli {
 
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-std::string Format(const char* fmt, ...) {
-  char buf[512];
-  va_list ap;
-  va_start(ap, fmt);
-  std::vsnprintf(buf, sizeof buf, fmt, ap);
-  va_end(ap);
-  return buf;
-}
 
 const NodeSet* FindSet(const StreamContent& s, uint32_t id) {
   for (const NodeSet& n : s.node_sets)

@@ -283,6 +283,8 @@ TEST(ApiExport, RefusesWithTheCodesOfTheCli) {
   EXPECT_EQ(code({triangle}, dir + "/a", "drc", bad_qp), api::ErrorCode::kUsage);
   EXPECT_EQ(code({}, dir + "/a", "glb"), api::ErrorCode::kBadInput);
   EXPECT_EQ(code({api::Frame{{0, 0, 0}, {0, 1, 2}}}, dir + "/a", "glb"), api::ErrorCode::kBadInput);  // index 1 of 1 vertex
+  EXPECT_EQ(code({api::Frame{{NAN, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}}}, dir + "/a", "drc"), api::ErrorCode::kBadInput);
+  EXPECT_EQ(code({api::Frame{{0, 0, 0, 1, 0, 0, 0, 1, 0}, {}}}, dir + "/a", "glb"), api::ErrorCode::kBadInput);  // no face
   EXPECT_EQ(code({triangle}, dir + "/no/a", "glb"), api::ErrorCode::kIoError);
   EXPECT_FALSE(fs::exists(dir + "/a"));
   ASSERT_EQ(code({triangle, triangle}, dir + "/a", "glb"), api::ErrorCode::kOk);

@@ -6,7 +6,8 @@ target_link_libraries(edmc_app_common PUBLIC edmc_codec PRIVATE edmc_warnings)
 # edmc: the command-line tool.
 file(GLOB EDMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(edmc ${EDMC_CLI_SOURCES})
-target_link_libraries(edmc PRIVATE edmc_app_common edmc_codec edmc_warnings)
+find_package(nlohmann_json 3.10 REQUIRED)  # the JSON reports (header-only)
+target_link_libraries(edmc PRIVATE edmc_app_common edmc_codec edmc_warnings nlohmann_json::nlohmann_json)
 
 if(EDMC_BUILD_STUDIO)
   add_subdirectory(studio)

@@ -13,13 +13,20 @@ file(GLOB_RECURSE EDMC_CODEC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 file(GLOB EDMC_API_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/api/*.cpp)
 configure_file(${CMAKE_SOURCE_DIR}/cmake/version.h.in ${CMAKE_BINARY_DIR}/include/edmc/version.h @ONLY)
 
+# Header-only, compiled into the library (nothing for a consumer to link): nlohmann-json (the
+# export manifest) and tinygltf (glTF export; its implementation is codec/export/tinygltf_impl.cpp).
+find_package(nlohmann_json 3.10 REQUIRED)
+find_path(EDMC_TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED DOC "tinygltf's header (Debian: libtinygltf-dev)")
+
 set(EDMC_CODEC_PRIVATE_DEPS draco::draco TBB::tbb meshoptimizer::meshoptimizer)
 add_library(edmc_codec_objects OBJECT ${EDMC_CODEC_SOURCES} ${EDMC_API_SOURCES})
 set_target_properties(edmc_codec_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(edmc_codec_objects PUBLIC
   ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/include)
-target_link_libraries(edmc_codec_objects PUBLIC Eigen3::Eigen Threads::Threads PRIVATE edmc_warnings ${EDMC_CODEC_PRIVATE_DEPS})
+target_link_libraries(edmc_codec_objects PUBLIC Eigen3::Eigen Threads::Threads PRIVATE edmc_warnings ${EDMC_CODEC_PRIVATE_DEPS}
+                      nlohmann_json::nlohmann_json)
+target_include_directories(edmc_codec_objects SYSTEM PRIVATE ${EDMC_TINYGLTF_INCLUDE_DIR})
 
 add_library(edmc_codec STATIC $<TARGET_OBJECTS:edmc_codec_objects>)
 target_include_directories(edmc_codec PUBLIC

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <iterator>
 
 #include "codec/core/file_util.h"
 #include "codec/export/gltf_export.h"

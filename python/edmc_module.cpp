@@ -413,4 +413,23 @@ PYBIND11_MODULE(_edmc, m) {
   m.def("write_frame", [](const std::string& path, const py::handle& vertices, const py::handle& faces, bool overwrite) {
     Check(WriteFrame(path, ToFrame(vertices, faces, 0), overwrite));
   });
+  // edmc.export: the frames as `edmc decode --format` writes them (include/edmc/export_frames.h).
+  m.def("export_frames", [](const py::sequence& frames, const std::string& folder, const std::string& format,
+                            py::dict opts) {
+    ExportOptions o;
+    for (auto item : opts) {
+      const std::string k = py::str(item.first);
+      if (k == "draco_qp") o.draco_qp = item.second.cast<int>();
+      else if (k == "draco_level") o.draco_level = item.second.cast<int>();
+      else if (k == "glb_draco") o.glb_draco = item.second.cast<bool>();
+      else if (k == "manifest") o.manifest = item.second.cast<bool>();
+      else if (k == "fps") o.fps = item.second.cast<double>();
+      else if (k == "first_index") o.first_index = item.second.cast<uint32_t>();
+      else if (k == "overwrite") o.overwrite = item.second.cast<bool>();
+      else throw py::type_error("edmc.export got an unexpected option '" + k + "'");
+    }
+    std::vector<Frame> f = ToFrames(frames);
+    py::gil_scoped_release nogil;
+    Check(ExportFrames(f, folder, format, o));
+  });
 }

@@ -25,7 +25,7 @@ from ._edmc import (BadInputError, CancelledError, CorruptStreamError, Error, In
 
 __version__ = _edmc.__version__
 __all__ = ["encode", "encode_options", "decode", "open", "Sequence", "DecodedFrame", "evaluate", "info", "read",
-           "write", "Error", "UsageError", "BadInputError", "CorruptStreamError", "OutputError", "CancelledError",
+           "write", "export", "Error", "UsageError", "BadInputError", "CorruptStreamError", "OutputError", "CancelledError",
            "InternalError"]
 
 # A decoded frame: unpacks as (vertices, faces, type), and has .vertices/.faces like a trimesh.
@@ -198,3 +198,16 @@ def read(path):
 def write(path, vertices, faces, overwrite=False):
     """Writes one frame as .obj or binary .ply (by extension), atomically."""
     _edmc.write_frame(os.fspath(path), vertices, faces, overwrite)
+
+
+def export(frames, folder, format="glb", *, draco_qp=11, draco_level=7, glb_draco=False, manifest=False, fps=30.0,
+           first_index=0, overwrite=False):
+    """Writes frames ((vertices, faces) pairs, decoded frames or mesh-shaped objects) to
+    folder/frame_%04d.<format> as `edmc decode --format` does: "obj", "ply", "drc" (Draco
+    bitstreams draco_decoder reads) or "glb" (glTF 2.0 binary; glb_draco: with
+    KHR_draco_mesh_compression); manifest=True also writes manifest.json at fps. All files appear
+    at once; a call that fails leaves none (docs/export.md)."""
+    opts = dict(draco_qp=draco_qp, draco_level=draco_level, glb_draco=glb_draco, manifest=manifest, fps=fps,
+                first_index=first_index, overwrite=overwrite)
+    _edmc.export_frames([_pair(f)[:2] if isinstance(f, tuple) else _pair(f) for f in frames], os.fspath(folder),
+                        format, opts)

@@ -255,3 +255,25 @@ def test_runs_the_installed_package():
     here = os.path.realpath(edmc.__file__)
     assert here.startswith(os.path.realpath(prefix) + os.sep), here
     assert os.path.exists(os.path.join(os.path.dirname(here), os.path.basename(edmc._edmc.__file__)))
+
+
+def test_export_writes_what_edmc_decode_format_writes(frames, tmp_path):
+    # edmc.export over decoded frames gives the files `edmc decode --format` gives, byte for byte
+    # (both go through ExportFrames), and refuses an unknown format with the CLI's usage error.
+    data = edmc.encode(frames, gof=4, nodes=40)
+    stream = tmp_path / "c.edm"
+    stream.write_bytes(data)
+    for fmt, extra in (("glb", ["--glb-draco"]), ("drc", []), ("ply", [])):
+        out_cli = tmp_path / ("cli_" + fmt)
+        code, _, err = cli("decode", str(stream), "-o", str(out_cli), "--format", fmt, *extra, "-q")
+        assert code == 0, err
+        out_py = tmp_path / ("py_" + fmt)
+        edmc.export(edmc.decode(data), out_py, fmt, glb_draco=bool(extra))
+        names = sorted(os.listdir(out_cli))
+        assert names == sorted(os.listdir(out_py)) and len(names) == len(frames)
+        for n in names:
+            assert (out_cli / n).read_bytes() == (out_py / n).read_bytes(), (fmt, n)
+    with pytest.raises(edmc.UsageError):
+        edmc.export(edmc.decode(data), tmp_path / "bad", "fbx")
+    with pytest.raises(TypeError):
+        edmc.export(edmc.decode(data), tmp_path / "bad2", "glb", colour=True)

@@ -130,6 +130,15 @@ void Camera::set_orbit(float yaw, float pitch, float distance) {
 
 glm::mat4 Camera::View() const { return glm::lookAt(Eye(), target_, up_); }
 
+float Camera::FovYFor(float aspect) const {
+  // A view narrower than kMinFitAspect (the halves of a split A | B column) sees at least that
+  // share of its height across: the figure a Fit framed by height shrinks instead of losing
+  // its arms at the sides.
+  if (!(aspect > 0.0f) || aspect >= kMinFitAspect) return fov_y_;
+  const float t = std::tan(0.5f * fov_y_) * kMinFitAspect / aspect;
+  return 2.0f * std::atan(t);
+}
+
 glm::mat4 Camera::Projection(float aspect) const {
   if (!(aspect > 0.0f) || !std::isfinite(aspect)) aspect = 1.0f;
   // Clip planes hug the scene sphere (with room for motion) for depth precision; the ratio
@@ -137,7 +146,7 @@ glm::mat4 Camera::Projection(float aspect) const {
   const float d = glm::length(Eye() - scene_center_);
   const float far_plane = d + 2.0f * scene_radius_;
   const float near_plane = std::max(d - 2.0f * scene_radius_, far_plane / 1000.0f);
-  return glm::perspective(fov_y_, aspect, near_plane, far_plane);
+  return glm::perspective(FovYFor(aspect), aspect, near_plane, far_plane);
 }
 
 Ray Camera::PixelRay(float x_px, float y_px, int width, int height) const {

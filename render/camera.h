@@ -47,6 +47,10 @@ class Camera {
   glm::mat4 View() const;
   // OpenGL clip conventions (depth -1..1). Near/far enclose the scene bounds.
   glm::mat4 Projection(float aspect) const;
+  // The vertical field of view Projection uses: fov_y(), widened for views narrower than
+  // kMinFitAspect so they show as much across as a view of that aspect would.
+  float FovYFor(float aspect) const;
+  static constexpr float kMinFitAspect = 0.5f;
   glm::vec3 Eye() const;
 
   // The ray through pixel (x, y) of a width x height view, origin at the top-left corner

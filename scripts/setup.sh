@@ -12,7 +12,7 @@ PACKAGES=(
   libmeshoptimizer-dev libstb-dev libglm-dev libtbb-dev
   libglfw3-dev libimgui-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev libopengl-dev libglx-dev libgl1-mesa-dri
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth fonts-dejavu-core parallel ffmpeg
+  xvfb xauth fonts-dejavu-core parallel ffmpeg nlohmann-json3-dev
   clang-14 libclang-rt-14-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-scipy
 )

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "app/studio/model.h"
+#include "app/studio/model_queries.h"
 #include "codec/core/parallel.h"
 #include "codec/geometry/point_index.h"
 
@@ -69,31 +70,84 @@ float DiffRange(const std::vector<float>& diff) {
   return float(NiceNearest(RobustMax(mag)));
 }
 
-void UpdateAbFrame(const CodingResult* a, const CodingResult* b, int t, uint64_t generation, const Mesh* source,
-                   AbFrame* ab) {
-  if (ab->generation == generation && ab->a == a && ab->b == b && (ab->frame == t || (ab->frame < 0 && ab->tried == t))) return;
-  *ab = AbFrame{};
-  ab->generation = generation, ab->a = a, ab->b = b, ab->tried = t;
-  if (!a || !b || t < 0 || t >= a->frame_count() || t >= b->frame_count()) return;
-  const EncodedFrame& fa = a->frames[size_t(t)];
-  const EncodedFrame& fb = b->frames[size_t(t)];
-  if (fa.vertex_error.size() != fa.mesh.vertex_count() || fb.vertex_error.size() != fb.mesh.vertex_count()) return;
-  ab->frame = t;
+namespace {
+
+// A's error minus B's in frame t, smoothed, on A's M'_t and (with the source) on the source;
+// false when either frame has no errors.
+bool FrameDiff(const CodingResult& a, const CodingResult& b, int t, const Mesh* source, AbFrame* ab) {
+  if (t < 0 || t >= a.frame_count() || t >= b.frame_count()) return false;
+  const EncodedFrame& fa = a.frames[size_t(t)];
+  const EncodedFrame& fb = b.frames[size_t(t)];
+  if (fa.vertex_error.size() != fa.mesh.vertex_count() || fb.vertex_error.size() != fb.mesh.vertex_count()) return false;
   ab->b_to_a = NearestVertices(fb.mesh, fa.mesh);
   ab->b_on_a = CarryOnto(fa.mesh, fb.mesh, ab->b_to_a, fb.vertex_error);
   std::vector<float> diff(ab->b_on_a.size());
   for (size_t v = 0; v < diff.size(); ++v) diff[v] = fa.vertex_error[v] - ab->b_on_a[v];
   ab->diff_decoded = SmoothOverRings(fa.mesh, std::move(diff), kDiffRings);
-  ab->range_decoded = DiffRange(ab->diff_decoded);
+  ab->diff_source.clear();
   const size_t u = size_t(t);
   // On the source both runs are measured at the same vertices: source_to_decoded, exact.
-  if (source && u < a->source_error.size() && u < b->source_error.size() &&
-      a->source_error[u].size() == b->source_error[u].size() && a->source_error[u].size() == source->vertex_count()) {
-    std::vector<float> d(a->source_error[u].size());
-    for (size_t v = 0; v < d.size(); ++v) d[v] = a->source_error[u][v] - b->source_error[u][v];
+  if (source && u < a.source_error.size() && u < b.source_error.size() &&
+      a.source_error[u].size() == b.source_error[u].size() && a.source_error[u].size() == source->vertex_count()) {
+    std::vector<float> d(a.source_error[u].size());
+    for (size_t v = 0; v < d.size(); ++v) d[v] = a.source_error[u][v] - b.source_error[u][v];
     ab->diff_source = SmoothOverRings(*source, std::move(d), kDiffRings);
-    ab->range_source = DiffRange(ab->diff_source);
   }
+  return true;
+}
+
+bool IsP(const CodingResult& r, int t) {
+  return t >= 0 && t < r.frame_count() && r.frames[size_t(t)].info.type != format::FrameType::kIntra;
+}
+
+}  // namespace
+
+int PairWorstPFrame(const CodingResult& a, const CodingResult& b) {
+  const int n = std::min(a.frame_count(), b.frame_count());
+  int best = -1, best_rank = -1;
+  double top = -1;
+  for (int t = 0; t < n; ++t) {
+    const int rank = int(IsP(a, t)) + int(IsP(b, t));  // P in both first, then P in either
+    if (rank == 0) continue;
+    const double e = std::max(FrameErrorOf(a, t), FrameErrorOf(b, t));
+    if (rank > best_rank || (rank == best_rank && e > top)) best = t, best_rank = rank, top = e;
+  }
+  return best;
+}
+
+void UpdateAbFrame(const CodingResult* a, const CodingResult* b, int t, uint64_t generation,
+                   const std::vector<Mesh>* sources, AbFrame* ab) {
+  if (ab->generation == generation && ab->a == a && ab->b == b && (ab->frame == t || (ab->frame < 0 && ab->tried == t))) return;
+  const bool same_pair = ab->generation == generation && ab->a == a && ab->b == b;
+  float pair_decoded = same_pair ? ab->pair_range_decoded : 0, pair_source = same_pair ? ab->pair_range_source : 0;
+  *ab = AbFrame{};
+  ab->generation = generation, ab->a = a, ab->b = b, ab->tried = t;
+  if (!a || !b) return;
+  auto source_of = [sources](int f) {
+    return sources && f >= 0 && size_t(f) < sources->size() ? &(*sources)[size_t(f)] : nullptr;
+  };
+  if (!same_pair) {
+    // The pair's range, once: the largest of the per-frame ranges over the pair's worst frames
+    // (its worst P-frame and each run's own worst P-frame), so the colours do not fade while
+    // the drift grows, and the same colour means the same difference in every frame.
+    std::vector<int> worst = {PairWorstPFrame(*a, *b), PairWorstPFrame(*a, *a), PairWorstPFrame(*b, *b)};
+    std::sort(worst.begin(), worst.end());
+    worst.erase(std::unique(worst.begin(), worst.end()), worst.end());
+    for (int w : worst)
+      if (FrameDiff(*a, *b, w, source_of(w), ab)) {
+        pair_decoded = std::max(pair_decoded, DiffRange(ab->diff_decoded));
+        pair_source = std::max(pair_source, DiffRange(ab->diff_source));
+      }
+  }
+  ab->pair_range_decoded = pair_decoded, ab->pair_range_source = pair_source;
+  if (!FrameDiff(*a, *b, t, source_of(t), ab)) {
+    ab->b_to_a.clear(), ab->b_on_a.clear(), ab->diff_decoded.clear(), ab->diff_source.clear();
+    return;
+  }
+  ab->frame = t;
+  ab->range_fixed = pair_decoded > 0;
+  ab->range_decoded = pair_decoded > 0 ? pair_decoded : DiffRange(ab->diff_decoded);
+  if (!ab->diff_source.empty()) ab->range_source = pair_source > 0 ? pair_source : DiffRange(ab->diff_source);
 }
 
 char Versus::winner() const {

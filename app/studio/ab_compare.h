@@ -28,7 +28,9 @@ struct AbFrame {
   std::vector<float> b_on_a;        // per vertex of A's M'_t: B's errors carried onto it (CarryOnto)
   std::vector<float> diff_decoded;  // per vertex of A's M'_t: A's error - B's (< 0: A is better), smoothed
   std::vector<float> diff_source;   // per source vertex: A's source_to_decoded - B's, smoothed
-  float range_decoded = 0, range_source = 0;  // DiffRange of each
+  float range_decoded = 0, range_source = 0;  // the range shown: the pair's (below), else DiffRange of each
+  float pair_range_decoded = 0, pair_range_source = 0;  // fixed once per pair, from its worst frames
+  bool range_fixed = false;  // the range shown is the pair's
   bool valid() const { return frame >= 0; }
 };
 
@@ -50,11 +52,17 @@ inline constexpr int kDiffRings = 4;
 // them grey). 0 without values.
 float DiffRange(const std::vector<float>& diff);
 
-// Brings `ab` up to date for frame t of the pair (a, b) (source: the source frame, for the
-// difference on it); clears it when either has no errors. The differences are smoothed over
-// kDiffRings rings.
-void UpdateAbFrame(const CodingResult* a, const CodingResult* b, int t, uint64_t generation, const Mesh* source,
-                   AbFrame* ab);
+// Brings `ab` up to date for frame t of the pair (a, b) (sources: the source frames, for the
+// difference on them); clears it when either has no errors. The differences are smoothed over
+// kDiffRings rings. Their range is fixed once per pair: the largest DiffRange over the pair's
+// worst P-frame and each run's own (a range chosen per frame made the difference fade while
+// the drift grew: +-0.0001 at frame 3, +-0.001 at 7-9 on dancer).
+void UpdateAbFrame(const CodingResult* a, const CodingResult* b, int t, uint64_t generation,
+                   const std::vector<Mesh>* sources, AbFrame* ab);
+
+// The frame to open a comparison on: a P-frame of both runs (else of either) where the larger
+// of their frame errors is largest; -1 without P-frames. (a, a): a run's own worst P-frame.
+int PairWorstPFrame(const CodingResult& a, const CodingResult& b);
 
 struct Versus {
   std::string name;  // "node 12" or "arms"

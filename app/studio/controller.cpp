@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 
+#include "app/studio/caption.h"
 #include "app/studio/jobs.h"
 #include "app/studio/recent.h"
 #include "app/studio/ui/format.h"
@@ -222,17 +223,6 @@ bool StartCompare(Model& model, Worker& worker, const std::string& a, const std:
 
 namespace {
 
-// The rate of Draco all-intra at `qp` on the sequence: an encode without measuring (the
-// expensive part), for the equal-rate search.
-Expected<double> DracoRate(const LoadedSequence& seq, EncoderSettings s, int qp, Progress& progress) {
-  s.intra_only = true;
-  s.iframe.qp = qp;
-  s.vertex_errors = false;
-  s.keep_frames = false;
-  EDMC_ASSIGN_OR_RETURN(EncodeResult r, EncodeSequence(seq.frames, s, &progress));
-  return r.bpvf();
-}
-
 // A and B from a job: listed, made the pair and compared on the pair's own scale.
 void ShowPair(Model& model, int a, const std::shared_ptr<const CodingResult>& b_result, const char* verb) {
   ApplyResult(model, b_result, verb, RunOrigin::kSweep);
@@ -243,59 +233,74 @@ void ShowPair(Model& model, int a, const std::shared_ptr<const CodingResult>& b_
 
 }  // namespace
 
-bool StartEqualRateDraco(Model& model, Worker& worker) {
+bool StartDracoPair(Model& model, Worker& worker, DracoMatch match) {
   const Run* a = model.runs.Find(model.runs.a);
+  const bool quality = match == DracoMatch::kQuality;
   if (!model.sequence || worker.busy() || !a || a->intra() || !(a->bpvf > 0)) return false;
+  if (quality && !(a->evaluated && a->rmse > 0)) return false;
   std::shared_ptr<const LoadedSequence> seq = model.sequence;
   const EncoderSettings base = a->settings;
-  const double target = a->bpvf;
+  const double target = quality ? a->rmse : a->bpvf;
   const int a_id = a->id;
   // Draco runs already listed are free probes.
   std::vector<std::pair<int, double>> known;
   std::map<int, int> run_at;  // qp -> listed Draco run
   for (const Run& r : model.runs.runs)
     if (r.intra() && r.settings.iframe.level == base.iframe.level && r.bpvf > 0 && r.evaluated)
-      known.push_back({r.settings.iframe.qp, r.bpvf}), run_at[r.settings.iframe.qp] = r.id;
+      known.push_back({r.settings.iframe.qp, quality ? r.rmse : r.bpvf}), run_at[r.settings.iframe.qp] = r.id;
   Worker* w = &worker;
   constexpr int kProbes = 5;
-  auto job = [&model, w, seq, base, target, a_id, known, run_at](Progress& progress, RunQueue& queue) {
+  const char* what = quality ? "Equal-quality Draco" : "Equal-rate Draco";
+  // Equal quality: Draco's error at A's qp is the I-frames' own, below A's (its P-frames drift):
+  // start one qp bit coarser. Equal rate: Draco at A's qp costs ~3x A's bits: start 3 bits lower.
+  const int start_qp = base.iframe.qp - (quality ? 1 : 3);
+  auto job = [&model, w, seq, base, target, a_id, known, run_at, quality, start_qp, what](Progress& progress,
+                                                                                        RunQueue& queue) {
     std::vector<std::pair<int, double>> probes = known;
     for (int i = 0; i < kProbes; ++i) {
-      const int qp = NextRateProbe(probes, target, base.iframe.qp - 3, 1, 20);
+      const int qp = quality ? NextQualityProbe(probes, target, start_qp, 1, 20)
+                             : NextRateProbe(probes, target, start_qp, 1, 20);
       if (qp < 0) break;
       w->SetStep(i, kProbes + 1);
-      Expected<double> rate = DracoRate(*seq, base, qp, progress);
-      if (!rate.ok()) return queue.Post([&model, st = rate.status()] { ReportFailure(model, "Equal-rate Draco", st); });
-      probes.push_back({qp, *rate});
+      Expected<DracoProbe> p = ProbeDraco(*seq, base, qp, quality, StudioMetricOptions(), progress);
+      if (!p.ok()) return queue.Post([&model, st = p.status(), what] { ReportFailure(model, what, st); });
+      probes.push_back({qp, quality ? p->rmse : p->bpvf});
     }
-    const auto best = *std::min_element(probes.begin(), probes.end(), [&](const auto& x, const auto& y) {
-      return std::abs(x.second - target) < std::abs(y.second - target);
-    });
+    const auto best = NearestProbe(probes, target, quality);
     w->SetStep(kProbes, kProbes + 1);
+    const DracoMatch match = quality ? DracoMatch::kQuality : DracoMatch::kRate;
     if (auto it = run_at.find(best.first); it != run_at.end())  // measured already: compare it
-      return queue.Post([&model, seq, a_id, b = it->second] {
-        if (model.sequence != seq) return;
+      return queue.Post([&model, seq, a_id, b = it->second, match, probes] {
+        if (model.sequence != seq || !model.runs.Find(a_id) || !model.runs.Find(b)) return;
         model.SetCompare(false);
         model.SetPair(a_id, b);
         model.SetCompare(true);
-        model.Info("Equal rate: Draco qp " + std::to_string(model.runs.Find(b)->settings.iframe.qp) + " was listed");
+        model.draco_pair = {a_id, b, match, probes};
+        model.Info(DracoPairText(model));
       });
     EncoderSettings s = base;
     s.intra_only = true;
     s.iframe.qp = best.first;
     Expected<CodingResult> r = EncodeJob(*seq, s, StudioMetricOptions(), progress, /*timed_decode=*/false);
     auto shared = r.ok() ? std::make_shared<const CodingResult>(std::move(*r)) : nullptr;
-    queue.Post([&model, seq, a_id, shared, status = r.status()] {
-      if (!shared) return ReportFailure(model, "Equal-rate Draco", status);
+    queue.Post([&model, seq, a_id, shared, status = r.status(), match, probes, what] {
+      if (!shared) return ReportFailure(model, what, status);
       if (model.sequence != seq || !model.runs.Find(a_id)) return;
-      ShowPair(model, a_id, shared, "Equal rate:");
+      ShowPair(model, a_id, shared, match == DracoMatch::kQuality ? "Equal quality:" : "Equal rate:");
+      model.draco_pair = {a_id, model.runs.b, match, probes};
+      model.Info(DracoPairText(model));
     });
   };
-  JobPlan plan = JobPlan::Of({JobPart::kCodeIntra}, kProbes);
+  // Quality probes are measured (METRO), rate probes only coded.
+  JobPlan plan = JobPlan::Of(quality ? std::vector<JobPart>{JobPart::kCodeIntra, JobPart::kMeasure}
+                                     : std::vector<JobPart>{JobPart::kCodeIntra},
+                             kProbes);
   plan.steps.push_back(EncodeParts(true, false));
   SizeOf(seq.get(), &plan);
-  return worker.Start("Equal-rate Draco", job, OnException(model, "Equal-rate Draco"), plan);
+  return worker.Start(what, job, OnException(model, what), plan);
 }
+
+bool StartEqualRateDraco(Model& model, Worker& worker) { return StartDracoPair(model, worker, DracoMatch::kRate); }
 
 bool StartFixedRerun(Model& model, Worker& worker) {
   const Run* a = model.runs.Find(model.runs.a);

@@ -33,6 +33,10 @@ bool StartDracoReference(Model& model, Worker& worker, int qp = -1);
 // is nearest run A's (a few rate-only encodes, NextRateProbe), then compares A with it on one
 // camera and one locked scale. False if busy, nothing is open, or A is itself all-intra.
 bool StartEqualRateDraco(Model& model, Worker& worker);
+// The Draco demo by `match`: equal quality (the default; the qp whose sequence RMSE is nearest
+// A's, found by a few measured encodes, NextQualityProbe) or equal rate (StartEqualRateDraco).
+// The pairing is kept in model.draco_pair for the captions. Equal quality also needs A measured.
+bool StartDracoPair(Model& model, Worker& worker, DracoMatch match);
 // Encodes A's and B's settings again with fixed GoFs (WithFixedGofs) and compares the two new
 // runs: for runs whose I/P decisions cut their GoFs differently. False if busy or no pair.
 bool StartFixedRerun(Model& model, Worker& worker);

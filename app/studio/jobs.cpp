@@ -205,6 +205,24 @@ Expected<CodingResult> DecodeJob(const std::string& path, const LoadedSequence* 
   return r;
 }
 
+Expected<DracoProbe> ProbeDraco(const LoadedSequence& sequence, EncoderSettings s, int qp, bool measure,
+                                const MetricOptions& metrics, Progress& progress) {
+  s.intra_only = true;
+  s.iframe.qp = qp;
+  s.vertex_errors = false;
+  s.keep_frames = measure;  // the rate alone needs no frames
+  EDMC_ASSIGN_OR_RETURN(EncodeResult encoded, EncodeSequence(sequence.frames, s, &progress));
+  DracoProbe p{qp, encoded.bpvf(), 0};
+  if (!measure) return p;
+  std::vector<const Mesh*> decoded;
+  std::vector<FrameInfo> infos;
+  for (const EncodedFrame& f : encoded.frames) decoded.push_back(&f.mesh), infos.push_back(f.info);
+  EDMC_ASSIGN_OR_RETURN(SequenceEvaluation e,
+                        EvaluateSequence(sequence.frames, decoded, infos, 8 * encoded.stream.size(), metrics, &progress));
+  p.rmse = e.summary.rmse_seq;
+  return p;
+}
+
 std::vector<RdPoint> PlanRdSweep(const EncoderSettings& base, size_t min_vertices) {
   std::vector<RdPoint> plan;
   const int limit = int(std::min<size_t>(min_vertices / 4, 100000));
@@ -312,19 +330,44 @@ EncoderSettings WithFixedGofs(EncoderSettings s) {
   return s;
 }
 
-int NextRateProbe(const std::vector<std::pair<int, double>>& probes, double target, int start_qp, int min_qp, int max_qp) {
+namespace {
+
+// NextRateProbe's search on any value that runs roughly linearly in qp (`slope` per qp bit
+// before two probes tell the local one; the local slope keeps the sign of `slope`).
+int NextProbe(const std::vector<std::pair<int, double>>& probes, double target, int start_qp, int min_qp, int max_qp,
+              double slope) {
   auto clamp = [&](long q) { return int(std::clamp<long>(q, min_qp, max_qp)); };
   if (probes.empty()) return clamp(start_qp);
-  // The two probes nearest the target in rate give the local slope (bpvf per qp bit).
+  // The two probes nearest the target give the local slope (value per qp bit).
   std::vector<std::pair<int, double>> p = probes;
   std::sort(p.begin(), p.end(), [&](const auto& x, const auto& y) { return std::abs(x.second - target) < std::abs(y.second - target); });
   const auto [q0, b0] = p[0];
-  double slope = kDracoBpvfPerQp;
-  if (p.size() > 1 && p[1].first != q0) slope = std::max(0.3, (p[1].second - b0) / double(p[1].first - q0));
+  const double sign = slope < 0 ? -1 : 1;
+  if (p.size() > 1 && p[1].first != q0)
+    slope = sign * std::max(0.3, sign * (p[1].second - b0) / double(p[1].first - q0));  // never flat
   int q = clamp(std::lround(q0 + (target - b0) / slope));
-  if (q == q0) q = clamp(q0 + (target > b0 ? 1 : -1));  // look at the neighbour on the target's side
+  if (q == q0) q = clamp(q0 + ((target > b0) == (slope > 0) ? 1 : -1));  // the neighbour on the target's side
   const bool probed = std::any_of(probes.begin(), probes.end(), [q](const auto& x) { return x.first == q; });
   return probed ? -1 : q;
+}
+
+}  // namespace
+
+int NextRateProbe(const std::vector<std::pair<int, double>>& probes, double target, int start_qp, int min_qp, int max_qp) {
+  return NextProbe(probes, target, start_qp, min_qp, max_qp, kDracoBpvfPerQp);
+}
+
+int NextQualityProbe(const std::vector<std::pair<int, double>>& probes, double target_rmse, int start_qp, int min_qp,
+                     int max_qp) {
+  if (!(target_rmse > 0)) return -1;
+  std::vector<std::pair<int, double>> logs;
+  for (const auto& [qp, rmse] : probes) logs.push_back({qp, std::log2(std::max(rmse, 1e-30))});
+  return NextProbe(logs, std::log2(target_rmse), start_qp, min_qp, max_qp, kDracoLog2RmsePerQp);
+}
+
+std::pair<int, double> NearestProbe(const std::vector<std::pair<int, double>>& probes, double target, bool log) {
+  auto gap = [&](double v) { return log ? std::abs(std::log(std::max(v, 1e-30) / target)) : std::abs(v - target); };
+  return *std::min_element(probes.begin(), probes.end(), [&](const auto& x, const auto& y) { return gap(x.second) < gap(y.second); });
 }
 
 }  // namespace edmc::studio

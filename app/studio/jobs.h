@@ -38,6 +38,15 @@ Expected<CodingResult> EncodeJob(const LoadedSequence& sequence, const EncoderSe
 Expected<CodingResult> DecodeJob(const std::string& path, const LoadedSequence* source, bool check_box,
                                  const MetricOptions& metrics, Progress& progress, std::string* note);
 
+// Draco all-intra at `qp` with `base`'s level: its rate, and with `measure` its sequence RMSE
+// (METRO, no heatmaps): one probe of the equal-rate or equal-quality search.
+struct DracoProbe {
+  int qp = 0;
+  double bpvf = 0, rmse = 0;
+};
+Expected<DracoProbe> ProbeDraco(const LoadedSequence& sequence, EncoderSettings base, int qp, bool measure,
+                                const MetricOptions& metrics, Progress& progress);
+
 // The residual steps of the sweep's residual curve, as fractions of the bbox diagonal.
 inline constexpr float kRdResidualSteps[] = {0.004f, 0.002f, 0.001f, 0.0005f, 0.00025f};
 
@@ -71,6 +80,15 @@ inline constexpr double kDracoBpvfPerQp = 2.6;
 // would try was tried already (the nearest probe is the answer).
 int NextRateProbe(const std::vector<std::pair<int, double>>& probes, double target_bpvf, int start_qp, int min_qp,
                   int max_qp);
+// Draco all-intra's error halves for each qp bit (its quantisation step does): the first guess
+// of an equal-quality search, in log2 of the RMSE per qp bit.
+inline constexpr double kDracoLog2RmsePerQp = -1.0;
+// The same search for the Draco qp whose sequence RMSE is nearest `target_rmse` (nearest on a
+// log scale), from the (qp, RMSE) pairs measured so far; -1 when the answer is among them.
+int NextQualityProbe(const std::vector<std::pair<int, double>>& probes, double target_rmse, int start_qp, int min_qp,
+                     int max_qp);
+// Of (qp, value) probes, the one nearest `target` (log: nearest on a log scale); probes not empty.
+std::pair<int, double> NearestProbe(const std::vector<std::pair<int, double>>& probes, double target, bool log);
 
 // "off", "auto" or the fixed step relative to the diagonal ("5e-4"): the CLI's --residual value.
 std::string ResidualName(const EncoderSettings& s);

@@ -83,15 +83,41 @@ void AppendErrors(const CodingResult* r, std::vector<float>* all) {
 
 }  // namespace
 
+// The vertex errors of a deformation run's I-frames, both directions: its quantisation noise.
+void AppendIFrameErrors(const CodingResult* r, std::vector<float>* out) {
+  if (!r) return;
+  bool any_p = false;
+  for (const EncodedFrame& f : r->frames) any_p |= f.info.type != format::FrameType::kIntra;
+  if (!any_p) return;  // all-intra: nothing drifts, no floor from it
+  for (size_t t = 0; t < r->frames.size(); ++t) {
+    if (r->frames[t].info.type != format::FrameType::kIntra) continue;
+    out->insert(out->end(), r->frames[t].vertex_error.begin(), r->frames[t].vertex_error.end());
+    if (t < r->source_error.size()) out->insert(out->end(), r->source_error[t].begin(), r->source_error[t].end());
+  }
+}
+
 double PairLockFraction(const CodingResult* a, const CodingResult* b, double diag) {
   if (!(diag > 0)) return 0;
-  std::vector<float> all;
+  std::vector<float> all, iframes;
   AppendErrors(a, &all);
   AppendErrors(b, &all);
-  double top = RobustMax(all);
+  AppendIFrameErrors(a, &iframes);
+  AppendIFrameErrors(b, &iframes);
+  // Above the I-frames' own error: their quantisation noise stays in the cool quarter of the
+  // scale and drift reads as the colours warming (a lock at the noise's level painted it as
+  // red-yellow camouflage).
+  double top = std::max(double(RobustMax(all)), kLockOverIFrameNoise * RobustMax(iframes));
   if (!(top > 0))  // figures without per-vertex errors: the larger of the runs' own scales
     top = std::max(a ? a->sequence_error_scale : 0.0f, b ? b->sequence_error_scale : 0.0f);
   return NiceNearest(top / diag);
+}
+
+void OpenOnWorstPFrame(Model& m) {
+  if (!m.comparing()) return;
+  const int t = PairWorstPFrame(*m.result, *m.result_b);
+  if (t < 0) return;
+  SeekFrame(m.playback, t, m.frame_count());
+  m.playback.playing = false;
 }
 
 void RefitLock(Model& m) {
@@ -132,6 +158,8 @@ void Model::SetCompare(bool on) {
   // A comparison's scale comes from the pair's own data; it stays while the pair changes
   // (switching A or B keeps the colours comparable) until the comparison starts again.
   if (starts && comparing()) RefitLock(*this);
+  // The answer in view: a comparison opens on the pair's worst P-frame (a shared I-frame is grey).
+  if (starts && comparing()) OpenOnWorstPFrame(*this);
 }
 
 void Model::SyncShown() {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/studio/ab_compare.h"
@@ -98,6 +99,17 @@ struct CompareState {
   bool show_b = false;  // flip: B is shown
 };
 
+// How the Draco demo pairs Draco all-intra with a deformation run: at the qp whose RMSE is
+// nearest the run's (equal quality, the default: "Draco needs N x the bits for this quality"),
+// or whose rate is (equal rate: a straw man when Draco's qp falls below kFairDracoQp).
+enum class DracoMatch : int { kQuality = 0, kRate = 1 };
+inline constexpr int kFairDracoQp = 7;  // below it Draco all-intra is a box or a voxel man
+struct DracoPairing {
+  int edmc = -1, draco = -1;  // run ids; -1: no pairing made
+  DracoMatch match = DracoMatch::kQuality;
+  std::vector<std::pair<int, double>> probes;  // (qp, RMSE or bpvf) the search measured
+};
+
 // The file browser's state: the folder shown, its listing (cached: refreshed on a change of
 // folder) and the highlighted entry.
 struct BrowserEntry {
@@ -137,8 +149,10 @@ struct Model {
   RunList runs;
   CompareState compare;
   std::shared_ptr<const CodingResult> result_b;  // run B while comparing, else null
+  DracoPairing draco_pair;  // the last Draco demo pairing (captions say how it was matched)
   AbFrame ab;  // A against B in the current frame (UpdateAbFrame, on the UI thread)
   std::vector<Message> messages;
+  std::vector<std::string> caption_shown;  // the presentation caption's lines as last drawn (--report)
   Status first_error;  // the first failure since startup (the headless exit code)
 
   bool show_help = false;
@@ -186,10 +200,15 @@ struct Model {
 // one can read that stays within 1.6x of the data's own.
 double NiceNearest(double v);
 // The heatmap lock for a pair (b may be null): the 98th percentile of both runs' vertex errors
-// in both directions, over the diagonal, to the nearest 1-2-5 step; 0 without data.
+// in both directions, but at least kLockOverIFrameNoise x that of the deformation runs'
+// I-frames, over the diagonal, to the nearest 1-2-5 step; 0 without data.
+inline constexpr double kLockOverIFrameNoise = 4;
 double PairLockFraction(const CodingResult* a, const CodingResult* b, double diag);
 // Re-chooses the lock from the shown pair (unless it was typed in).
 void RefitLock(Model& model);
+
+// Comparing: goes to the pair's worst P-frame (PairWorstPFrame), where the runs differ; pauses.
+void OpenOnWorstPFrame(Model& model);
 
 // R: the camera back home, facing the person (camera_home.h), the whole sequence in view.
 void ResetCamera(Model& model);

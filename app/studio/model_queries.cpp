@@ -164,4 +164,24 @@ int WorstFrame(const CodingResult& r, int first, int end) {
   return worst;
 }
 
+WinnerTable ComputeWinnerTable(const Model& m) {
+  WinnerTable t;
+  const EncodedFrame* f = m.coded_frame(0);
+  const EncodedFrame* fb = m.coded_frame(1);
+  if (!m.comparing() || !m.ab.valid() || m.ab.frame != m.frame() || !f || !fb) return t;
+  t.valid = true;
+  // Body parts by the source frame's proportions (the same rule for both runs' vertices).
+  const BodyPartRule rule = BodyPartRule::Of(m.source_frame() ? *m.source_frame() : f->mesh);
+  t.parts = BodyPartsVersus(rule, f->mesh, f->vertex_error, fb->mesh, fb->vertex_error);
+  if (const GofOverlay* o = m.overlay(0))
+    t.regions = RegionsVersus(o->dominant, int(o->regions.size()), f->vertex_error, m.ab.b_to_a, fb->vertex_error);
+  std::stable_sort(t.regions.begin(), t.regions.end(), [](const Versus& x, const Versus& y) {
+    return std::abs(x.rms_a - x.rms_b) > std::abs(y.rms_a - y.rms_b);
+  });
+  for (const auto* list : {&t.parts, &t.regions})
+    for (const Versus& v : *list) t.largest = std::max({t.largest, v.rms_a, v.rms_b});
+  for (const Versus& v : t.regions) t.a_wins += v.winner() == 'A', t.b_wins += v.winner() == 'B';
+  return t;
+}
+
 }  // namespace edmc::studio

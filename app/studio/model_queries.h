@@ -67,6 +67,17 @@ std::vector<RegionError> RegionErrors(const Model& model, int side = 0);
 // after the last, the worst again); -1 without regions.
 int NextWorseRegion(const Model& model, int node, int side = 0);
 
+// Comparing: which run wins where in the current frame (B's errors at the same places): the
+// body parts of a standing person, then A's control regions, those where the runs differ most
+// first, and how many regions each run wins. Not valid while the frame has no A/B errors.
+struct WinnerTable {
+  bool valid = false;
+  std::vector<Versus> parts, regions;
+  int a_wins = 0, b_wins = 0;
+  float largest = 0;  // the largest RMS in the table (its unit)
+};
+WinnerTable ComputeWinnerTable(const Model& model);
+
 // The frame with the largest error (symmetric METRO RMS; the mean vertex distance when there is
 // no METRO) in [first, end) of a result; -1 if none.
 int WorstFrame(const CodingResult& result, int first, int end);

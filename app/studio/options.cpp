@@ -45,7 +45,9 @@ cli::CommandSpec StudioSpec(size_t positionals) {
       {"--lock", "", "F", "lock the heatmap top at F x bbox diagonal (e.g. 0.001 or 0.1%)"},
       {"--nodes-csv", "", "FILE", "write the shown frame's key nodes (vertex, position, region, ADMM cost) as CSV"},
       {"--diff", "", "", "with two runs compared: the second heatmap shows A's error minus B's (blue: A better)"},
-      {"--compare-draco", "", "", "then encode Draco all-intra at the qp whose rate is nearest A's and compare the two"},
+      {"--compare-draco", "", "", "then encode Draco all-intra at equal quality (the qp whose RMSE is nearest A's) and compare"},
+      {"--draco-match", "", "quality|rate", "how --compare-draco pairs Draco: equal quality (default) or equal rate"},
+      {"--report", "", "FILE.json", "with --screenshot: write what the picture shows (frame, scale, caption, pairing, winners) as JSON"},
       {"--error", "", "SIDE", "heatmap direction: decoded (decoded->source on M'_t), source (source->decoded on M_t,\n"
                               "missing surface) or both (default, side by side)"},
       {"--min-seconds", "", "S", "a playback --video lasts at least S seconds: short captures slow to 10 fps and loop (default 3)"},
@@ -115,6 +117,7 @@ Status ReadOptions(const cli::Args& args, StudioOptions* o) {
     o->frame_worst = true;
   } else {
     EDMC_ASSIGN_OR_RETURN(o->frame, args.GetInt("--frame", 0));
+    o->frame_given = args.has("--frame");
     if (o->frame < 0) return UsageError("--frame must be >= 0 or worst");
   }
   o->focus = args.get("--focus");
@@ -122,6 +125,12 @@ Status ReadOptions(const cli::Args& args, StudioOptions* o) {
     return UsageError("--focus must be worst or region (got '" + o->focus + "')");
   o->diff = args.has("--diff");
   o->compare_draco = args.has("--compare-draco");
+  o->report = args.get("--report");
+  if (args.has("--draco-match")) {
+    const std::string v = args.get("--draco-match");
+    if (v != "quality" && v != "rate") return UsageError("--draco-match must be quality or rate (got '" + v + "')");
+    o->draco_rate = v == "rate";
+  }
   o->sweep_fixed = args.has("--sweep-fixed");
   o->face_origin = args.has("--face-origin");
   if (args.has("--error"))

@@ -29,6 +29,7 @@ struct StudioOptions {
   std::string screenshot;     // --screenshot FILE
   int view_only = -1;         // --view NAME: the screenshot shows one view (ViewId), -1 = window
   int frame = 0;              // --frame N: frame shown at start
+  bool frame_given = false;   // --frame N was given (it wins over a comparison's worst P-frame)
   bool frame_worst = false;   // --frame worst: the worst frame of the sequence (after the startup jobs)
   std::string focus;          // --focus worst|region: the camera on the worst point / the worst region
   int width = 1600, height = 900;  // --size WxH
@@ -47,7 +48,9 @@ struct StudioOptions {
   double lock = 0;            // --lock F: lock the heatmap top at F x bbox diagonal (0: not given)
   std::string nodes_csv;      // --nodes-csv FILE: the shown frame's key nodes (position, cost) as CSV
   bool diff = false;          // --diff: comparing, the second heatmap shows A - B
-  bool compare_draco = false; // --compare-draco: then Draco all-intra at A's rate, compared with A
+  bool compare_draco = false; // --compare-draco: then Draco all-intra at A's quality, compared with A
+  bool draco_rate = false;    // --draco-match rate: the Draco demo at A's rate instead
+  std::string report;         // --report FILE.json: what the screenshot shows (report.h)
   int error_side = -1;        // --error decoded|source|both: the heatmap's direction (ErrorSide)
   double min_seconds = 3;     // --min-seconds S: a playback video lasts at least this long
   bool sweep_fixed = false;   // --sweep-fixed: the sweep's points with fixed GoFs

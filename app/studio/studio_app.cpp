@@ -5,6 +5,7 @@
 #include <cfloat>
 #include <filesystem>
 
+#include "app/studio/caption.h"
 #include "app/studio/controller.h"
 #include "app/studio/focus.h"
 #include "app/studio/frame_queries.h"
@@ -43,7 +44,8 @@ StudioApp::StudioApp(const StudioOptions& options) : options_(options) {
   pending_encode_ = options.encode;
   pending_sweep_ = options.sweep;
   pending_equal_rate_ = options.compare_draco;
-  pending_focus_ = options.frame_worst || !options.focus.empty();
+  // --frame N is applied again at the end: a comparison opens on its worst P-frame.
+  pending_focus_ = options.frame_worst || !options.focus.empty() || options.frame_given;
 }
 
 // --camera once there is something to look at (opening resets the camera).
@@ -70,6 +72,7 @@ int StudioApp::WantedDracoQp() const {
   // Presenting, or about to record a video (which presents); never while recording.
   const bool presenting = model_.present || !options_.video.empty() || deferred_video_ != 0;
   if (!presenting || recording() || !model_.sequence) return -1;
+  if (ShownDracoPair(model_).shown) return -1;  // the Draco demo's pair compares itself
   for (int side = 0; side < (model_.comparing() ? 2 : 1); ++side) {
     const Run* r = model_.runs.Find(side ? model_.runs.b : model_.runs.a);
     if (!r || r->intra()) continue;
@@ -85,6 +88,7 @@ bool StudioApp::DracoReferenceWanted() const { return WantedDracoQp() >= 0; }
 void StudioApp::ApplyStartupFocus() {
   pending_focus_ = false;
   if (!model_.result) return;
+  if (options_.frame_given) SeekFrame(model_.playback, options_.frame, model_.frame_count());
   if (options_.frame_worst) GoToWorstFrame(model_, false);
   if (options_.focus == "worst") FocusWorstPoint(model_);
   else if (options_.focus == "region") SelectNextWorseRegion(model_);
@@ -137,6 +141,14 @@ void StudioApp::PrepareRecordedFrame() {
     model_.camera.set_orbit(plan_.YawAt(record_index_), model_.camera.pitch(), model_.camera.distance());
 }
 
+// A against B at the same places (the A - B view, the winner table): once per frame shown.
+void StudioApp::UpdateAb() {
+  const bool ab = model_.comparing();
+  const std::vector<Mesh>* sources = model_.sequence ? &model_.sequence->frames : nullptr;
+  UpdateAbFrame(ab ? model_.result.get() : nullptr, ab ? model_.result_b.get() : nullptr, model_.frame(),
+                model_.result_generation, sources, &model_.ab);
+}
+
 void StudioApp::BeforeFrame(Platform& platform) {
   for (std::string& path : platform.TakeDrops()) requests_.open = std::move(path);
   Pump();
@@ -151,10 +163,7 @@ void StudioApp::Pump() {
   worker_.Poll();  // the ETA sees every stage, and learns from every job that ends
   if (queue_.RunAll() > 0) job_activity_ = true;
   ApplyStartupView();
-  // A against B at the same places (the A - B view, the per-region table): once per frame shown.
-  const bool ab = model_.comparing();
-  UpdateAbFrame(ab ? model_.result.get() : nullptr, ab ? model_.result_b.get() : nullptr, model_.frame(),
-                model_.result_generation, model_.source_frame(), &model_.ab);
+  UpdateAb();
   if (model_.recent != recent_saved_) {
     recent_saved_ = model_.recent;
     if (on_recent_changed) on_recent_changed(model_.recent);
@@ -178,7 +187,8 @@ void StudioApp::Pump() {
   const bool free = !pending_encode_ && !pending_sweep_ && !worker_.busy() && queue_.pending() == 0;
   if (pending_equal_rate_ && free) {
     pending_equal_rate_ = false;
-    (void)StartEqualRateDraco(model_, worker_);  // false when there is no deformation run to match
+    // False when there is no deformation run to match.
+    (void)StartDracoPair(model_, worker_, options_.draco_rate ? DracoMatch::kRate : DracoMatch::kQuality);
   }
   if (const int qp = WantedDracoQp(); qp >= 0 && free && !pending_equal_rate_ && !worker_.busy()) {
     draco_tried_.insert(qp);
@@ -205,6 +215,7 @@ void StudioApp::DrawUi() {
   lo.split = SplitDecoded(model_);
   lo.split_error = SplitError(model_);
   lo.present = model_.present;
+  lo.versus = model_.comparing() && !model_.present;
   lo.caption_line = LargeFont()->FontSize;
   const float menu = model_.present ? 0 : ImGui::GetFrameHeight();
   layout_ = ComputeLayout(io.DisplaySize.x, io.DisplaySize.y, menu, ImGui::GetTextLineHeight(), lo);
@@ -217,6 +228,7 @@ void StudioApp::DrawUi() {
   HandleShortcuts(c);
   if (!recording()) {
     AdvancePlayback(model_.playback, io.DeltaTime, model_.frame_count());
+    UpdateAb();  // playback moved on: the views and the winner table show this frame's comparison
     if (model_.turntable && model_.turntable_seconds > 0)  // one turn per turntable_seconds
       model_.camera.set_orbit(model_.camera.yaw() + 6.2831853f * io.DeltaTime / model_.turntable_seconds,
                               model_.camera.pitch(), model_.camera.distance());
@@ -225,6 +237,7 @@ void StudioApp::DrawUi() {
   if (model_.present) ImGui::PushFont(LargeFont());
   DrawViewsPanel(c);  // first: it sets the hovered node the sidebar describes
   if (model_.present) ImGui::PopFont();
+  model_.caption_shown.clear();
   if (model_.present) DrawCaption(c);
   if (!layout_.timeline.empty()) DrawTimelinePanel(c);
   if (!layout_.plots[0].empty()) {
@@ -240,14 +253,13 @@ void StudioApp::DrawUi() {
 void StudioApp::Frame(Platform& platform) {
   BeforeFrame(platform);
   if (recording()) PrepareRecordedFrame();
+  UpdateAb();  // for the frame about to be drawn: never a placeholder over the difference
   platform.NewFrame();
   // A clip never shows what the mouse hovers (it may rest on a node, a plot or a button).
   if (chrome_free_) ImGui::GetIO().MousePos = {-FLT_MAX, -FLT_MAX};
   DrawUi();
   ImGui::Render();
-  const bool ab = model_.comparing();  // the frame may have moved on in DrawUi (playback)
-  UpdateAbFrame(ab ? model_.result.get() : nullptr, ab ? model_.result_b.get() : nullptr, model_.frame(),
-                model_.result_generation, model_.source_frame(), &model_.ab);
+  UpdateAb();  // the frame may have moved on in DrawUi (a key, a click on the timeline)
   scene_->Render(model_);
   const glm::mat4 view = model_.camera.View();
   // Recording wants every frame anti-aliased, however the camera moves.
@@ -315,7 +327,8 @@ void StudioApp::AfterFrame(const render::Image& shot) {
   if (r.export_runs) ExportRuns();
   if (r.export_nodes) ExportNodes();
   if (r.draco_reference && !worker_.busy()) StartDracoReference(model_, worker_);
-  if (r.equal_rate_draco && !worker_.busy()) StartEqualRateDraco(model_, worker_);
+  if (r.equal_rate_draco && !worker_.busy()) StartDracoPair(model_, worker_, DracoMatch::kRate);
+  if (r.equal_quality_draco && !worker_.busy()) StartDracoPair(model_, worker_, DracoMatch::kQuality);
   if (r.fixed_rerun && !worker_.busy()) StartFixedRerun(model_, worker_);
 }
 

@@ -70,6 +70,7 @@ class StudioApp {
  private:
   explicit StudioApp(const StudioOptions& options);
   void BeforeFrame(Platform& platform);
+  void UpdateAb();
   void DrawUi();
   void AfterFrame(const render::Image& shot);
   void WriteCapture(const render::Image& shot);

@@ -12,6 +12,7 @@
 #include "app/common/exit_codes.h"
 #include "app/studio/frame_queries.h"
 #include "app/studio/recent.h"
+#include "app/studio/report.h"
 #include "codec/core/file_util.h"
 
 namespace edmc::studio {
@@ -26,6 +27,7 @@ struct StartupActions {
   int warmup = 2;        // frames before a screenshot: the first frames lay out tooltips, popups
   bool capture_requested = false;
   int frames_after = 0;  // frames drawn since startup finished (--quit-after)
+  bool report_written = false;
 };
 
 bool Finished(StudioApp& app, const StudioOptions& o, StartupActions& s, bool headless, int* exit_code) {
@@ -65,6 +67,16 @@ bool Finished(StudioApp& app, const StudioOptions& o, StartupActions& s, bool he
     return true;
   }
   const bool shot_done = o.screenshot.empty() || s.capture_requested;
+  if (shot_done && !o.report.empty() && !s.report_written) {
+    // What the picture just written shows, from the Model it was drawn from.
+    s.report_written = true;
+    const Status st = WriteFileAtomic(o.report, StudioReportJson(app.model()), /*overwrite=*/true);
+    if (!st.ok()) {
+      std::fprintf(stderr, "edmc-studio: %s\n", st.message().c_str());
+      *exit_code = cli::kExitCannotWrite;
+      return true;
+    }
+  }
   if (headless && shot_done) return true;  // headless runs exist for their outputs
   if (o.quit_after >= 0 && s.frames_after >= o.quit_after && shot_done) return true;
   return false;

@@ -140,7 +140,7 @@ TEST(AbCompare, ABetterEverywhereIsNegativeAndWinsEveryRegion) {
   auto seq = StillFigure(8);
   auto a = Displaced(*seq, 4, 0.5f), b = Displaced(*seq, 4, 1.0f);
   AbFrame ab;
-  UpdateAbFrame(a.get(), b.get(), 3, 7, &seq->frames[3], &ab);
+  UpdateAbFrame(a.get(), b.get(), 3, 7, &seq->frames, &ab);
   ASSERT_TRUE(ab.valid());
   ASSERT_EQ(ab.diff_decoded.size(), a->frames[3].mesh.vertex_count());
   ASSERT_EQ(ab.diff_source.size(), seq->frames[3].vertex_count());
@@ -168,12 +168,12 @@ TEST(AbCompare, ABetterEverywhereIsNegativeAndWinsEveryRegion) {
   }
   // Cached: the same pair and frame is not recomputed; another frame is.
   const float* before = ab.diff_decoded.data();
-  UpdateAbFrame(a.get(), b.get(), 3, 7, &seq->frames[3], &ab);
+  UpdateAbFrame(a.get(), b.get(), 3, 7, &seq->frames, &ab);
   EXPECT_EQ(ab.diff_decoded.data(), before);
-  UpdateAbFrame(a.get(), b.get(), 2, 7, &seq->frames[2], &ab);
+  UpdateAbFrame(a.get(), b.get(), 2, 7, &seq->frames, &ab);
   EXPECT_EQ(ab.frame, 2);
   // An I-frame of the synthetic runs has no error: nothing to tell, no winner.
-  UpdateAbFrame(a.get(), b.get(), 0, 7, &seq->frames[0], &ab);
+  UpdateAbFrame(a.get(), b.get(), 0, 7, &seq->frames, &ab);
   EXPECT_EQ(RegionsVersus(a->overlay[0]->dominant, 24, a->frames[0].vertex_error, ab.b_to_a, b->frames[0].vertex_error)[0]
                 .winner(),
             '=');

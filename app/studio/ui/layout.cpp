@@ -72,6 +72,14 @@ Layout ComputeLayout(float width, float height, float menu_height, float line, c
     if (plots) l.plots[size_t(i)] = {x, top + views_h + timeline_h, w, plots_h};
   }
   SplitColumns(l, o);
+  if (o.versus) {
+    // The answer of a comparison in the view area, not below the sidebar's fold: the source
+    // image (the same capture for both runs) gives up its lower part.
+    Rect& img = l.images[0];
+    const float table_h = std::floor(std::clamp(0.45f * img.h, std::min(6.0f * line, 0.6f * img.h), 16.0f * line));
+    l.versus = {img.x - 1, img.y + img.h - table_h, img.w + 2, table_h};
+    img.h = std::max(1.0f, img.h - table_h);
+  }
   return l;
 }
 

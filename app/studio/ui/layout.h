@@ -26,6 +26,7 @@ struct Layout {
   Rect timeline;               // empty in the presentation layout
   std::array<Rect, 3> plots;   // drift, bits per frame, rate-distortion; empty when hidden
   Rect caption;                // the presentation layout's caption; empty otherwise
+  Rect versus;                 // comparing: the winner table, under the source image; else empty
   bool sidebar_over_views = false;  // a sidebar shown on a small window floats over the views
   bool split = false;          // the decoded column shows A | B
   bool split_error = false;    // the error column shows two images (A | B, or both directions)
@@ -37,6 +38,7 @@ struct LayoutOptions {
   bool split_error = false;  // the error column splits (A | B, A | A - B, or both directions)
   bool present = false;   // presentation: views and a caption, no sidebar, timeline or plots
   float caption_line = 0; // presentation: the caption font's line height
+  bool versus = false;    // comparing: the winner table takes the lower part of the source column
 };
 
 // Below these the sidebar and the plots are hidden by default.

@@ -1,5 +1,8 @@
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "app/studio/ui/panels.h"
 
 namespace edmc::studio {
@@ -17,6 +20,20 @@ void SameLineIfFits(float width) {
 
 float CheckboxWidth(const char* label) {
   return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label).x;
+}
+
+float UnusedWheel() {
+  const float wheel = ImGui::GetIO().MouseWheel;
+  if (wheel == 0 || !ImGui::IsWindowHovered(ImGuiHoveredFlags_ChildWindows)) return 0;
+  const bool at_top = ImGui::GetScrollY() <= 0.5f, at_bottom = ImGui::GetScrollY() >= ImGui::GetScrollMaxY() - 0.5f;
+  return (wheel > 0 && at_top) || (wheel < 0 && at_bottom) ? wheel : 0;
+}
+
+void ScrollByWheel(float wheel) {
+  if (wheel == 0 || ImGui::GetScrollMaxY() <= 0) return;
+  // ImGui 1.86's step: five lines, at most two thirds of the window.
+  const float step = std::floor(std::min(5 * ImGui::GetFontSize(), 0.67f * ImGui::GetWindowHeight()));
+  ImGui::SetScrollY(std::clamp(ImGui::GetScrollY() - wheel * step, 0.0f, ImGui::GetScrollMaxY()));
 }
 
 bool BeginFixedWindow(const char* name, const Rect& r, int extra_flags) {

@@ -72,7 +72,7 @@ void SelectNextWorseRegion(Model& m) {
 
 namespace {
 
-void VersusRow(Model& m, const Versus& v, bool selectable, int exponent) {
+void VersusRow(Model& m, const Versus& v, bool selectable, int exponent, double scale) {
   ImGui::TableNextRow();
   ImGui::TableNextColumn();
   const bool selected = selectable && m.selected_side == 0 && m.selected_node == v.node;
@@ -86,9 +86,9 @@ void VersusRow(Model& m, const Versus& v, bool selectable, int exponent) {
     ImGui::TextUnformatted(v.name.c_str());
   }
   ImGui::TableNextColumn();
-  ImGui::TextUnformatted(FormatInUnits(v.rms_a, exponent).c_str());
+  ImGui::TextUnformatted(FormatInUnits(scale * v.rms_a, exponent).c_str());
   ImGui::TableNextColumn();
-  ImGui::TextUnformatted(FormatInUnits(v.rms_b, exponent).c_str());
+  ImGui::TextUnformatted(FormatInUnits(scale * v.rms_b, exponent).c_str());
   ImGui::TableNextColumn();
   const char w = v.winner();
   char buf[32];
@@ -98,55 +98,54 @@ void VersusRow(Model& m, const Versus& v, bool selectable, int exponent) {
   ImGui::TextColored(col, "%s", buf);
 }
 
+}  // namespace
+
 // Comparing: which run wins in each body part and in each of A's control regions this frame
-// (B's error taken at the same places on A's surface), the regions where they differ most first.
-void DrawVersus(PanelContext& c) {
+// (B's error taken at the same places on A's surface), the regions where they differ most
+// first, in the view area under the source image: in view, whole numbers, kept during playback.
+void DrawVersusPanel(PanelContext& c) {
   Model& m = c.model;
-  if (!m.comparing()) return;
-  const EncodedFrame* f = m.coded_frame(0);
-  if (!m.ab.valid() || m.ab.frame != m.frame() || !f) {
-    ImGui::TextDisabled("A vs B: no errors to compare in this frame");
-    return;
+  const Rect& r = c.layout.versus;
+  // A child of the source column's window: a window of its own made later would sit under the
+  // views (ImGui puts new no-bring-to-front windows at the back).
+  ImGui::SetCursorScreenPos({r.x, r.y});
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {8, 6});
+  ImGui::PushStyleColor(ImGuiCol_ChildBg, ImGui::GetStyleColorVec4(ImGuiCol_WindowBg));
+  if (ImGui::BeginChild("##versus_panel", {r.w, r.h}, false, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_AlwaysUseWindowPadding)) {
+    const WinnerTable t = ComputeWinnerTable(m);
+    const float room = ImGui::GetContentRegionAvail().x;
+    if (!t.valid) {
+      ImGui::TextDisabled("%s", FitText({"A vs B: no errors to compare in this frame", "A vs B: no errors", ""}, room).c_str());
+    } else {
+      // In % of the diagonal, one exponent for the table: "2.27" (1e-2 %) is never cut.
+      const double pct = m.diag() > 0 ? 100 / m.diag() : 1;
+      const int exponent = ColumnExponent(pct * t.largest);
+      const std::string unit = (m.diag() > 0 ? "1e" + std::to_string(exponent) + " % of diag" : "1e" + std::to_string(exponent));
+      const std::string wins = "A wins " + std::to_string(t.a_wins) + ", B " + std::to_string(t.b_wins) + " of " +
+                               std::to_string(t.regions.size()) + " regions";
+      ImGui::TextUnformatted(FitText({"A vs B in frame " + std::to_string(m.frame()) + ":  " + wins + "  (RMS, " + unit + ")",
+                                      "A vs B:  " + wins + "  (" + unit + ")", "A vs B:  " + wins, wins, "A vs B"},
+                                     room).c_str());
+      const int flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp |
+                        ImGuiTableFlags_BordersInnerV;
+      if (ImGui::BeginTable("##versus", 4, flags, ImGui::GetContentRegionAvail())) {
+        ImGui::TableSetupScrollFreeze(0, 1);
+        ImGui::TableSetupColumn("part / region", ImGuiTableColumnFlags_WidthStretch);
+        // Wide enough for every figure the exponent gives ("999.9") and for "B 100%".
+        for (const char* h : {"A", "B"}) ImGui::TableSetupColumn(h, ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("999.9").x);
+        ImGui::TableSetupColumn("better", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("better B 100%").x * 0.62f);
+        ImGui::TableHeadersRow();
+        for (const Versus& v : t.parts) VersusRow(m, v, false, exponent, pct);
+        for (const Versus& v : t.regions) VersusRow(m, v, true, exponent, pct);
+        ImGui::EndTable();
+      }
+    }
   }
-  const EncodedFrame* fb = m.coded_frame(1);
-  if (!fb) return;
-  // Body parts by the source frame's proportions (the same rule for both runs' vertices).
-  const BodyPartRule rule = BodyPartRule::Of(m.source_frame() ? *m.source_frame() : f->mesh);
-  std::vector<Versus> rows = BodyPartsVersus(rule, f->mesh, f->vertex_error, fb->mesh, fb->vertex_error);
-  std::vector<Versus> regions;
-  if (const GofOverlay* o = m.overlay(0))
-    regions = RegionsVersus(o->dominant, int(o->regions.size()), f->vertex_error, m.ab.b_to_a, fb->vertex_error);
-  std::stable_sort(regions.begin(), regions.end(), [](const Versus& x, const Versus& y) {
-    return std::abs(x.rms_a - x.rms_b) > std::abs(y.rms_a - y.rms_b);
-  });
-  float largest = 0;
-  for (const auto* list : {&rows, &regions})
-    for (const Versus& v : *list) largest = std::max({largest, v.rms_a, v.rms_b});
-  const int exponent = ColumnExponent(largest);
-  ImGui::TextUnformatted(FitText({"A vs B in this frame (RMS, 1e" + std::to_string(exponent) + " units)", "A vs B, this frame", "A vs B"},
-                                 ImGui::GetContentRegionAvail().x).c_str());
-  int a_wins = 0, b_wins = 0;
-  for (const Versus& v : regions) a_wins += v.winner() == 'A', b_wins += v.winner() == 'B';
-  if (!regions.empty())
-    ImGui::TextDisabled("%s", FitText({"A's regions: A better in " + std::to_string(a_wins) + ", B in " + std::to_string(b_wins) +
-                                           " of " + std::to_string(regions.size()),
-                                       "A " + std::to_string(a_wins) + ", B " + std::to_string(b_wins)},
-                                      ImGui::GetContentRegionAvail().x)
-                                  .c_str());
-  const int flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_BordersInnerV;
-  const float height = std::min(8.0f, float(rows.size() + regions.size()) + 1.5f) * ImGui::GetTextLineHeightWithSpacing();
-  if (!ImGui::BeginTable("##versus", 4, flags, {0, height})) return;
-  ImGui::TableSetupScrollFreeze(0, 1);
-  ImGui::TableSetupColumn("part", ImGuiTableColumnFlags_WidthStretch);
-  for (const char* h : {"A", "B"}) ImGui::TableSetupColumn(h, ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("00.0").x);
-  ImGui::TableSetupColumn("better", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("A 100%").x);
-  ImGui::TableHeadersRow();
-  for (const Versus& v : rows) VersusRow(m, v, false, exponent);
-  for (const Versus& v : regions) VersusRow(m, v, true, exponent);
-  ImGui::EndTable();
+  ImGui::EndChild();
+  ImGui::PopStyleColor();
+  ImGui::PopStyleVar();
 }
 
-}  // namespace
 
 void DrawDriftPanel(PanelContext& c) {
   if (!ImGui::CollapsingHeader("Drift inspection", ImGuiTreeNodeFlags_DefaultOpen)) return;
@@ -197,10 +196,13 @@ void DrawDriftPanel(PanelContext& c) {
     return;
   }
   const int flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV;
-  // One unit for the column (1e-4 on a person): "23.2" fits where "0.00232" was cut.
+  // One unit for the column, in % of the diagonal (1e-2 % on a person): "2.32" fits where
+  // "0.0232" was cut.
+  const double pct = m.diag() > 0 ? 100 / m.diag() : 1;
   float largest = 0;
   for (const RegionError& e : rows) largest = std::max({largest, e.rms, e.worst_rms});
-  const int exponent = ColumnExponent(largest);
+  const int exponent = ColumnExponent(pct * largest);
+  float wheel = 0;
   const float num = ImGui::CalcTextSize("00.0").x + 4;
   // A sortable header needs room for its label and the sort arrow.
   auto header = [](const char* label) { return ImGui::CalcTextSize(label).x + ImGui::GetFontSize() + 6; };
@@ -233,19 +235,24 @@ void DrawDriftPanel(PanelContext& c) {
         ImGui::TableNextColumn();
         ImGui::Text("%zu", e.vertices);
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(FormatInUnits(e.rms, exponent).c_str());
+        ImGui::TextUnformatted(FormatInUnits(pct * e.rms, exponent).c_str());
         ImGui::TableNextColumn();
         ImGui::Text("%d", e.worst_frame);
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(FormatInUnits(e.worst_rms, exponent).c_str());
+        ImGui::TextUnformatted(FormatInUnits(pct * e.worst_rms, exponent).c_str());
       }
+    wheel = UnusedWheel();
     ImGui::EndTable();
   }
+  ScrollByWheel(wheel);  // at the table's end the sidebar scrolls on
   const std::string unit = "1e" + std::to_string(exponent);
-  ImGui::TextDisabled("%s", FitText({"RMS of the region's vertex errors, in " + unit + " scene units; its: in its worst frame",
-                                     "RMS of the region, " + unit + " units", "RMS in " + unit + " units", ""},
+  const std::string of = m.diag() > 0 ? " % of diag" : " units";
+  ImGui::TextDisabled("%s", FitText({"RMS of the region's vertex errors, in " + unit + of + "; its: in its worst frame",
+                                     "RMS of the region, " + unit + of, "RMS in " + unit + of, ""},
                                     ImGui::GetContentRegionAvail().x).c_str());
-  DrawVersus(c);
+  if (m.comparing())
+    ImGui::TextDisabled("%s", FitText({"A vs B, which run wins where: under the source view", "A vs B: under the source view", ""},
+                                      ImGui::GetContentRegionAvail().x).c_str());
   ImGui::Spacing();
 }
 

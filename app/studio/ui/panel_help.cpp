@@ -114,7 +114,12 @@ void CompareKeys(Model& m) {
   if (Pressed(keys::kRightBracket, true)) SelectNextWorseRegion(m);
   if (Pressed('Z')) FocusWorstPoint(m);
   if (Pressed(keys::kPeriod) || Pressed(keys::kKeypadDecimal)) FrameSelection(m);
-  if (Pressed('M') && m.comparing()) m.view.ab_diff = !m.view.ab_diff;
+  if (Pressed('M') && m.comparing()) {
+    m.view.ab_diff = !m.view.ab_diff;
+    const EncodedFrame *a = m.coded_frame(0), *b = m.coded_frame(1);
+    const bool any_p = (a && a->info.type != format::FrameType::kIntra) || (b && b->info.type != format::FrameType::kIntra);
+    if (m.view.ab_diff && !any_p) OpenOnWorstPFrame(m);  // an I-frame both share is grey
+  }
   if (Pressed('I')) m.view.error_side = ErrorSide((int(m.view.error_side) + 1) % 3);
   for (int p = 0; p < 4; ++p)
     if (Pressed('1' + p)) ApplyCameraPreset(m, CameraPreset(p));

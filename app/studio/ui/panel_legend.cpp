@@ -1,5 +1,5 @@
 // The heatmap's colour legend: the colormap's bar (the same function the shader's texture is
-// built from) with ticks in scene units, and the top of the range relative to the bounding-box
+// built from) with ticks in % of the bbox diagonal, and the top of the range relative to the bounding-box
 // diagonal, marked when it is locked. In the error view's footer, or as a thin strip over the image on small windows.
 #include <imgui.h>
 
@@ -45,8 +45,8 @@ void Bar(ImDrawList* d, render::Colormap map, float x0, float x1, float y, float
   }
 }
 
-// Tick labels under the bar, thinned so they never overlap.
-void Ticks(ImDrawList* d, const HeatRange& r, float x0, float x1, float y) {
+// Tick labels under the bar, thinned so they never overlap; the last one carries `unit`.
+void Ticks(ImDrawList* d, const HeatRange& r, float x0, float x1, float y, const std::string& unit) {
   // As many ticks as labels fit: a narrow legend (1024 px windows) still gets two or three.
   const float label_w = ImGui::CalcTextSize(TickLabel(r.max, (r.max - r.min) / 4).c_str()).x + 12;
   const std::vector<double> ticks = NiceTicks(r.min, r.max, std::max(1, int((x1 - x0) / std::max(40.0f, 1.6f * label_w))));
@@ -54,7 +54,7 @@ void Ticks(ImDrawList* d, const HeatRange& r, float x0, float x1, float y) {
   float last_right = -1e9f;
   for (double v : ticks) {
     const float tx = x0 + float((v - r.min) / (r.max - r.min)) * (x1 - x0);
-    const std::string s = TickLabel(v, step);
+    const std::string s = TickLabel(v, step) + (v == ticks.back() ? unit : "");
     const float sw = ImGui::CalcTextSize(s.c_str()).x;
     const float lx = std::clamp(tx - 0.5f * sw, x0, x1 - sw);
     if (lx < last_right + 10) continue;
@@ -86,21 +86,26 @@ void DrawDiffLegend(PanelContext& c, const Rect& area, bool overlay) {
   const float y = overlay ? area.y + area.h - line - 14 : area.y + 6, bar_h = 8;
   if (overlay) d->AddRectFilled({area.x + 4, y - 3}, {area.x + area.w - 4, area.y + area.h - 4}, theme::kOverlayBg, 3.0f);
   Bar(d, render::Colormap::kCoolWarm, x0, x1, y, bar_h);
-  // Appended, not "-" + ...: GCC 12 warns on that (a -Wrestrict false positive).
+  // In % of the diagonal, as every other figure; appended, not "-" + ...: GCC 12 warns on that
+  // (a -Wrestrict false positive).
+  const double diag = c.model.diag() > 0 ? c.model.diag() : 1;
+  const std::string value = FormatPercent(range / diag);
   std::string lo = "-", hi = "+";
-  lo += FormatValue(range), hi += FormatValue(range);
+  lo += value, hi += value;
   d->PushClipRect({x0, area.y}, {x1, area.y + area.h}, true);
   const bool ends = ImGui::CalcTextSize((lo + hi).c_str()).x + 12 < x1 - x0;
   if (ends) {
     d->AddText({x0, y + bar_h + 2}, theme::kTextDim, lo.c_str());
     d->AddText({x1 - ImGui::CalcTextSize(hi.c_str()).x, y + bar_h + 2}, theme::kTextDim, hi.c_str());
+  } else {  // a narrow legend still gives its range, in one label
+    const std::string pm = FitText({"+-" + value + " diag", "+-" + value, ""}, x1 - x0);
+    d->AddText({x0, y + bar_h + 2}, theme::kTextDim, pm.c_str());
   }
   if (!overlay) {
-    // Without room for the two ends the range goes into the line below.
-    const std::string pm = ends ? "" : "+-" + FormatValue(range) + "  ";
-    const std::string text = FitText({pm + "A - B at the same place, units: blue where A is better, red where B is",
-                                      pm + "A - B: blue A better, red B better", pm + "blue: A better", pm + "A better",
-                                      "blue: A better", ""},
+    const std::string fixed = c.model.ab.range_fixed ? "range fixed for the pair; " : "";
+    const std::string text = FitText({"A - B at the same place, % of diag, " + fixed + "blue where A is better, red where B is",
+                                      "A - B, " + fixed + "blue: A better, red: B better",
+                                      "A - B: blue A better, red B better", "blue: A better", "A better", ""},
                                      x1 - x0);
     d->AddText({x0, y + bar_h + 4 + line}, theme::kTextDim, text.c_str());
   }
@@ -122,15 +127,18 @@ void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
                                                : FormatValue(r.max) + " units";
     // The direction too: the strip is the only legend there is.
     const float room = x1 - x0 - ImGui::CalcTextSize(hi.c_str()).x - 16;
+    // Nothing rather than a "0" over the top's label.
     const std::string lo = FitText({FormatValue(r.min) + "   " + DirectionText(c.model)[1], FormatValue(r.min) + "   " +
-                                    DirectionText(c.model).back(), FormatValue(r.min)}, room);
+                                    DirectionText(c.model).back(), FormatValue(r.min), ""}, room);
     d->AddText({x0, y + bar_h + 2}, theme::kTextDim, lo.c_str());
     d->AddText({x1 - ImGui::CalcTextSize(hi.c_str()).x, y + bar_h + 2}, theme::kTextDim, hi.c_str());
     return;
   }
   const float x0 = area.x + 12, x1 = area.x + area.w - 12, y = area.y + 6, bar_h = 8;
   Bar(d, map, x0, x1, y, bar_h);
-  Ticks(d, r, x0, x1, y + bar_h + 3);
+  // Ticks in % of the diagonal: the unit of every panel, plot and run card.
+  const double pct = c.model.diag() > 0 ? 100 / c.model.diag() : 1;
+  Ticks(d, HeatRange{float(r.min * pct), float(r.max * pct)}, x0, x1, y + bar_h + 3, c.model.diag() > 0 ? " %" : "");
   const std::string top = FormatValue(r.max), rel = FormatPercent(r.max / c.model.diag());
   const bool locked = HeatLocked(c.model);
   const std::string what = std::string(ShowsBeforeResidual(c.model, 0, true) ? "before residual, " : "") +

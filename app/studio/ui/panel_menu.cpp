@@ -73,6 +73,8 @@ void EncodeMenu(PanelContext& c) {
   }
   if (ImGui::MenuItem("Draco reference at A's qp", nullptr, false, !busy && open && c.model.result))
     c.requests.draco_reference = true;
+  if (ImGui::MenuItem("Draco at A's quality, compared", nullptr, false, !busy && open && c.model.result))
+    c.requests.equal_quality_draco = true;
   if (ImGui::MenuItem("Draco at A's rate, compared", nullptr, false, !busy && open && c.model.result))
     c.requests.equal_rate_draco = true;
   if (ImGui::MenuItem("Re-run A and B with fixed GoFs", nullptr, false, !busy && open && c.model.comparing()))

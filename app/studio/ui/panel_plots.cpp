@@ -25,11 +25,18 @@ constexpr ImU32 kMeanColor = IM_COL32(150, 200, 120, 255);
 
 bool IsIntra(const CodingResult& r, int t) { return r.frames[size_t(t)].info.type == format::FrameType::kIntra; }
 
-double MeanVertexError(const EncodedFrame& f) {
+// The mean of the heatmap's per-vertex distances in both directions (decoded -> source on M'_t,
+// source -> decoded on M_t). It is not METRO's measure: METRO samples the surfaces by area,
+// vertices crowd where a reconstruction is refined or torn, so this mean can pass the RMS there
+// (dancer frames 8-9 did with the decoded direction alone). Both directions bring it nearer.
+double MeanVertexError(const CodingResult& r, int t) {
   double s = 0;
   size_t n = 0;
-  for (float e : f.vertex_error)
+  for (float e : r.frames[size_t(t)].vertex_error)
     if (std::isfinite(e)) s += e, ++n;
+  if (size_t(t) < r.source_error.size())
+    for (float e : r.source_error[size_t(t)])
+      if (std::isfinite(e)) s += e, ++n;
   return n ? s / double(n) : 0;
 }
 
@@ -75,12 +82,13 @@ struct DriftSeries {
   std::vector<double> rms, mean;
   double top = 0;
 };
-DriftSeries DriftOf(const CodingResult* r, bool with_mean) {
+// `unit`: scene units to the plot's (100 / diagonal: % of the diagonal).
+DriftSeries DriftOf(const CodingResult* r, bool with_mean, double unit) {
   DriftSeries d;
   for (int t = 0; r && t < r->frame_count(); ++t) {
-    if (r->evaluated) d.rms.push_back(r->frame_errors[size_t(t)].rms_sym), d.top = std::max(d.top, d.rms.back());
+    if (r->evaluated) d.rms.push_back(unit * r->frame_errors[size_t(t)].rms_sym), d.top = std::max(d.top, d.rms.back());
     if (with_mean && !r->frames[size_t(t)].vertex_error.empty())
-      d.mean.push_back(MeanVertexError(r->frames[size_t(t)])), d.top = std::max(d.top, d.mean.back());
+      d.mean.push_back(unit * MeanVertexError(*r, t)), d.top = std::max(d.top, d.mean.back());
   }
   return d;
 }
@@ -91,25 +99,27 @@ void DrawDriftPlot(PanelContext& c) {
     const CodingResult* r = m.result.get();
     const CodingResult* rb = m.comparing() ? m.result_b.get() : nullptr;
     const int n = m.frame_count();
-    const DriftSeries da = DriftOf(r, !rb), db = DriftOf(rb, false);
+    // One unit in every panel: % of the bbox diagonal.
+    const double unit = m.diag() > 0 ? 100 / m.diag() : 1;
+    const DriftSeries da = DriftOf(r, !rb, unit), db = DriftOf(rb, false, unit);
     const double top = std::max(da.top, db.top);
     // The axis follows the data (a locked heatmap top far above it would squeeze both curves
     // into the bottom); the locked top is marked as a line when it is in range.
     const double y1 = top > 0 ? 1.12 * top : 1;
-    PlotSpec spec{"Error per frame (drift)", "frame", "scene units", -0.5, std::max(0.5, n - 0.5), 0, y1, true, {}};
+    PlotSpec spec{"Error per frame (drift)", "frame", m.diag() > 0 ? "% of diag" : "scene units", -0.5, std::max(0.5, n - 0.5), 0, y1, true, {}};
     if (rb) {
       spec.legend = {{"RMS A", theme::kPredicted}, {"RMS B", theme::kRunB}};
     } else {
       if (!da.rms.empty()) spec.legend.push_back({"RMS", theme::kPredicted});
-      if (!da.mean.empty()) spec.legend.push_back({"mean", kMeanColor});
+      if (!da.mean.empty()) spec.legend.push_back({"vertex mean", kMeanColor});
     }
     const PlotArea a = BeginPlot("##drift_plot", spec, PlotSize(c.layout.plots[0]));
     if (n == 0 || top <= 0) {
       PlotEmptyText(a, r ? "no source to compare with" : "encode to see the drift");
     } else {
       FrameMarks(a, *r, m.frame());
-      if (HeatLocked(m) && LockedTop(m) < a.y1) {  // where the heatmap's colours saturate
-        const float y = a.Map(0, LockedTop(m)).y;
+      if (HeatLocked(m) && unit * LockedTop(m) < a.y1) {  // where the heatmap's colours saturate
+        const float y = a.Map(0, unit * LockedTop(m)).y;
         for (float x = a.min.x; x < a.max.x; x += 8) a.draw->AddLine({x, y}, {std::min(x + 4, a.max.x), y}, theme::kTextDim);
       }
       if (da.mean.size() == size_t(r->frame_count())) GofSeries(a, *r, da.mean, kMeanColor);
@@ -121,7 +131,7 @@ void DrawDriftPlot(PanelContext& c) {
         if (rb)
           ImGui::SetTooltip("frame %d\nRMS A: %s\nRMS B: %s", t, at(da.rms).c_str(), at(db.rms).c_str());
         else
-          ImGui::SetTooltip("frame %d (%s)\nRMS, METRO both ways: %s\nmean vertex distance: %s", t,
+          ImGui::SetTooltip("frame %d (%s)\nRMS, METRO both ways: %s\nvertex mean, both ways: %s\n(vertices, not area: it can pass the RMS where they crowd)", t,
                             t < r->frame_count() && IsIntra(*r, t) ? "I" : "P", at(da.rms).c_str(), at(da.mean).c_str());
         if (ImGui::IsMouseClicked(0)) SeekFrame(c.model.playback, t, n);
       }

@@ -22,6 +22,9 @@ namespace edmc::studio {
 
 namespace {
 
+// The RD plot's y: RMSE in % of the bbox diagonal, the unit of the run cards and the legend.
+double RmsePercent(const Run& r) { return 100 * r.rmse_over_diag; }
+
 struct Bounds {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = 0;
   void Add(double x, double y) {
@@ -37,7 +40,7 @@ std::map<std::string, std::vector<const Run*>> Curves(const RunList& list, Bound
   for (const Run& r : list.runs) {
     if (!r.evaluated || !(r.bpvf > 0)) continue;
     curves[RunSeriesKey(r)].push_back(&r);
-    b->Add(r.bpvf, r.rmse);
+    b->Add(r.bpvf, RmsePercent(r));
   }
   // Along the curve's own parameter (node count, residual step, qp), not bpvf: with the I/P
   // decision on, several node counts land near one rate, and a line sorted by bpvf zigzagged
@@ -77,7 +80,7 @@ void Curve(const PlotArea& a, const std::vector<const Run*>& runs, std::vector<P
   const bool hollow = FixedGofs(first.settings);  // fixed GoFs: hollow markers, a curve of their own
   std::vector<Point> mine;
   for (const Run* r : runs) {
-    const ImVec2 p = a.Map(r->bpvf, r->rmse);
+    const ImVec2 p = a.Map(r->bpvf, RmsePercent(*r));
     if (!mine.empty() && std::abs(mine.back().at.x - p.x) < 1.5f && std::abs(mine.back().at.y - p.y) < 1.5f) {
       mine.back().runs.push_back(r);
       continue;
@@ -138,7 +141,7 @@ void Labels(const PlotArea& a, std::vector<Point> points, const RunList& list) {
 
 void Ring(const PlotArea& a, const Run* r, const char* tag, ImU32 col) {
   if (!r || !r->evaluated || !(r->bpvf > 0)) return;
-  const ImVec2 p = a.Map(r->bpvf, r->rmse);
+  const ImVec2 p = a.Map(r->bpvf, RmsePercent(*r));
   a.draw->AddCircle(p, 7.5f, col, 0, 2.0f);
   // Left of the ring (the point's own label sits to its upper right), else right, else none.
   const ImVec2 s = ImGui::CalcTextSize(tag);
@@ -156,7 +159,7 @@ void DrawRdPanel(PanelContext& c) {
     const auto curves = Curves(m.runs, &b);
     const bool any = b.any();
     const bool log = m.rd.log_axes && any && b.y0 > 0 && b.y0 < 1e300;
-    PlotSpec spec{"Rate-distortion", "bpvf", "RMSE, scene units", 0, 20, 0, 1, false, {}};
+    PlotSpec spec{"Rate-distortion", "bpvf", "RMSE, % of diag", 0, 20, 0, 1, false, {}};
     spec.legend_outside = true;  // a corner legend covered the low-rate points
     if (log) {
       spec.x0 = b.x0 / 1.25, spec.x1 = b.x1 * 1.25, spec.y0 = b.y0 / 1.4, spec.y1 = b.y1 * 1.4;

@@ -6,6 +6,8 @@
 // sidebar width. When the compared runs' GoFs differ, a warning offers the fixed-structure re-run.
 #include <imgui.h>
 
+#include "app/studio/caption.h"
+
 #include <cstdio>
 #include <string>
 
@@ -156,6 +158,7 @@ void DrawRunsPanel(PanelContext& c) {
   const float height = std::min(4.5f, float(m.runs.runs.size()) + 0.6f) * row_h;
   const int flags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV;
   int discard = -1;
+  float wheel = 0;
   if (ImGui::BeginTable("##runs", 3, flags, {0, height})) {
     ImGui::TableSetupScrollFreeze(0, 1);
     const float radio = ImGui::GetFrameHeight() + 2;
@@ -170,8 +173,10 @@ void DrawRunsPanel(PanelContext& c) {
     }
     for (size_t i = m.runs.runs.size(); i-- > 0;)  // newest first
       if (int d = Row(m, m.runs.runs[i], timings); d >= 0) discard = d;
+    wheel = UnusedWheel();
     ImGui::EndTable();
   }
+  ScrollByWheel(wheel);  // at the list's end the sidebar scrolls on
   if (discard >= 0) {
     DiscardRun(m.runs, discard);
     m.SyncShown();
@@ -184,14 +189,17 @@ void DrawRunsPanel(PanelContext& c) {
     m.SyncShown();
   }
   const Run* a = m.runs.Find(m.runs.a);
-  SameLineIfFits(ImGui::CalcTextSize("Draco at A's rate").x + 2 * ImGui::GetStyle().FramePadding.x);
-  ImGui::BeginDisabled(c.worker.busy() || !m.sequence || !a || a->intra());
-  if (ImGui::SmallButton("Draco at A's rate"))
-    c.requests.equal_rate_draco = true;
+  SameLineIfFits(ImGui::CalcTextSize("Draco at A's quality").x + 2 * ImGui::GetStyle().FramePadding.x);
+  ImGui::BeginDisabled(c.worker.busy() || !m.sequence || !a || a->intra() || !a->evaluated);
+  if (ImGui::SmallButton("Draco at A's quality"))
+    c.requests.equal_quality_draco = true;
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled) && m.view.tooltips)
-    ImGui::SetTooltip("Encodes Draco all-intra at the qp whose rate is nearest A's and compares the two:\n"
-                      "the same bits, two codecs, on one camera and one locked scale");
+    ImGui::SetTooltip("Encodes Draco all-intra at the qp whose RMSE is nearest A's and compares the two:\n"
+                      "the same quality, two codecs, and how many times the bits Draco needs for it\n"
+                      "(Encode > Draco at A's rate pairs them at equal bits instead)");
+  if (const std::string pair = DracoPairText(m); !pair.empty())
+    ImGui::TextWrapped("%s", pair.c_str());
   ImGui::Spacing();
 }
 

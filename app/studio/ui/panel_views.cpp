@@ -308,6 +308,7 @@ void DrawColumn(PanelContext& c, int column) {
     DrawImage(c, ViewId(column), c.layout.images[size_t(column)], r.y, &shows_error);
     const Rect& second = c.layout.images[size_t(column + 2)];
     if (column > 0 && !second.empty()) DrawImage(c, ViewId(column + 2), second, r.y, &shows_error);
+    if (column == 0 && !c.layout.versus.empty()) DrawVersusPanel(c);  // comparing: the winner table
     const Rect& footer = c.layout.footers[size_t(column)];
     if (column == 2 && shows_error && footer.empty()) {  // small views: the legends as strips over them
       const Rect& a = c.layout.images[2];

@@ -30,6 +30,7 @@ struct UiRequests {
   bool export_nodes = false;   // the shown frame's key nodes as CSV (frame_queries.h NodesCsv)
   bool draco_reference = false;  // encode Draco all-intra at A's qp (the caption's ratio)
   bool equal_rate_draco = false; // encode Draco all-intra at A's rate and compare the pair
+  bool equal_quality_draco = false; // the same at A's quality (RMSE)
   bool fixed_rerun = false;      // re-encode A's and B's settings with fixed GoFs, compare them
   bool quit = false;
 };
@@ -49,6 +50,9 @@ void DrawDisplayPanel(PanelContext& c);      // panel_display.cpp
 void DrawNodePanel(PanelContext& c);         // panel_node.cpp
 void DrawRunsPanel(PanelContext& c);         // panel_runs.cpp: the run list, A/B, CSV
 void DrawDriftPanel(PanelContext& c);        // panel_drift.cpp: per-region errors, worst frame
+// panel_drift.cpp: comparing, which run wins where in this frame, in the view area
+// (layout.versus), drawn inside the source column's window.
+void DrawVersusPanel(PanelContext& c);
 void DrawCaption(PanelContext& c);           // panel_caption.cpp: the presentation caption
 void DrawStatsPanel(PanelContext& c);        // panel_stats.cpp
 void DrawViewsPanel(PanelContext& c);        // panel_views.cpp: three images, camera, picking
@@ -90,6 +94,13 @@ std::string FitText(const std::vector<std::string>& longest_first, float width);
 void SameLineIfFits(float width);
 // The width of ImGui::Checkbox(label).
 float CheckboxWidth(const char* label);
+
+// Inside a scrolling child (a table with ScrollY): the mouse wheel it could not use, being at
+// the end of its scroll that way (0 if none). ImGui gives the wheel to the hovered child even
+// then, and the sidebar around it stopped scrolling halfway.
+float UnusedWheel();
+// After the child: scrolls the current window by that wheel, as ImGui would have.
+void ScrollByWheel(float wheel);
 
 // Fixed-place window helper: no move, resize, collapse or saved state.
 bool BeginFixedWindow(const char* name, const Rect& r, int extra_flags = 0);

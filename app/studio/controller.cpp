@@ -1,5 +1,6 @@
 #include "app/studio/controller.h"
 
+#include <chrono>
 #include <cstdio>
 #include <algorithm>
 #include <map>
@@ -20,6 +21,10 @@ std::string Seconds(double s) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f s", s);
   return buf;
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 std::string Number(double v) {
@@ -341,6 +346,7 @@ bool StartRdSweep(Model& model, Worker& worker) {
   model.rd.status = "starting";
   Worker* w = &worker;
   auto job = [&model, w, seq, base, plan](Progress& progress, RunQueue& queue) {
+    const auto t0 = std::chrono::steady_clock::now();
     for (size_t i = 0; i < plan.size(); ++i) {
       w->SetStep(int(i), int(plan.size()));
       const EncoderSettings s = RdPointSettings(base, plan[i]);
@@ -360,7 +366,10 @@ bool StartRdSweep(Model& model, Worker& worker) {
         model.rd.status = std::to_string(i + 1) + " of " + std::to_string(n);
       });
     }
-    queue.Post([&model] { model.rd.status = "done"; });
+    queue.Post([&model, n = plan.size(), seconds = SecondsSince(t0)] {
+      model.rd.status = "done";
+      model.Info("Sweep finished: " + std::to_string(n) + " points in " + Seconds(seconds));
+    });
   };
   return worker.Start("RD sweep", job, OnException(model, "RD sweep"), EncodePlan(*seq, false, false, int(plan.size())));
 }

@@ -89,6 +89,8 @@ struct RdSweep {
   int done = 0;
   std::string status;
   bool log_axes = true;  // the RD plot's axes (bpvf spans 1 to 20: linear squeezes the ED curve)
+  // The RD plot's view: zoom (1 = every run) around a centre, as fractions of each axis's range.
+  float zoom = 1, zoom_x = 0.5f, zoom_y = 0.5f;
 };
 
 // Two runs side by side: the decoded and error views split into A | B, or (flip) one of them

@@ -64,7 +64,14 @@ std::vector<float> NodeCentres(const Model& model, int side) {
   return xyz;
 }
 
-float NodeRadius(const Model& model) { return float(0.0055 * model.diag()) * model.view.node_scale; }
+float NodeRadius(const Model& model) {
+  // A fixed share of the diagonal from the home distance; closer in, the spheres shrink with the
+  // distance (down to a sixth), so a zoomed-in view is not filled by them.
+  const double diag = model.diag();
+  const double home = 0.5 * diag / std::max(1e-3, std::sin(0.5 * double(model.camera.fov_y())));
+  const double near = diag > 0 ? std::clamp(double(model.camera.distance()) / home, 1.0 / 6, 1.0) : 1.0;
+  return float(0.0055 * diag * near) * model.view.node_scale;
+}
 
 int PickNode(const Model& model, float x, float y, int width, int height, int side) {
   if (!model.view.show_nodes || width <= 0 || height <= 0) return -1;

@@ -180,4 +180,24 @@ std::string RunsCsv(const RunList& list) {
   return csv;
 }
 
+namespace {
+
+// "0, 6": the frames of a run's I-frames.
+std::string IFramePositions(const Run& r) {
+  std::string out;
+  for (size_t t = 0; t < r.intra_frames.size(); ++t)
+    if (r.intra_frames[t]) out += (out.empty() ? "" : ", ") + std::to_string(t);
+  return out;
+}
+
+}  // namespace
+
+std::string StructureDifference(const Run& a, const Run& b) {
+  if (SameStructure(a, b)) return "";
+  if (a.iframes() != b.iframes() || a.pframes() != b.pframes())
+    return "A has " + FrameTypesText(a) + ", B " + FrameTypesText(b) + ": the GoF structure differs, not only the settings.";
+  return "Both have " + FrameTypesText(a) + ", but the I-frames sit at frames " + IFramePositions(a) + " in A and " +
+         IFramePositions(b) + " in B: the GoFs differ, not only the settings.";
+}
+
 }  // namespace edmc::studio

@@ -64,6 +64,10 @@ std::string FrameTypesText(const Run& run);
 std::string GofStructureText(const Run& run);
 // Both runs cut their GoFs at the same frames.
 bool SameStructure(const Run& a, const Run& b);
+// What differs between two GoF structures, exactly: the I/P counts ("A has 6 I, 4 P, B 4 I,
+// 6 P"), or with the same counts where the I-frames sit ("both 2 I, 8 P, I-frames at 0, 6 in A
+// and 0, 4 in B"); empty when they are the same.
+std::string StructureDifference(const Run& a, const Run& b);
 
 // A deformation run with a fixed residual step: a point of a residual curve of the RD plot.
 bool ResidualStepRun(const Run& run);

@@ -8,6 +8,14 @@
 #include <filesystem>
 #include <string>
 
+#include <cmath>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/studio/caption.h"
+#include "app/studio/model.h"
+#include "app/studio/ui/format.h"
 #include "codec/core/file_util.h"
 #include "codec/encoder.h"
 #include "codec/io/sequence.h"
@@ -27,6 +35,13 @@ int RunCommand(const std::string& cmd) {
 
 std::string Studio() { return EDMC_STUDIO_PATH; }
 std::string Cesium() { return test::Asset("cesiumman"); }
+
+// A --report file, parsed (a null json when it cannot be read).
+nlohmann::json ReadReport(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return nullptr;
+  return nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+}
 
 bool HasXvfbRun() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
 
@@ -160,6 +175,29 @@ TEST(StudioBinary, HeadlessCompareOfTwoStreams) {
   auto ab = render::ReadPng(dir + "/ab.png");
   ASSERT_TRUE(ab.ok()) << ab.error();
   EXPECT_TRUE(HasContent(*ab));
+  // The command: without --frame it opens on a P-frame of both runs (frame 0, the
+  // I-frame they share, is grey in A - B), and the report carries the winner table.
+  ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:4 --headless --size 960x540 --compare " + dir + "/n16.edm " +
+                       dir + "/n64.edm --diff --screenshot " + dir + "/d.png --report " + dir + "/d.json"),
+            0);
+  const nlohmann::json d = ReadReport(dir + "/d.json");
+  ASSERT_TRUE(d.is_object());
+  EXPECT_TRUE(d["comparing"].get<bool>());
+  EXPECT_GT(d["frame"].get<int>(), 0);
+  EXPECT_EQ(d["frames"]["a"]["type"], "P");
+  EXPECT_EQ(d["frames"]["b"]["type"], "P");
+  EXPECT_TRUE(d["scale"]["locked"].get<bool>());
+  EXPECT_TRUE(d["scale"]["diff_shown"].get<bool>());
+  EXPECT_TRUE(d["scale"]["diff_range_fixed_for_pair"].get<bool>());
+  EXPECT_GT(d["scale"]["diff_range"].get<double>(), 0);
+  const nlohmann::json& w = d["winner_table"];
+  ASSERT_TRUE(w.is_object());
+  EXPECT_EQ(w["frame"], d["frame"]);
+  ASSERT_EQ(w["parts"].size(), 3u);
+  EXPECT_EQ(w["parts"][0]["name"], "head / torso");
+  EXPECT_GT(w["regions"].size(), 0u);
+  EXPECT_EQ(w["a_wins"].get<int>() + w["b_wins"].get<int>() <= int(w["regions"].size()), true);
+  for (const auto& row : w["regions"]) EXPECT_GT(row["rms_a_percent_diag"].get<double>(), 0) << row;
   // --diff: B's heatmap becomes A - B (the command, on CesiumMan).
   for (const char* diff : {"", " --diff"})
     ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:4 --headless --size 960x540 --compare " + dir + "/n16.edm " +
@@ -194,6 +232,51 @@ TEST(StudioBinary, HeadlessWorstFocusAndEqualRateDraco) {
   auto pair = render::ReadPng(dir + "/draco.png");
   ASSERT_TRUE(pair.ok());
   EXPECT_TRUE(HasContent(*pair));
+}
+
+// The fair demo (the second command, on CesiumMan): Draco paired at equal quality, the
+// nearest of the qps it measured, both RMSEs in the caption the picture shows, and a clip of
+// at least 3 s; --draco-match rate keeps the equal-rate pair, flagged below qp 7.
+TEST(StudioBinary, HeadlessDracoDemoAtEqualQuality) {
+  if (!render::HeadlessContext::DisplayAvailable()) GTEST_SKIP() << "no EGL display on this machine";
+  const std::string dir = test::TempDir("studio_fair");
+  const bool video = HasFfmpeg();
+  ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:4 --gof 4 --headless --size 640x360 --encode --compare-draco" +
+                       " --present --screenshot " + dir + "/e.png --report " + dir + "/e.json" +
+                       (video ? " --video " + dir + "/e.mp4" : std::string())),
+            0);
+  const nlohmann::json e = ReadReport(dir + "/e.json");
+  ASSERT_TRUE(e.is_object());
+  const nlohmann::json& p = e["draco_pairing"];
+  ASSERT_TRUE(p.is_object()) << e.dump();
+  EXPECT_EQ(p["match"], "quality");
+  const double target = p["edmc_rmse"].get<double>(), got = p["draco_rmse"].get<double>();
+  ASSERT_GT(target, 0);
+  ASSERT_GE(p["probes"].size(), 2u) << "the search saw both sides of the target";
+  for (const auto& probe : p["probes"])  // nearest on a log scale of all it measured
+    EXPECT_LE(std::abs(std::log(got / target)), std::abs(std::log(probe[1].get<double>() / target)) + 1e-9) << probe;
+  EXPECT_NEAR(p["bits_ratio"].get<double>(), p["draco_bpvf"].get<double>() / p["edmc_bpvf"].get<double>(), 1e-9);
+  EXPECT_EQ(p["below_fair_qp"].get<bool>(), p["qp"].get<int>() < kFairDracoQp);
+  // The caption drawn says both RMSEs and what Draco needs for this quality.
+  ASSERT_TRUE(e["caption"]["drawn"].get<bool>());
+  const std::string caption = e["caption"]["lines"][0].get<std::string>() + "\n" + e["caption"]["lines"][1].get<std::string>();
+  EXPECT_NE(caption.find(FormatPercent(p["edmc_rmse_percent_diag"].get<double>() / 100)), std::string::npos) << caption;
+  EXPECT_NE(caption.find(FormatPercent(p["draco_rmse_percent_diag"].get<double>() / 100)), std::string::npos) << caption;
+  EXPECT_NE(caption.find("needs " + RatioText(p["bits_ratio"].get<double>()) + " the bits"), std::string::npos) << caption;
+  if (video) {
+    const std::string seconds = Output("ffprobe -v error -show_entries format=duration -of csv=p=0 '" + dir + "/e.mp4'");
+    EXPECT_GE(std::atof(seconds.c_str()), 3.0) << seconds;
+  }
+  ASSERT_EQ(RunCommand(Studio() + " " + Cesium() + " --frames 0:4 --gof 4 --headless --size 640x360 --encode --compare-draco" +
+                       " --draco-match rate --present --screenshot " + dir + "/r.png --report " + dir + "/r.json"),
+            0);
+  const nlohmann::json r = ReadReport(dir + "/r.json");
+  ASSERT_TRUE(r["draco_pairing"].is_object());
+  EXPECT_EQ(r["draco_pairing"]["match"], "rate");
+  const bool low = r["draco_pairing"]["qp"].get<int>() < kFairDracoQp;
+  EXPECT_EQ(r["draco_pairing"]["below_fair_qp"].get<bool>(), low);
+  const std::string b_line = r["caption"]["lines"][1].get<std::string>();
+  EXPECT_EQ(b_line.find("coarse") != std::string::npos, low) << b_line;
 }
 
 }  // namespace

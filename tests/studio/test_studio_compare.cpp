@@ -305,5 +305,106 @@ TEST(EqualRate, ProbesFindTheNearestQp) {
   EXPECT_EQ(NextRateProbe({{1, 2.1}}, 1.0, 8, 1, 20), -1) << "at the lowest qp already";
 }
 
+// The default lock sits above the I-frames' own error (their quantisation noise) so drift reads
+// as the colours warming: the noise stays in the lower 40 % of the scale. An all-intra run (no
+// drift) sets no such floor.
+TEST(Lock, SitsAboveTheIFramesOwnNoise) {
+  auto seq = StillFigure(8);
+  auto noisy = std::make_shared<CodingResult>(*Displaced(*seq, 4, 1.0f));
+  std::vector<float> p_errors;
+  for (const EncodedFrame& f : noisy->frames)
+    if (f.info.type != format::FrameType::kIntra) p_errors.insert(p_errors.end(), f.vertex_error.begin(), f.vertex_error.end());
+  const float noise = RobustMax(p_errors);  // I-frames as noisy as the P-frames' drift
+  ASSERT_GT(noise, 0);
+  for (EncodedFrame& f : noisy->frames)
+    if (f.info.type == format::FrameType::kIntra) std::fill(f.vertex_error.begin(), f.vertex_error.end(), noise);
+  const double diag = seq->diag;
+  const double lock = PairLockFraction(noisy.get(), nullptr, diag) * diag;
+  EXPECT_LE(noise, 0.4 * lock) << "the I-frames' noise in the cool part of the scale";
+  auto intra = std::make_shared<CodingResult>(*noisy);
+  for (EncodedFrame& f : intra->frames) f.info.type = format::FrameType::kIntra;
+  std::vector<float> all;
+  for (const EncodedFrame& f : intra->frames) all.insert(all.end(), f.vertex_error.begin(), f.vertex_error.end());
+  for (const auto& e : intra->source_error) all.insert(all.end(), e.begin(), e.end());
+  EXPECT_DOUBLE_EQ(PairLockFraction(intra.get(), nullptr, diag), NiceNearest(RobustMax(all) / diag));
+}
+
+// The A - B range is chosen once per pair (from its worst frames) and kept on every frame, so a
+// growing difference reads as growing colours; a new pair chooses again.
+TEST(AbCompare, RangeIsFixedForThePair) {
+  auto seq = StillFigure(8);
+  auto a = Displaced(*seq, 4, 0.5f), b = Displaced(*seq, 4, 1.0f), c = Displaced(*seq, 4, 3.0f);
+  const int worst = PairWorstPFrame(*a, *b);
+  ASSERT_GE(worst, 0);
+  EXPECT_NE(a->frames[size_t(worst)].info.type, format::FrameType::kIntra);
+  AbFrame ab;
+  float range = 0;
+  for (int t : {1, 2, 3, 5, 7}) {
+    UpdateAbFrame(a.get(), b.get(), t, 7, &seq->frames, &ab);
+    ASSERT_TRUE(ab.valid()) << t;
+    EXPECT_TRUE(ab.range_fixed);
+    if (range == 0) range = ab.range_decoded;
+    EXPECT_EQ(ab.range_decoded, range) << "frame " << t;
+  }
+  UpdateAbFrame(a.get(), b.get(), worst, 7, &seq->frames, &ab);
+  EXPECT_GE(range, DiffRange(ab.diff_decoded)) << "covers the worst frame's own difference";
+  UpdateAbFrame(a.get(), c.get(), 3, 8, &seq->frames, &ab);
+  EXPECT_GT(ab.range_decoded, range) << "a pair that differs more gets a wider range";
+}
+
+// The worst P-frame of a pair: a frame both runs predict, where the larger of their errors is
+// largest (never an I-frame they share).
+TEST(AbCompare, WorstPFrameOfThePair) {
+  auto seq = StillFigure(8);
+  auto a = Displaced(*seq, 4, 1.0f), b = Displaced(*seq, 2, 1.0f);
+  const int t = PairWorstPFrame(*a, *b);
+  ASSERT_GE(t, 0);
+  EXPECT_NE(a->frames[size_t(t)].info.type, format::FrameType::kIntra);
+  EXPECT_NE(b->frames[size_t(t)].info.type, format::FrameType::kIntra);
+  for (int u = 0; u < a->frame_count(); ++u)
+    if (a->frames[size_t(u)].info.type != format::FrameType::kIntra && b->frames[size_t(u)].info.type != format::FrameType::kIntra) {
+      EXPECT_GE(std::max(FrameErrorOf(*a, t), FrameErrorOf(*b, t)), std::max(FrameErrorOf(*a, u), FrameErrorOf(*b, u))) << u;
+    }
+  Model m;
+  m.SetSequence(seq);
+  m.AddResult(a);
+  m.AddResult(b);
+  ASSERT_EQ(m.frame(), 0);
+  m.SetCompare(true);
+  EXPECT_EQ(m.frame(), PairWorstPFrame(*m.result, *m.result_b)) << "a comparison opens on it";
+}
+
+// The equal-quality search on a made-up Draco whose RMSE halves per qp bit (with a wobble): it
+// ends on the qp whose RMSE is nearest the target on a log scale, in a few measured probes.
+TEST(EqualQuality, ProbesFindTheNearestQp) {
+  auto rmse = [](int qp) { return 0.02 * std::pow(2.0, -qp) * (1 + 0.15 * std::sin(qp)); };
+  for (double target : {2e-6, 7e-6, 3e-5, 1.1e-4}) {
+    std::vector<std::pair<int, double>> probes;
+    for (int i = 0; i < 6; ++i) {
+      const int qp = NextQualityProbe(probes, target, 10, 1, 20);
+      if (qp < 0) break;
+      probes.push_back({qp, rmse(qp)});
+    }
+    EXPECT_LE(probes.size(), 5u) << target;
+    int nearest = 1;
+    for (int q = 1; q <= 20; ++q)
+      if (std::abs(std::log(rmse(q) / target)) < std::abs(std::log(rmse(nearest) / target))) nearest = q;
+    EXPECT_EQ(NearestProbe(probes, target, true).first, nearest) << "target " << target;
+  }
+  EXPECT_EQ(NextQualityProbe({}, 0, 10, 1, 20), -1) << "no target, no search";
+}
+
+// The GoF banner says exactly what differs.
+TEST(Runs, StructureDifferenceSaysWhatDiffers) {
+  studio::Run a, b;
+  a.intra_frames = {1, 0, 0, 0, 0, 0, 1, 0, 0, 0};
+  b.intra_frames = {1, 0, 0, 0, 1, 0, 0, 0, 0, 0};
+  EXPECT_EQ(StructureDifference(a, b),
+            "Both have 2 I, 8 P, but the I-frames sit at frames 0, 6 in A and 0, 4 in B: the GoFs differ, not only the settings.");
+  b.intra_frames = {1, 0, 0, 1, 0, 0, 1, 0, 0, 0};
+  EXPECT_EQ(StructureDifference(a, b), "A has 2 I, 8 P, B 3 I, 7 P: the GoF structure differs, not only the settings.");
+  EXPECT_EQ(StructureDifference(a, a), "");
+}
+
 }  // namespace
 }  // namespace edmc::studio

@@ -4,6 +4,10 @@
 // worker's state from the test thread while the job writes it.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "app/studio/caption.h"
+
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -258,6 +262,47 @@ TEST(Worker, EqualRateDracoIsTheNearestRateAndBecomesB) {
   }
   EXPECT_FALSE(StartEqualRateDraco(model, worker) && (RunJob(worker, queue), model.runs.runs.size() > 3))
       << "the listed Draco run is reused, not encoded again";
+}
+
+// The fair demo: Draco all-intra at the qp whose sequence RMSE is nearest run A's (on a log
+// scale), shown as B, the pairing kept for the captions.
+TEST(Worker, EqualQualityDracoIsTheNearestRmseAndBecomesB) {
+  RunQueue queue;
+  Model model;
+  Worker worker(&queue);
+  SmallSettings(model);
+  model.SetSequence(Figure(5));
+  ASSERT_TRUE(StartEncode(model, worker));
+  RunJob(worker, queue);
+  const studio::Run* a = model.runs.Find(model.runs.a);
+  ASSERT_TRUE(a && a->evaluated);
+  const int a_id = a->id;
+  const double target = a->rmse;
+  ASSERT_TRUE(StartDracoPair(model, worker, DracoMatch::kQuality));
+  RunJob(worker, queue);
+  ASSERT_TRUE(model.comparing()) << (model.messages.empty() ? "" : model.messages.back().text);
+  EXPECT_EQ(model.runs.a, a_id);
+  const studio::Run* b = model.runs.Find(model.runs.b);
+  ASSERT_TRUE(b && b->intra() && b->evaluated);
+  EXPECT_EQ(model.draco_pair.edmc, a_id);
+  EXPECT_EQ(model.draco_pair.draco, b->id);
+  EXPECT_EQ(model.draco_pair.match, DracoMatch::kQuality);
+  for (int dq : {-1, 1}) {  // nearer the target than Draco one qp bit either side
+    Progress progress;
+    Expected<DracoProbe> p = ProbeDraco(*model.sequence, b->settings, b->settings.iframe.qp + dq, true,
+                                        StudioMetricOptions(), progress);
+    ASSERT_TRUE(p.ok());
+    EXPECT_LE(std::abs(std::log(b->rmse / target)), std::abs(std::log(p->rmse / target)) + 1e-9) << "qp " << p->qp;
+  }
+  const DracoPairFigures f = ShownDracoPair(model);
+  ASSERT_TRUE(f.shown);
+  a = model.runs.Find(a_id);  // the list grew: the old pointer may be gone
+  EXPECT_NEAR(f.bits_ratio, b->bpvf / a->bpvf, 1e-12);
+  const std::vector<std::vector<std::string>> lines = CaptionLines(model);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_NE(lines[1][0].find("needs " + RatioText(f.bits_ratio) + " the bits for this quality"), std::string::npos) << lines[1][0];
+  model.SetPair(a_id, -1);  // another pair shown: the captions no longer claim the pairing
+  EXPECT_FALSE(ShownDracoPair(model).shown);
 }
 
 // Runs whose GoFs differ are encoded again with fixed GoFs: the new pair shares its structure.

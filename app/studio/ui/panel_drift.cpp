@@ -76,14 +76,17 @@ void VersusRow(Model& m, const Versus& v, bool selectable, int exponent, double 
   ImGui::TableNextRow();
   ImGui::TableNextColumn();
   const bool selected = selectable && m.selected_side == 0 && m.selected_node == v.node;
+  // The name shrinks before a figure would ("head / torso" -> "torso", "node 49" -> "49").
+  const std::string shorter = v.node >= 0 ? std::to_string(v.node) : v.name.substr(v.name.rfind(' ') + 1);
+  const std::string name = FitText({v.name, shorter}, ImGui::GetContentRegionAvail().x);
   if (selectable) {
-    if (ImGui::Selectable(v.name.c_str(), selected, ImGuiSelectableFlags_SpanAllColumns)) {
+    if (ImGui::Selectable(name.c_str(), selected, ImGuiSelectableFlags_SpanAllColumns)) {
       m.selected_node = v.node;
       m.selected_side = 0;
       FrameRegion(m, 0, v.node);
     }
   } else {
-    ImGui::TextUnformatted(v.name.c_str());
+    ImGui::TextUnformatted(name.c_str());
   }
   ImGui::TableNextColumn();
   ImGui::TextUnformatted(FormatInUnits(scale * v.rms_a, exponent).c_str());
@@ -130,10 +133,11 @@ void DrawVersusPanel(PanelContext& c) {
                         ImGuiTableFlags_BordersInnerV;
       if (ImGui::BeginTable("##versus", 4, flags, ImGui::GetContentRegionAvail())) {
         ImGui::TableSetupScrollFreeze(0, 1);
-        ImGui::TableSetupColumn("part / region", ImGuiTableColumnFlags_WidthStretch);
-        // Wide enough for every figure the exponent gives ("999.9") and for "B 100%".
-        for (const char* h : {"A", "B"}) ImGui::TableSetupColumn(h, ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("999.9").x);
-        ImGui::TableSetupColumn("better", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("better B 100%").x * 0.62f);
+        ImGui::TableSetupColumn("where", ImGuiTableColumnFlags_WidthStretch);
+        // Wide enough for every figure the exponent gives ("99.9", "0.235") and for "B 100%".
+        for (const char* h : {"A", "B"}) ImGui::TableSetupColumn(h, ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("0.000").x);
+        ImGui::TableSetupColumn("better", ImGuiTableColumnFlags_WidthFixed,
+                                std::max(ImGui::CalcTextSize("B 100%").x, ImGui::CalcTextSize("better").x));
         ImGui::TableHeadersRow();
         for (const Versus& v : t.parts) VersusRow(m, v, false, exponent, pct);
         for (const Versus& v : t.regions) VersusRow(m, v, true, exponent, pct);

@@ -191,6 +191,7 @@ void DrawBitsPlot(PanelContext& c) {
     if (displacement) spec.legend.push_back({"displacement", theme::kResidual});
     if (patch) spec.legend.push_back({"patch", theme::kPatch});
     if (rb) spec.legend.push_back({"B", theme::kRunB});
+    spec.legend_outside = true;  // in a corner it sat on the tallest bars
     const PlotArea a = BeginPlot("##bits_plot", spec, PlotSize(c.layout.plots[1]));
     if (n == 0) {
       PlotEmptyText(a, "encode to see the rate");

@@ -25,6 +25,31 @@ namespace {
 // The RD plot's y: RMSE in % of the bbox diagonal, the unit of the run cards and the legend.
 double RmsePercent(const Run& r) { return 100 * r.rmse_over_diag; }
 
+// The wheel over the plot zooms around the cursor (the point under it stays), a double click
+// goes back to all runs; the view is kept as the centre and zoom of each axis's full range.
+void ApplyZoom(RdSweep& rd, const Rect& rect, PlotSpec* spec) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool over = rect.Contains(io.MousePos.x, io.MousePos.y) && ImGui::IsWindowHovered();
+  if (over && ImGui::IsMouseDoubleClicked(0)) rd.zoom = 1, rd.zoom_x = rd.zoom_y = 0.5;
+  if (over && io.MouseWheel != 0) {
+    const float z = std::clamp(rd.zoom * std::pow(1.25f, io.MouseWheel), 1.0f, 40.0f);
+    const float fx = std::clamp((io.MousePos.x - rect.x) / std::max(1.0f, rect.w), 0.0f, 1.0f);
+    const float fy = std::clamp(1 - (io.MousePos.y - rect.y) / std::max(1.0f, rect.h), 0.0f, 1.0f);
+    const float mx = rd.zoom_x + (fx - 0.5f) / rd.zoom, my = rd.zoom_y + (fy - 0.5f) / rd.zoom;
+    rd.zoom_x = mx - (fx - 0.5f) / z, rd.zoom_y = my - (fy - 0.5f) / z, rd.zoom = z;
+  }
+  const float half = 0.5f / rd.zoom;
+  rd.zoom_x = std::clamp(rd.zoom_x, half, 1 - half), rd.zoom_y = std::clamp(rd.zoom_y, half, 1 - half);
+  if (rd.zoom <= 1) return;
+  auto window = [&](double* lo, double* hi, bool log, float centre) {
+    const double a = log ? std::log(*lo) : *lo, b = log ? std::log(*hi) : *hi;
+    const double l = a + (centre - half) * (b - a), h = a + (centre + half) * (b - a);
+    *lo = log ? std::exp(l) : l, *hi = log ? std::exp(h) : h;
+  };
+  window(&spec->x0, &spec->x1, spec->log_x, rd.zoom_x);
+  window(&spec->y0, &spec->y1, spec->log_y, rd.zoom_y);
+}
+
 struct Bounds {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = 0;
   void Add(double x, double y) {
@@ -104,6 +129,20 @@ bool Overlaps(const ImVec4& b, const std::vector<ImVec4>& taken) {
   return std::any_of(taken.begin(), taken.end(), [&](const ImVec4& t) { return b.x < t.z && t.x < b.z && b.y < t.w && t.y < b.w; });
 }
 
+// Whether the segment from a point to its label passes through a box taken by another point or
+// label (the first `points` boxes are the points', the point's own among them).
+bool LeaderCrosses(ImVec2 from, ImVec2 to, const std::vector<ImVec4>& taken, size_t points) {
+  for (size_t i = 0; i < taken.size(); ++i) {
+    const ImVec4& t = taken[i];
+    if (i < points && from.x >= t.x && from.x <= t.z && from.y >= t.y && from.y <= t.w) continue;  // its own
+    for (float s = 0.15f; s < 0.95f; s += 0.1f) {
+      const float x = from.x + s * (to.x - from.x), y = from.y + s * (to.y - from.y);
+      if (x > t.x && x < t.z && y > t.y && y < t.w) return true;
+    }
+  }
+  return false;
+}
+
 // Labels where they cover no other label or point, the shown runs' first: beside the point if
 // there is room, else up to three lines away with a leader line; the rest on hover.
 void Labels(const PlotArea& a, std::vector<Point> points, const RunList& list) {
@@ -117,7 +156,9 @@ void Labels(const PlotArea& a, std::vector<Point> points, const RunList& list) {
   for (const Point& p : points) {
     const float w = ImGui::CalcTextSize(p.label.c_str()).x;
     bool placed = false;
-    for (float reach : {0.0f, 1.2f, 2.4f, 3.6f}) {
+    // One step out at most: after a 17-run sweep, leader lines three lines long crossed into
+    // one blob. The rest are named on hover (or after zooming in, the wheel over the plot).
+    for (float reach : {0.0f, 1.2f}) {
       const float r = reach * lh;
       // Upper right first (as before), then the other corners, then straight up and down.
       const ImVec2 offsets[] = {{5 + r, -lh - 1 - r}, {5 + r, 3 + r}, {-5 - w - r, -lh - 1 - r}, {-5 - w - r, 3 + r},
@@ -125,11 +166,10 @@ void Labels(const PlotArea& a, std::vector<Point> points, const RunList& list) {
       for (const ImVec2& o : offsets) {
         const ImVec4 box{p.at.x + o.x, p.at.y + o.y, p.at.x + o.x + w, p.at.y + o.y + lh};
         if (box.x < a.min.x || box.z > a.max.x || box.y < a.min.y || box.w > a.max.y || Overlaps(box, taken)) continue;
+        const ImVec2 end{std::clamp(p.at.x, box.x, box.z), std::clamp(p.at.y, box.y, box.w)};
+        if (reach > 0 && LeaderCrosses(p.at, end, taken, points.size())) continue;
         taken.push_back(box);
-        if (reach > 0) {  // a leader line from the point to the label's nearest corner
-          const ImVec2 end{std::clamp(p.at.x, box.x, box.z), std::clamp(p.at.y, box.y, box.w)};
-          a.draw->AddLine(p.at, end, theme::kTextDim, 1.0f);
-        }
+        if (reach > 0) a.draw->AddLine(p.at, end, theme::kTextDim, 1.0f);  // to the label's nearest corner
         a.draw->AddText({box.x, box.y}, theme::kTextDim, p.label.c_str());
         placed = true;
         break;
@@ -167,6 +207,7 @@ void DrawRdPanel(PanelContext& c) {
     } else if (any) {  // both axes from 0: the distance between the curves is what matters
       spec.x1 = 1.12 * b.x1 + 0.5, spec.y1 = b.y1 > 0 ? 1.2 * b.y1 : 1;
     }
+    if (any) ApplyZoom(m.rd, c.layout.plots[2], &spec);
     if (any) {
       spec.legend = {{"key nodes", theme::kPredicted}, {"Draco", theme::kIntraRd}};
       if (std::any_of(m.runs.runs.begin(), m.runs.runs.end(), [](const Run& r) { return r.evaluated && ResidualStepRun(r); }))

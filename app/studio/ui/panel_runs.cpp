@@ -122,8 +122,7 @@ void StructureWarning(PanelContext& c) {
   // Draco all-intra has no GoFs to compare: the equal-rate pair differs by design.
   if (!m.comparing() || !a || !b || a->intra() || b->intra() || SameStructure(*a, *b)) return;
   ImGui::PushTextWrapPos(0);
-  ImGui::TextColored(theme::kErrorText, "A has %s, B %s: the GoF structure differs, not only the settings.",
-                     FrameTypesText(*a).c_str(), FrameTypesText(*b).c_str());
+  ImGui::TextColored(theme::kErrorText, "%s", StructureDifference(*a, *b).c_str());
   ImGui::PopTextWrapPos();
   ImGui::BeginDisabled(c.worker.busy() || !m.sequence);
   if (ImGui::SmallButton(FitText({"Re-run both with fixed GoFs", "Re-run fixed GoFs"}, ImGui::GetContentRegionAvail().x - 12).c_str()))

@@ -256,15 +256,42 @@ void WorstMarker(const Model& m, const Rect& img, int side) {
   d->PushClipRect({img.x, img.y}, {img.x + img.w, img.y + img.h}, true);
   d->AddCircle(c, 11.0f, IM_COL32(0, 0, 0, 160), 0, 4.0f);
   d->AddCircle(c, 11.0f, col, 0, 2.0f);
-  const std::string value = "worst " + FormatValue(w->distance);
-  const float room = std::min(0.45f * img.w, img.x + img.w - c.x - 20);
-  const std::string label = FitText({value + (w->on_source ? ": missing surface" : ": surface off the source"), value, ""}, room);
+  // Its size in % of the diagonal and its direction, whatever the room (the direction is what
+  // says where to look: missing surface, or surface that should not be there).
+  const std::string value = "worst " + (m.diag() > 0 ? FormatPercent(w->distance / m.diag()) : FormatValue(w->distance));
+  const std::string dir_long = w->on_source ? "missing surface (source -> decoded)" : "off the source (decoded -> source)";
+  const std::string dir = w->on_source ? "missing surface" : "off the source", arrow = w->on_source ? "S->D" : "D->S";
+  const float right = img.x + img.w - c.x - 20, left = c.x - img.x - 20;
+  const bool to_left = right < 0.5f * ImGui::CalcTextSize((value + " " + dir).c_str()).x && left > right;
+  const float room = std::min(0.6f * img.w, to_left ? left : right);
+  const std::string size = m.diag() > 0 ? FormatPercent(w->distance / m.diag()) : FormatValue(w->distance);
+  const std::string label =
+      FitText({value + ": " + dir_long, value + ": " + dir, value + " " + arrow, size + " " + arrow, arrow, ""}, room);
   const ImVec2 s = ImGui::CalcTextSize(label.c_str());
-  if (!label.empty() && c.y - s.y - 6 > img.y) {
-    d->AddRectFilled({c.x + 13, c.y - s.y - 6}, {c.x + 17 + s.x, c.y - 4}, theme::kOverlayBg, 3.0f);
-    d->AddText({c.x + 15, c.y - s.y - 5}, col, label.c_str());
+  // Beside the ring at its height, never over the spot itself.
+  const float x = to_left ? c.x - 17 - s.x : c.x + 17, y = std::clamp(c.y - 0.5f * s.y, img.y + 2, img.y + img.h - s.y - 2);
+  if (!label.empty()) {
+    d->AddRectFilled({x - 2, y - 1}, {x + s.x + 2, y + s.y + 1}, theme::kOverlayBg, 3.0f);
+    d->AddText({x, y}, col, label.c_str());
   }
   d->PopClipRect();
+}
+
+// A selected (or hovered) region dims the rest of the heatmap: say so on the image, so a
+// darker heatmap during playback is never taken for a smaller error.
+void DimmedBadge(const Model& m, const Rect& img, int side) {
+  const bool selected = m.selected_node >= 0 && m.selected_side == side;
+  const bool hovered = m.selected_node < 0 && m.hovered_node >= 0 && m.hovered_side == side;
+  if (!selected && !hovered) return;
+  const std::string node = std::to_string(selected ? m.selected_node : m.hovered_node);
+  const std::string text = FitText({"region of node " + node + (selected ? " selected" : "") + ": the rest dimmed (Esc)",
+                                    "node " + node + ": rest dimmed", "dimmed", ""},
+                                   img.w - 16);
+  if (text.empty()) return;
+  ImDrawList* d = ImGui::GetWindowDrawList();
+  const ImVec2 s = ImGui::CalcTextSize(text.c_str());
+  d->AddRectFilled({img.x + 6, img.y + 6}, {img.x + 14 + s.x, img.y + 10 + s.y}, theme::kOverlayBg, 3.0f);
+  d->AddText({img.x + 10, img.y + 8}, theme::kHighlight, text.c_str());
 }
 
 // One image of a column: its title, the picture, mouse input, and why it is empty if it is.
@@ -295,6 +322,7 @@ void DrawImage(PanelContext& c, ViewId v, const Rect& img, float title_y, bool* 
     d->PopClipRect();
   } else if (content.error()) {
     *shows_error = true;
+    DimmedBadge(c.model, img, std::max(0, content.side));
   }
 }
 

@@ -52,6 +52,17 @@ std::string TickLabel(double value, double step) {
   return buf;
 }
 
+std::vector<std::string> TickLabels(const std::vector<double>& ticks, bool log) {
+  double gap = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
+  for (size_t i = 1; i < ticks.size(); ++i) gap = std::min(gap, ticks[i] - ticks[i - 1]);
+  std::vector<std::string> out;
+  for (double v : ticks) out.push_back(TickLabel(v, log ? v : gap));
+  const bool repeats = std::adjacent_find(out.begin(), out.end()) != out.end();
+  if (log && repeats)
+    for (size_t i = 0; i < ticks.size(); ++i) out[i] = TickLabel(ticks[i], gap);
+  return out;
+}
+
 namespace {
 // Where v falls in [a, b], 0..1, on a linear or a logarithmic scale (non-positive values of a
 // log axis go to its bottom edge).
@@ -94,11 +105,11 @@ float Width(const char* s) { return ImGui::CalcTextSize(s).x; }
 // Horizontal grid lines with their labels left of the data area.
 void YAxis(const PlotArea& a, const std::vector<double>& ticks) {
   const float line = ImGui::GetTextLineHeight();
-  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
-  for (double v : ticks) {
-    const ImVec2 p = a.Map(a.x0, v);
+  const std::vector<std::string> labels = TickLabels(ticks, a.log_y);
+  for (size_t i = 0; i < ticks.size(); ++i) {
+    const ImVec2 p = a.Map(a.x0, ticks[i]);
     a.draw->AddLine({a.min.x, p.y}, {a.max.x, p.y}, theme::kGrid);
-    const std::string s = TickLabel(v, a.log_y ? v : step);
+    const std::string& s = labels[i];
     a.draw->AddText({a.min.x - 6 - Width(s.c_str()), p.y - 0.5f * line}, theme::kTextDim, s.c_str());
   }
   a.draw->AddLine({a.min.x, a.min.y}, {a.min.x, a.max.y}, theme::kAxis);
@@ -107,11 +118,11 @@ void YAxis(const PlotArea& a, const std::vector<double>& ticks) {
 // Tick marks and labels under the data area, and the x title centred below them.
 void XAxis(const PlotArea& a, const PlotSpec& spec) {
   const std::vector<double> ticks = XTicks(spec, a.max.x - a.min.x);
-  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
+  const std::vector<std::string> labels = TickLabels(ticks, spec.log_x);
   float last_right = -1e9f;
-  for (double v : ticks) {
-    const ImVec2 p = a.Map(v, a.y0);
-    const std::string s = TickLabel(v, spec.log_x ? v : step);
+  for (size_t i = 0; i < ticks.size(); ++i) {
+    const ImVec2 p = a.Map(ticks[i], a.y0);
+    const std::string& s = labels[i];
     const float lx = p.x - 0.5f * Width(s.c_str());
     if (lx < last_right + 6) continue;  // log ticks crowd at the top of a decade
     a.draw->AddLine({p.x, a.max.y}, {p.x, a.max.y + 4}, theme::kAxis);
@@ -174,7 +185,6 @@ PlotArea BeginPlot(const char* id, const PlotSpec& spec, ImVec2 size) {
   const float line = ImGui::GetTextLineHeight();
   std::vector<double> yt = spec.log_y ? LogTicks(spec.y0, spec.y1)
                                       : NiceTicks(spec.y0, spec.y1, std::max(2, int(size.y / (2.2f * line))));
-  const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
   if (spec.log_y) {  // thin crowded log ticks so labels keep a line apart
     const float px_per_decade = (size.y - 3 * line) / float(std::max(1e-9, std::log10(spec.y1 / spec.y0)));
     std::vector<double> kept;
@@ -183,7 +193,7 @@ PlotArea BeginPlot(const char* id, const PlotSpec& spec, ImVec2 size) {
     yt = kept;
   }
   float label_w = 0;  // the widest y label sets the left margin
-  for (double v : yt) label_w = std::max(label_w, Width(TickLabel(v, spec.log_y ? v : ystep).c_str()));
+  for (const std::string& l : TickLabels(yt, spec.log_y)) label_w = std::max(label_w, Width(l.c_str()));
 
   a.min = {origin.x + label_w + 12, origin.y + line + 8};
   a.max = {origin.x + size.x - 8, origin.y + size.y - 2 * line - 6};

@@ -17,6 +17,10 @@ std::vector<double> NiceTicks(double lo, double hi, int target);
 std::vector<double> LogTicks(double lo, double hi);
 // A label with as many digits as the tick spacing needs ("0.0025", "1.5e-05", "120").
 std::string TickLabel(double value, double step);
+// The labels of an axis's ticks: a log axis labels each tick at its own precision, unless two
+// would then read alike (less than a decade falls back to linear ticks: "3 4 4" for 3.5, 4,
+// 4.5), when all take the finest spacing's.
+std::vector<std::string> TickLabels(const std::vector<double>& ticks, bool log);
 
 struct PlotArea {
   ImDrawList* draw = nullptr;

@@ -280,17 +280,25 @@ TEST(Runs, FixedGofsHaveTheirOwnNameAndCurve) {
   EXPECT_NE(RunSeriesKey(a), RunSeriesKey(b));
 }
 
+// A search run to its end (at most 6 probes): `next` picks the qp to try from the probes so
+// far, `value` is what a made-up Draco gives at it.
+template <typename Next, typename Value>
+std::vector<std::pair<int, double>> Search(Next next, Value value) {
+  std::vector<std::pair<int, double>> probes;
+  for (int i = 0; i < 6; ++i) {
+    const int qp = next(probes);
+    if (qp < 0) break;
+    probes.push_back({qp, value(qp)});
+  }
+  return probes;
+}
+
 // The equal-rate search on a made-up Draco whose rate is 1.2 + 0.9 qp bits per vertex: it ends
 // on the qp nearest the target in a few probes, starting where it is told.
 TEST(EqualRate, ProbesFindTheNearestQp) {
   auto rate = [](int qp) { return 1.2 + 0.9 * qp; };
   for (double target : {3.27, 7.68, 9.99, 14.0}) {
-    std::vector<std::pair<int, double>> probes;
-    for (int i = 0; i < 6; ++i) {
-      const int qp = NextRateProbe(probes, target, 8, 1, 20);
-      if (qp < 0) break;
-      probes.push_back({qp, rate(qp)});
-    }
+    const auto probes = Search([&](const auto& p) { return NextRateProbe(p, target, 8, 1, 20); }, rate);
     EXPECT_LE(probes.size(), 5u) << target;
     const auto best = *std::min_element(probes.begin(), probes.end(), [&](const auto& x, const auto& y) {
       return std::abs(x.second - target) < std::abs(y.second - target);
@@ -379,12 +387,7 @@ TEST(AbCompare, WorstPFrameOfThePair) {
 TEST(EqualQuality, ProbesFindTheNearestQp) {
   auto rmse = [](int qp) { return 0.02 * std::pow(2.0, -qp) * (1 + 0.15 * std::sin(qp)); };
   for (double target : {2e-6, 7e-6, 3e-5, 1.1e-4}) {
-    std::vector<std::pair<int, double>> probes;
-    for (int i = 0; i < 6; ++i) {
-      const int qp = NextQualityProbe(probes, target, 10, 1, 20);
-      if (qp < 0) break;
-      probes.push_back({qp, rmse(qp)});
-    }
+    const auto probes = Search([&](const auto& p) { return NextQualityProbe(p, target, 10, 1, 20); }, rmse);
     EXPECT_LE(probes.size(), 5u) << target;
     int nearest = 1;
     for (int q = 1; q <= 20; ++q)

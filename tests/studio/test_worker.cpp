@@ -229,16 +229,21 @@ void RunJob(Worker& w, RunQueue& q) {
   q.RunAll();
 }
 
+// The small figure encoded once: run A of the Draco demos.
+const studio::Run* EncodeFigure(Model& model, Worker& worker, RunQueue& queue) {
+  SmallSettings(model);
+  model.SetSequence(Figure(5));
+  if (!StartEncode(model, worker)) return nullptr;
+  RunJob(worker, queue);
+  return model.runs.Find(model.runs.a);
+}
+
 // The equal-rate demo: Draco all-intra at the qp whose rate is nearest run A's, shown as B.
 TEST(Worker, EqualRateDracoIsTheNearestRateAndBecomesB) {
   RunQueue queue;
   Model model;
   Worker worker(&queue);
-  SmallSettings(model);
-  model.SetSequence(Figure(5));
-  ASSERT_TRUE(StartEncode(model, worker));
-  RunJob(worker, queue);
-  const studio::Run* a = model.runs.Find(model.runs.a);
+  const studio::Run* a = EncodeFigure(model, worker, queue);
   ASSERT_NE(a, nullptr);
   const int a_id = a->id;
   const double target = a->bpvf;
@@ -270,11 +275,7 @@ TEST(Worker, EqualQualityDracoIsTheNearestRmseAndBecomesB) {
   RunQueue queue;
   Model model;
   Worker worker(&queue);
-  SmallSettings(model);
-  model.SetSequence(Figure(5));
-  ASSERT_TRUE(StartEncode(model, worker));
-  RunJob(worker, queue);
-  const studio::Run* a = model.runs.Find(model.runs.a);
+  const studio::Run* a = EncodeFigure(model, worker, queue);
   ASSERT_TRUE(a && a->evaluated);
   const int a_id = a->id;
   const double target = a->rmse;

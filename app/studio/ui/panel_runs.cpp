@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "app/studio/caption.h"
+#include "app/studio/jobs.h"
 
 #include <cstdio>
 #include <string>
@@ -88,7 +89,8 @@ int Row(Model& m, Run& r, bool timings) {
   const std::string bpvf = FormatValue(r.bpvf) + " bpvf";
   const std::string rmse = r.evaluated ? "RMSE " + FormatPercent(r.rmse_over_diag) : "";
   const std::string haus = r.evaluated ? "H " + FormatPercent(r.hausdorff_over_diag) : "";
-  const std::string ip = FrameTypesText(r);
+  // Fixed GoFs (no I/P decision) said with the I/P count: the name's suffix is the first to go.
+  const std::string ip = FrameTypesText(r) + (FixedGofs(r.settings) ? " fixed" : "");
   const std::string time = timings ? SecondsText(r.job_seconds >= 0 ? r.job_seconds : r.encode_seconds) : "";
   auto join = [](std::initializer_list<std::string> parts) {
     std::string out;

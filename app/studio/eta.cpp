@@ -19,7 +19,7 @@ const char* JobPartName(JobPart p) {
 
 PartRates DefaultPartRates() {
   // Seconds per frame per 1000 vertices (see eta.h for the measurement).
-  return {0.0015, 0.0125, 0.0025, 0.0005, 0.0225, 0.005};
+  return {0.0015, 0.04, 0.0025, 0.001, 0.04, 0.0075};
 }
 
 JobPlan JobPlan::Of(std::vector<JobPart> parts, int n) {
@@ -112,11 +112,24 @@ double EtaModel::Remaining(double now) const {
   // This machine's pace against the model (its load varies 4x with other jobs): from what
   // finished in this job, else from the part running once a frame of it is done. Coding with
   // the ADMM optimiser is slow by itself, not by the machine: it says nothing of the others.
+  // Coding's own cost varies with the settings (RD edits, refinement, patches: 3.5x the model
+  // on dancer with the defaults of issue 16), not only with the machine: a coding part counts
+  // with the square root of its ratio (an ETA of 21 s said where 10 s were left came from
+  // taking coding's 3.6x for the machine's; METRO ran at 1.8x).
   const std::vector<JobPart>& parts = Parts(step_);
+  auto counted = [](JobPart p, double took, double model) {
+    return p == JobPart::kCode && model > 0 ? model * std::sqrt(took / model) : took;
+  };
   double took = 0, model = 0;
-  for (const Done& d : finished_) took += d.seconds, model += PartSeconds(d.part, d.frames);
-  if (model <= 0 && part_ >= 0 && done_ > 0 && !saw_key_nodes_)
-    took = now - part_start_, model = PartSeconds(parts[size_t(part_)], done_);
+  for (const Done& d : finished_) {
+    const double m = PartSeconds(d.part, d.frames);
+    if (d.part == JobPart::kCode && saw_key_nodes_) continue;  // the optimiser's own pace
+    took += counted(d.part, d.seconds, m), model += m;
+  }
+  if (model <= 0 && part_ >= 0 && done_ > 0 && !saw_key_nodes_) {
+    model = PartSeconds(parts[size_t(part_)], done_);
+    took = counted(parts[size_t(part_)], now - part_start_, model);
+  }
   const double pace = model > 0 && took > 0.2 ? std::clamp(took / model, 0.25, 4.0) : 1.0;
   double left = 0;
   if (part_ >= 0) {

@@ -30,8 +30,9 @@ struct JobPlan {
 
 // What a part costs: seconds per frame per 1000 vertices.
 using PartRates = std::array<double, kJobPartCount>;
-// Measured on tvm/dancer (20k vertices, GoF 10, 150 nodes, qp 11, 2 cores shared with other
-// jobs): coding 0.25 s a frame, Draco all-intra 0.05, decoding 0.01, METRO 0.45, heatmaps 0.1.
+// Measured on tvm/dancer (20k vertices, GoF 10, 150 nodes, qp 11, the default RD edits, 2 cores
+// shared with other jobs at load 12): coding 0.85 s a frame, Draco all-intra 0.05, decoding
+// 0.02, METRO 0.85, heatmaps 0.16 (test_eta_trace).
 PartRates DefaultPartRates();
 
 class EtaModel {

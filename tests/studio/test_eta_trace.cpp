@@ -34,9 +34,15 @@ TEST(EtaTrace, DISABLED_EncodesOfDancer) {
     ASSERT_TRUE(StartEncode(model, worker));
     const auto t0 = Clock::now();
     std::vector<std::pair<double, double>> said;  // (elapsed, remaining said)
+    int last_stage = -1, last_pass = -1;
     while (worker.busy()) {
       worker.Poll();
       said.push_back({std::chrono::duration<double>(Clock::now() - t0).count(), worker.remaining()});
+      const int stage = worker.progress().stage.load(), pass = worker.progress().iteration.load();
+      if (stage != last_stage || (stage == int(Stage::kEvaluating) && pass != last_pass))
+        std::printf("job %d  %5.1f s: stage %d pass %d (%d of %d), said %.1f s left\n", job + 1, said.back().first, stage, pass,
+                    worker.progress().done.load(), worker.progress().total.load(), said.back().second);
+      last_stage = stage, last_pass = pass;
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
     worker.Wait();
@@ -55,6 +61,10 @@ TEST(EtaTrace, DISABLED_EncodesOfDancer) {
       }
     }
     std::printf("job %d: %.1f s in all; after the first 20 %%, worst ratio %.2fx\n", job + 1, total, worst);
+    const PartRates& r = worker.eta().rates();
+    std::printf("job %d: rates learnt (s per frame per 1000 vertices):", job + 1);
+    for (int i = 0; i < kJobPartCount; ++i) std::printf(" %s %.4f", JobPartName(JobPart(i)), r[size_t(i)]);
+    std::printf("\n");
   }
 }
 

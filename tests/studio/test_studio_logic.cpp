@@ -2,6 +2,8 @@
 // plot ticks, number formats, the run queue, the facing guess and the RD plan.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <atomic>
 #include <thread>
 
@@ -519,17 +521,20 @@ TEST(Progress, EtaCoversEveryStageOfTheJob) {
   eta.Observe(Stage::kIFrame, 0, 0, 10, 0, 0.1);
   eta.Observe(Stage::kPFrame, 0, 8, 10, 0, 2.0);  // 8 frames in the 1.9 s since coding began
   const double later = 10 * 20 * (r[size_t(JobPart::kDecode)] + r[size_t(JobPart::kMeasure)] + r[size_t(JobPart::kHeatmaps)]);
-  // The machine's pace from the coding so far (1.9 s where the model says 2.0) scales the rest.
+  // The pace of the coding so far scales the rest by its square root (coding's cost is also
+  // the settings', not only the machine's).
   const double code_model = 8 * 20 * r[size_t(JobPart::kCode)];
-  EXPECT_NEAR(eta.Remaining(2.0), 2 * 1.9 / 8 + later * 1.9 / code_model, 1e-9);
+  EXPECT_NEAR(eta.Remaining(2.0), 2 * 1.9 / 8 + later * std::sqrt(1.9 / code_model), 1e-9);
   EXPECT_GT(eta.Remaining(2.0), 5.0) << "measuring is most of what is left";
   // Measuring half done at its own pace: the rest of it and the heatmaps at this job's pace.
   eta.Observe(Stage::kDecoding, 0, 0, 10, 0, 2.5);
   eta.Observe(Stage::kEvaluating, 0, 0, 10, 0, 2.6);
   eta.Observe(Stage::kEvaluating, 0, 5, 10, 0, 4.6);
   const double heat = 10 * 20 * r[size_t(JobPart::kHeatmaps)];
-  // This job's pace: coding and decoding took 2.4 + 0.1 s where the model said 2.5 + 0.1.
-  const double pace = 2.5 / (10 * 20 * (r[size_t(JobPart::kCode)] + r[size_t(JobPart::kDecode)]));
+  // This job's pace: coding took 2.4 s (counted by the square root of its ratio to the model),
+  // decoding 0.1 s.
+  const double code = 10 * 20 * r[size_t(JobPart::kCode)], decode = 10 * 20 * r[size_t(JobPart::kDecode)];
+  const double pace = (code * std::sqrt(2.4 / code) + 0.1) / (code + decode);
   EXPECT_NEAR(eta.Remaining(4.6), 2.0 + pace * heat, 1e-6);
   eta.Observe(Stage::kEvaluating, kHeatmapPass, 0, 10, 0, 6.6);
   eta.Observe(Stage::kEvaluating, kHeatmapPass, 9, 10, 0, 7.5);
@@ -541,8 +546,9 @@ TEST(Progress, EtaCoversEveryStageOfTheJob) {
   EXPECT_LT(eta.Remaining(8.0), 0) << "no job";
 }
 
-// A loaded machine codes 3x slower than the model: measuring will be too. With the ADMM
-// optimiser coding is slow by itself: the other parts keep the model's pace.
+// Coding 3x slower than the model: a loaded machine, or settings that cost more (RD edits):
+// measuring is taken sqrt(3) slower. With the ADMM optimiser coding is slow by itself: the
+// other parts keep the model's pace.
 TEST(Progress, EtaFollowsTheMachinesPaceButNotTheOptimisers) {
   JobPlan plan = JobPlan::Of({JobPart::kCode, JobPart::kMeasure});
   plan.frames = 10;
@@ -553,7 +559,7 @@ TEST(Progress, EtaFollowsTheMachinesPaceButNotTheOptimisers) {
   slow.Start(plan, 0);
   slow.Observe(Stage::kPFrame, 0, 0, 10, 0, 0.0);
   slow.Observe(Stage::kPFrame, 0, 5, 10, 0, 1.5 * code);  // half the frames in 3x the time
-  EXPECT_NEAR(slow.Remaining(1.5 * code), 1.5 * code + 3 * measure, 1e-9);
+  EXPECT_NEAR(slow.Remaining(1.5 * code), 1.5 * code + std::sqrt(3.0) * measure, 1e-9);
   EtaModel admm;
   admm.Start(plan, 0);
   admm.Observe(Stage::kKeyNodes, 0, 0, 10, 0, 0.0);

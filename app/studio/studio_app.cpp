@@ -208,6 +208,15 @@ void StudioApp::Pump() {
   }
 }
 
+// Whether a key went down this frame (not text typed into a field: that changes no view).
+bool StudioApp::KeyWentDown() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return false;
+  for (int k = 0; k < IM_ARRAYSIZE(io.KeysDown); ++k)
+    if (io.KeysDownDuration[k] == 0.0f) return true;
+  return false;
+}
+
 void StudioApp::DrawUi() {
   const ImGuiIO& io = ImGui::GetIO();
   LayoutOptions lo;
@@ -223,9 +232,11 @@ void StudioApp::DrawUi() {
     const Rect& r = layout_.images[size_t(v)];
     (void)scene_->SetViewSize(ViewId(v), int(r.w), int(r.h));
   }
-  scene_->SetInteractive(moving_ && !recording());
   PanelContext c{model_, worker_, *scene_, layout_, requests_};
   HandleShortcuts(c);
+  // A key's effect first in the fast, aliased set (3x quicker with llvmpipe: V and D took
+  // 2.4 s under load), then anti-aliased in the frames that settle after input.
+  scene_->SetInteractive((moving_ || KeyWentDown()) && !recording());
   if (!recording()) {
     AdvancePlayback(model_.playback, io.DeltaTime, model_.frame_count());
     UpdateAb();  // playback moved on: the views and the winner table show this frame's comparison

@@ -71,6 +71,7 @@ class StudioApp {
   explicit StudioApp(const StudioOptions& options);
   void BeforeFrame(Platform& platform);
   void UpdateAb();
+  static bool KeyWentDown();
   void DrawUi();
   void AfterFrame(const render::Image& shot);
   void WriteCapture(const render::Image& shot);

@@ -40,6 +40,7 @@ int InputQueue::Feed(ImGuiIO& io) {
       if (io.KeysDown[e.code] != e.down && ((modifier_up && pressed_key) || !changed_keys.insert(e.code).second)) break;
       io.KeysDown[e.code] = e.down;
       pressed_key = pressed_key || (e.down && !IsModifier(e.code));
+      if (e.down && !IsModifier(e.code)) key_down_time_ = e.time;
     } else if (e.type == InputEvent::kMouseButton) {
       if (e.code < 0 || e.code >= int(IM_ARRAYSIZE(io.MouseDown))) {
         events_.pop_front();

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <deque>
+#include <utility>
 
 struct ImGuiIO;
 
@@ -41,8 +42,12 @@ class InputQueue {
   // exactly when the two presses were close in time. Call before ImGui::NewFrame. Returns how
   // many events were applied.
   int Feed(ImGuiIO& io);
+  // The time of the last key press (not a modifier) Feed applied since the last call, -1 if
+  // none: the start of a key's latency (EDMC_STUDIO_KEY_LATENCY).
+  double TakeKeyDownTime() { return std::exchange(key_down_time_, -1.0); }
 
  private:
+  double key_down_time_ = -1;
   std::deque<InputEvent> events_;
   double last_press_time_ = -1e9;  // left button
   float last_press_x_ = 0, last_press_y_ = 0;

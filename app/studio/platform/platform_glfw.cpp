@@ -12,6 +12,8 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
@@ -85,6 +87,7 @@ class GlfwPlatform final : public Platform {
     io.DeltaTime = now > last_time_ ? float(now - last_time_) : 1.0f / 60.0f;
     last_time_ = now;
     had_input_ = queue_.Feed(io) > 0;
+    if (const double t = queue_.TakeKeyDownTime(); t >= 0) key_time_ = t;
     UpdateCursor();
     ImGui::NewFrame();
   }
@@ -98,6 +101,13 @@ class GlfwPlatform final : public Platform {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     if (capture) *capture = ReadBack(w, h);
     glfwSwapBuffers(window_);
+    // EDMC_STUDIO_KEY_LATENCY=1: from a key's event to the swap of the frame that shows it
+    // (docs/studio.md, key latency).
+    if (key_time_ >= 0 && log_latency_) {
+      glFinish();
+      std::fprintf(stderr, "edmc-studio: key to screen %.0f ms\n", 1000 * (glfwGetTime() - key_time_));
+    }
+    key_time_ = -1;
   }
   std::vector<std::string> TakeDrops() override { return std::exchange(drops_, {}); }
   void WaitEvents(double seconds) override {
@@ -166,6 +176,8 @@ class GlfwPlatform final : public Platform {
   std::vector<std::string> drops_;
   InputQueue queue_;
   bool had_input_ = false;
+  double key_time_ = -1;  // the key press this frame handles (glfwGetTime), -1: none
+  const bool log_latency_ = std::getenv("EDMC_STUDIO_KEY_LATENCY") != nullptr;
   double last_time_ = 0;
   GLFWcursor* cursors_[ImGuiMouseCursor_COUNT] = {};
   ImGuiMouseCursor cursor_shown_ = ImGuiMouseCursor_Arrow;

@@ -123,8 +123,11 @@ void DrawHeatLegend(PanelContext& c, const Rect& area, bool overlay) {
     d->AddRectFilled(p0, p1, theme::kOverlayBg, 3.0f);
     const float x0 = p0.x + 4, x1 = p1.x - 4, y = p0.y + 3;
     Bar(d, map, x0, x1, y, bar_h);
-    const std::string hi = HeatLocked(c.model) ? "locked " + FormatPercent(r.max / c.model.diag()) + " diag"
-                                               : FormatValue(r.max) + " units";
+    // The top's label shrinks to its figure before it would be cut.
+    const std::string top = FormatPercent(r.max / c.model.diag());
+    const std::string hi = FitText(HeatLocked(c.model) ? std::vector<std::string>{"locked " + top + " diag", "locked " + top, top}
+                                                       : std::vector<std::string>{top + " diag", top},
+                                   x1 - x0);
     // The direction too: the strip is the only legend there is.
     const float room = x1 - x0 - ImGui::CalcTextSize(hi.c_str()).x - 16;
     // Nothing rather than a "0" over the top's label.

@@ -339,6 +339,9 @@ void DrawColumn(PanelContext& c, int column) {
     if (column == 0 && !c.layout.versus.empty()) DrawVersusPanel(c);  // comparing: the winner table
     const Rect& footer = c.layout.footers[size_t(column)];
     if (column == 2 && shows_error && footer.empty()) {  // small views: the legends as strips over them
+      // In the UI's own type, also in the presentation layout: in its large type the strips had
+      // room for neither the A - B range nor the whole lock ("locked 0.1 % diag" was cut).
+      ImGui::PushFont(ImGui::GetIO().Fonts->Fonts[0]);
       const Rect& a = c.layout.images[2];
       const Rect& b = c.layout.images[4];
       const bool diff_a = ContentOf(c.model, ViewId::kError).kind == ImageKind::kDiff;
@@ -346,6 +349,7 @@ void DrawColumn(PanelContext& c, int column) {
       if (diff_a) DrawDiffLegend(c, a, /*overlay=*/true);
       else if (diff_b) DrawHeatLegend(c, a, /*overlay=*/true), DrawDiffLegend(c, b, /*overlay=*/true);
       else DrawHeatLegend(c, b.empty() ? a : Rect{a.x, a.y, b.x + b.w - a.x, a.h}, /*overlay=*/true);
+      ImGui::PopFont();
     }
     Footer(c, ViewId(column), footer, shows_error);
   }

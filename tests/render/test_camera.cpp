@@ -187,5 +187,21 @@ TEST(Camera, LookAtPutsTheEyeOnTheGivenSide) {
   EXPECT_EQ(cam.distance(), d);
 }
 
+// A view narrower than 1:2 (a split A | B column) widens its field of view so it sees as much
+// across as a 1:2 view: a figure fitted by height keeps its arms. Wider views are unchanged.
+TEST(Camera, NarrowViewsWidenTheirFieldOfView) {
+  Camera cam;
+  EXPECT_FLOAT_EQ(cam.FovYFor(1.6f), cam.fov_y());
+  EXPECT_FLOAT_EQ(cam.FovYFor(Camera::kMinFitAspect), cam.fov_y());
+  const float aspect = 0.35f;
+  const float across = aspect * std::tan(0.5f * cam.FovYFor(aspect));  // half the width seen at distance 1
+  EXPECT_NEAR(across, Camera::kMinFitAspect * std::tan(0.5f * cam.fov_y()), 1e-6);
+  cam.Fit({-1, -1, -1}, {1, 1, 1});
+  // The box's side edge is inside the narrow view (it would be outside at the nominal fov).
+  const glm::vec3 edge = cam.WorldToPixel(cam.target() + 0.9f * glm::normalize(glm::cross(cam.up(), cam.EyeDirection())), 35, 100);
+  EXPECT_GT(edge.x, 0.0f);
+  EXPECT_LT(edge.x, 35.0f);
+}
+
 }  // namespace
 }  // namespace edmc::render

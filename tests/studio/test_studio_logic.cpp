@@ -707,5 +707,13 @@ TEST(Layout, SplitGivesBTheRightHalvesAndPresentationACaption) {
   EXPECT_FLOAT_EQ(p.views[0].y + p.views[0].h, p.caption.y);
 }
 
+// Axis labels never repeat: a log axis under a decade falls back to linear ticks, which its own
+// per-tick precision labelled "3 4 4".
+TEST(Plot, TickLabelsNeverRepeat) {
+  EXPECT_EQ(TickLabels({3.5, 4.0, 4.5}, true), (std::vector<std::string>{"3.5", "4.0", "4.5"}));
+  EXPECT_EQ(TickLabels({1, 2, 5, 10}, true), (std::vector<std::string>{"1", "2", "5", "10"})) << "decades keep their own";
+  EXPECT_EQ(TickLabels({0.0, 0.2, 0.4}, false), (std::vector<std::string>{"0", "0.2", "0.4"}));
+}
+
 }  // namespace
 }  // namespace edmc::studio

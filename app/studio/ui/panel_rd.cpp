@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
@@ -248,6 +249,11 @@ void DrawRdPanel(PanelContext& c) {
                         RunOriginName(hovered->origin), FormatValue(hovered->bpvf).c_str(),
                         FormatValue(hovered->rmse).c_str(), FormatPercent(hovered->rmse_over_diag).c_str(),
                         m.comparing() ? " as B" : "");
+    }
+    if (!hovered && any && a.hovered && m.view.tooltips) {
+      char zoom[48] = "";
+      if (m.rd.zoom > 1) std::snprintf(zoom, sizeof zoom, " (now %.1fx)", double(m.rd.zoom));
+      ImGui::SetTooltip("Wheel: zoom around the cursor%s; double click: every run", zoom);
     }
     if (hovered) {
       if (ImGui::IsMouseClicked(0) && hovered->result) {

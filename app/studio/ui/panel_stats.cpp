@@ -63,7 +63,7 @@ void ResultRows(const Model& m, const CodingResult& r) {
   if (!f) return;
   std::string frame = std::string(f->info.type == format::FrameType::kIntra ? "I" : "P") + ", " + FormatBits(f->info.bits);
   if (r.evaluated && size_t(m.frame()) < r.frame_errors.size())
-    frame += ", RMS " + FormatValue(r.frame_errors[size_t(m.frame())].rms_sym);
+    frame += ", RMS " + WithRelative(r.frame_errors[size_t(m.frame())].rms_sym, m.diag());
   const std::string key = "frame " + std::to_string(m.frame());
   Row(key.c_str(), frame);
 }
@@ -92,12 +92,15 @@ void CompareRows(const Model& m) {
   row("frames", [](const CodingResult& x) { return std::to_string(x.frame_count()) + " (" + std::to_string(x.pframe_count()) + " P)"; });
   if (m.view.show_timings) row("encode", [](const CodingResult& x) { return FormatSeconds(x.encode_seconds); });
   const int t = m.frame();
-  row("frame RMS", [t](const CodingResult& x) {
-    return x.evaluated && size_t(t) < x.frame_errors.size() ? FormatValue(x.frame_errors[size_t(t)].rms_sym) : std::string("-");
+  const double diag = m.diag();  // % of the diagonal, as RMSE above and every other panel
+  row("frame RMS", [t, diag](const CodingResult& x) {
+    if (!x.evaluated || size_t(t) >= x.frame_errors.size()) return std::string("-");
+    const double v = x.frame_errors[size_t(t)].rms_sym;
+    return diag > 0 ? FormatPercent(v / diag) : FormatValue(v);
   });
   ImGui::EndTable();
   ImGui::PushTextWrapPos(0);
-  ImGui::TextDisabled("RMSE, Hausdorff: %% of the bbox diagonal");
+  ImGui::TextDisabled("RMSE, Hausdorff, frame RMS: %% of the bbox diagonal");
   ImGui::PopTextWrapPos();
 }
 

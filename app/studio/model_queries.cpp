@@ -64,7 +64,14 @@ std::vector<float> NodeCentres(const Model& model, int side) {
   return xyz;
 }
 
-float NodeRadius(const Model& model) { return float(0.0055 * model.diag()) * model.view.node_scale; }
+float NodeRadius(const Model& model) {
+  // A fixed share of the diagonal from the home distance; closer in, the spheres shrink with the
+  // distance (down to a sixth), so a zoomed-in view is not filled by them.
+  const double diag = model.diag();
+  const double home = 0.5 * diag / std::max(1e-3, std::sin(0.5 * double(model.camera.fov_y())));
+  const double near = diag > 0 ? std::clamp(double(model.camera.distance()) / home, 1.0 / 6, 1.0) : 1.0;
+  return float(0.0055 * diag * near) * model.view.node_scale;
+}
 
 int PickNode(const Model& model, float x, float y, int width, int height, int side) {
   if (!model.view.show_nodes || width <= 0 || height <= 0) return -1;
@@ -162,6 +169,26 @@ int WorstFrame(const CodingResult& r, int first, int end) {
   for (int t = std::max(0, first); t < std::min(end, r.frame_count()); ++t)
     if (const double e = FrameErrorOf(r, t); e > top) top = e, worst = t;
   return worst;
+}
+
+WinnerTable ComputeWinnerTable(const Model& m) {
+  WinnerTable t;
+  const EncodedFrame* f = m.coded_frame(0);
+  const EncodedFrame* fb = m.coded_frame(1);
+  if (!m.comparing() || !m.ab.valid() || m.ab.frame != m.frame() || !f || !fb) return t;
+  t.valid = true;
+  // Body parts by the source frame's proportions (the same rule for both runs' vertices).
+  const BodyPartRule rule = BodyPartRule::Of(m.source_frame() ? *m.source_frame() : f->mesh);
+  t.parts = BodyPartsVersus(rule, f->mesh, f->vertex_error, fb->mesh, fb->vertex_error);
+  if (const GofOverlay* o = m.overlay(0))
+    t.regions = RegionsVersus(o->dominant, int(o->regions.size()), f->vertex_error, m.ab.b_to_a, fb->vertex_error);
+  std::stable_sort(t.regions.begin(), t.regions.end(), [](const Versus& x, const Versus& y) {
+    return std::abs(x.rms_a - x.rms_b) > std::abs(y.rms_a - y.rms_b);
+  });
+  for (const auto* list : {&t.parts, &t.regions})
+    for (const Versus& v : *list) t.largest = std::max({t.largest, v.rms_a, v.rms_b});
+  for (const Versus& v : t.regions) t.a_wins += v.winner() == 'A', t.b_wins += v.winner() == 'B';
+  return t;
 }
 
 }  // namespace edmc::studio

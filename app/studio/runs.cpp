@@ -152,8 +152,8 @@ std::string SettingsCells(const Run& r) {
 std::string EditCells(const Run& r) {
   const EncoderSettings& s = r.settings;
   if (r.intra()) return ",,,";
-  return PatchesName(s) + "," + RefineName(s) + "," + Cell(s.patch_threshold_over_diag, s.patches) + "," +
-         Cell(s.delete_threshold_over_diag, s.patches);
+  return PatchesName(s) + "," + RefineName(s) + "," + Cell(s.PatchThreshold(), s.patches) + "," +
+         Cell(s.DeleteThreshold(), s.patches);
 }
 
 }  // namespace

@@ -96,16 +96,19 @@ void EditFields(EncoderSettings& s) {
        "patches of source surface the reconstruction does not cover (new topology, coded with Draco).\n"
        "Auto: where they pay for their bits; Always: wherever found.");
   if (s.patches) {
-    float percent = 100.0f * s.patch_threshold_over_diag;
-    if (ImGui::InputFloat("Threshold %", &percent, 0, 0, "%.3g") && percent > 0)
+    // Auto (0) shows the value the qp gives; typing a value makes it explicit.
+    float percent = 100.0f * s.PatchThreshold();
+    if (ImGui::InputFloat(s.patch_threshold_over_diag > 0 ? "Threshold %" : "Threshold % (auto)", &percent, 0, 0,
+                          "%.3g") && percent > 0)
       s.patch_threshold_over_diag = std::clamp(percent, 1e-4f, 10.0f) / 100.0f;
     Hint("--patch-threshold, in % of the bbox diagonal: source surface farther than this from the\n"
-         "reconstruction is uncovered and patched (0.12 % = 1.2e-3, the default).");
-    float del = 100.0f * s.delete_threshold_over_diag;
-    if (ImGui::InputFloat("Delete %", &del, 0, 0, "%.3g") && del > 0)
+         "reconstruction is uncovered and patched (auto: 0.12 % at qp 11, / sqrt(2) per qp above).");
+    float del = 100.0f * s.DeleteThreshold();
+    if (ImGui::InputFloat(s.delete_threshold_over_diag > 0 ? "Delete %" : "Delete % (auto)", &del, 0, 0, "%.3g") &&
+        del > 0)
       s.delete_threshold_over_diag = std::clamp(del, 1e-4f, 10.0f) / 100.0f;
     Hint("--delete-threshold, in % of the bbox diagonal: reconstructed faces whose centroid is farther\n"
-         "than this from the source are off it and deleted (0.2 % = 2e-3, the default).");
+         "than this from the source are off it and deleted (auto: 0.2 % at qp 11, / sqrt(2) per qp above).");
   }
   int refine = s.refine_levels <= 0 ? 0 : s.refine_always ? 2 : 1;
   if (ImGui::Combo("Refine", &refine, modes, 3)) {

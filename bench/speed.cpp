@@ -81,33 +81,33 @@ std::string DecodeSpeed(Context& c, size_t frames) {
          Fmt("**%.1fx** faster than to OBJ, %.1fx than to PLY |\n", t_obj / t_ed, t_ply / t_ed);
 }
 
-// Memory: 200 frames (the 50 of samba listed 4 times) against 50.
-std::string Memory(Context& c, const std::vector<std::string>& frames) {
-  const std::string dir = c.tmp + "/x4";
-  fs::create_directories(dir);
-  for (size_t i = 0; i < 4 * frames.size(); ++i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "/frame_%04zu.obj", i);
-    std::error_code ec;
-    fs::create_symlink(fs::absolute(frames[i % frames.size()]), dir + name, ec);
-  }
-  auto peak = [&](const std::string& seq) {
-    long best = 0;
-    for (int r = 0; r < c.o.repeats; ++r) {
-      ProcessStats s = RunProcess({c.edmc, "encode", seq, "-o", c.tmp + "/m.edm", "-y", "--quiet", "--gof", "10",
-                                   "--nodes", "150", "--qp", "10"});
-      if (s.exit_code != 0) c.ok = false;
-      best = best ? std::min(best, s.peak_rss_kb) : s.peak_rss_kb;
+// Memory (issue 24): the first 60 frames of a capture (CesiumMan) listed once and 8 times (480),
+// encoded with the defaults: peak RSS must not follow the sequence (at most 1.15x for 8x). The
+// peak is a property of the process, not of the load: one run of each.
+std::string Memory(Context& c, const std::vector<std::string>& all) {
+  const std::vector<std::string> frames(all.begin(), all.begin() + std::min<size_t>(all.size(), 60));
+  constexpr size_t kTimes = 8;
+  auto list = [&](const std::string& dir, size_t times) {
+    fs::create_directories(dir);
+    for (size_t i = 0; i < times * frames.size(); ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/frame_%04zu.obj", i);
+      std::error_code ec;
+      fs::create_symlink(fs::absolute(frames[i % frames.size()]), dir + name, ec);
     }
-    return best;
+    return dir;
   };
-  const long rss50 = peak(fs::path(frames[0]).parent_path().string()), rss200 = peak(dir);
-  ProcessStats draco = RunProcess({"draco_encoder", "-i", frames[0], "-o", c.tmp + "/m.drc", "-qp", "10", "-cl", "7"});
-  return "| peak memory, encode " + std::to_string(frames.size()) + " and " + std::to_string(4 * frames.size()) +
-         " frames | " + Fmt("%.1f MB for one frame | ", draco.peak_rss_kb / 1024.0) +
-         Fmt("%.1f MB and %.1f MB | ", rss50 / 1024.0, rss200 / 1024.0) +
-         Fmt("**%.3fx** (%.0f%% of Draco's one frame, for 200) |\n", double(rss200) / double(rss50),
-             100.0 * double(rss200) / double(draco.peak_rss_kb));
+  auto peak = [&](const std::string& seq) {
+    ProcessStats s = RunProcess({c.edmc, "encode", seq, "-o", c.tmp + "/m.edm", "-y", "--quiet"});
+    if (s.exit_code != 0) c.ok = false;
+    return s.peak_rss_kb;
+  };
+  const long rss1 = peak(list(c.tmp + "/x1", 1)), rss8 = peak(list(c.tmp + "/x8", kTimes));
+  ProcessStats draco = RunProcess({"draco_encoder", "-i", frames[0], "-o", c.tmp + "/m.drc", "-qp", "11", "-cl", "7"});
+  return "| peak memory, encode (defaults) " + std::to_string(frames.size()) + " frames and the same listed " +
+         std::to_string(kTimes) + " times | " + Fmt("%.1f MB for one frame | ", draco.peak_rss_kb / 1024.0) +
+         Fmt("%.1f MB and %.1f MB | ", rss1 / 1024.0, rss8 / 1024.0) +
+         Fmt("**%.3fx** (target at most 1.15x) |\n", double(rss8) / double(rss1)) ;
 }
 
 // Shards: segments of 10 frames encoded as separate processes, one or two at a time.
@@ -146,7 +146,9 @@ std::string SpeedReport(const Options& o) {
   const std::string dancer = o.data + "/tvm/dancer", samba = o.data + "/samba";
   Expected<std::vector<std::string>> dancer_frames = ListSequenceFrames(dancer, {});
   Expected<std::vector<std::string>> samba_frames = ListSequenceFrames(samba, {});
-  if (!dancer_frames.ok() || !samba_frames.ok()) return "speed: needs tvm/dancer and samba in " + o.data + "\n";
+  Expected<std::vector<std::string>> cesium_frames = ListSequenceFrames(o.data + "/cesiumman", {});
+  if (!dancer_frames.ok() || !samba_frames.ok() || !cesium_frames.ok())
+    return "speed: needs tvm/dancer, samba and cesiumman in " + o.data + "\n";
   std::ostringstream out;
   out << "\n### Speed and memory against Draco's tools (same run, fastest of " << o.repeats << ")\n\n"
       << "| what | Draco (`draco_encoder -qp 10 -cl 7`, `draco_decoder`) | edmc | ratio |\n|---|---|---|---|\n";
@@ -155,7 +157,7 @@ std::string SpeedReport(const Options& o) {
   std::fprintf(stderr, "bench speed: decode\n");
   out << DecodeSpeed(c, dancer_frames->size());
   std::fprintf(stderr, "bench speed: memory\n");
-  out << Memory(c, *samba_frames);
+  out << Memory(c, *cesium_frames);
   std::fprintf(stderr, "bench speed: shards\n");
   out << Shards(c, samba, *samba_frames);
   if (!c.ok) out << "\n**A command failed during this run; the figures above are not valid.**\n";

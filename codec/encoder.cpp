@@ -234,6 +234,9 @@ class SequenceEncoder {
       f.residual = std::vector<int32_t>();
       f.vertex_error = std::vector<float>();
       f.node_cost = std::vector<double>();
+      f.topology = nullptr;  // an edited frame's own welds and neighbours (~20 bytes a vertex)
+      f.face_origin = std::vector<uint8_t>();
+      f.deleted_faces = std::vector<Face>();
     }
     if (!s_.vertex_errors) f.vertex_error.clear();
     result_.frames.push_back(std::move(f));

@@ -238,6 +238,28 @@ TEST(CodecRoundTrip, PatchesDeletedFacesAndGhostsDecodeBitForBit) {
   }
 }
 
+// Memory O(GoF) (issue 24): without keep_frames an edited frame keeps nothing per vertex or per
+// face in the result (its welds, face tags, deleted faces), and the stream is the same bytes.
+TEST(CodecRoundTrip, FramesNotKeptHoldNothingPerVertex) {
+  const std::vector<Mesh> seq = TopologyEvents();
+  Expected<EncodeResult> kept = EncodeSequence(seq, EditSettings());
+  EncoderSettings s = EditSettings();
+  s.keep_frames = false;
+  Expected<EncodeResult> dropped = EncodeSequence(seq, s);
+  ASSERT_TRUE(kept.ok() && dropped.ok());
+  EXPECT_EQ(kept->stream, dropped->stream);
+  ASSERT_EQ(dropped->frames.size(), seq.size());
+  size_t edited = 0;
+  for (size_t t = 0; t < seq.size(); ++t) {
+    edited += !kept->frames[t].deleted_faces.empty() || !kept->frames[t].face_origin.empty();
+    const EncodedFrame& f = dropped->frames[t];
+    EXPECT_TRUE(f.mesh.empty() && !f.model && !f.topology) << "frame " << t;
+    EXPECT_TRUE(f.face_origin.empty() && f.deleted_faces.empty() && f.predicted.empty()) << "frame " << t;
+    EXPECT_EQ(f.info.bits, kept->frames[t].info.bits) << "frame " << t;
+  }
+  EXPECT_GT(edited, 0u) << "the sequence must exercise the edits";
+}
+
 TEST(CodecRoundTrip, EditedStreamsAreTheSameForAnyThreadCount) {
   const std::vector<Mesh> seq = TopologyEvents();
   EncoderSettings one = EditSettings(), two = EditSettings();

@@ -14,6 +14,7 @@ struct Options {
   int repeats = 3;
   std::string edmc = EDMC_CLI_PATH;  // the CLI, for the subprocess measurements
   std::string out;
+  std::string stream;                // decode: --stream FILE instead of encoding each sequence
   bool frames_set = false;  // --frames given (layouts: every frame otherwise)
   // layouts only:
   int seeds = 4;                     // --seeds: uniform's farthest-point seeds 0..N-1
@@ -36,6 +37,8 @@ std::string LayoutsReport(const Options& o);
 // `residuals`: residual steps, node counts, mode decision and the quality target against Draco
 // all-intra qp 8..12: the bit split, drift, Hausdorff, time per frame.
 std::string ResidualsReport(const Options& o);
+// `decode`: the decoder's time per frame on one core, in memory (I-frame, P-frames).
+std::string DecodeReport(const Options& o);
 // `edits`: reconstructions that follow the capture (refinement, patches, deleted faces) against
 // Draco all-intra qp 8..12 and the codec without them; the open-loop oracles on dancer.
 std::string EditsReport(const Options& o);

@@ -2,6 +2,7 @@
 //
 //   edmc-bench rd    [--data DIR] [--seq NAME[,NAME]] [--frames N] [--out FILE]
 //   edmc-bench speed [--data DIR] [--repeats N] [--edmc PATH] [--out FILE]
+//   edmc-bench decode [--seq ...] [--frames N (default 10)] [--repeats N] [--stream FILE]
 //   edmc-bench edits [--seq ...] [--frames N (default 10)] [--out FILE]
 //   edmc-bench layouts [--data DIR] [--seq ...] [--frames N] [--seeds N] [--nodes A,B] [--plots DIR]
 //                      [--sections time,ablation,fig4|none] [--ablation-seq A,B] [--slow] [--out FILE]
@@ -20,7 +21,7 @@ using namespace edmc;
 using namespace edmc::bench;
 
 const char kUsage[] =
-    "usage: edmc-bench rd|speed|layouts|residuals|edits [--data DIR] [--seq A,B] [--frames N] [--repeats N] [--edmc PATH] [--out FILE]\n"
+    "usage: edmc-bench rd|speed|layouts|residuals|edits|decode [--data DIR] [--seq A,B] [--frames N] [--repeats N] [--edmc PATH] [--out FILE]\n"
     "       layouts also: [--seeds N] [--nodes A,B] [--plots DIR] [--sections time,ablation,fig4|none] [--ablation-seq A,B] [--slow]\n";
 
 std::vector<std::string> Split(const std::string& list) {
@@ -38,6 +39,7 @@ bool ParseOptions(int argc, char** argv, Options* o) {
     if (a == "--data" && next(&v)) o->data = v;
     else if (a == "--out" && next(&v)) o->out = v;
     else if (a == "--edmc" && next(&v)) o->edmc = v;
+    else if (a == "--stream" && next(&v)) o->stream = v;
     else if (a == "--frames" && next(&v)) o->frames = std::atoi(v.c_str()), o->frames_set = true;
     else if (a == "--seeds" && next(&v)) o->seeds = std::atoi(v.c_str());
     else if (a == "--plots" && next(&v)) o->plots = v;
@@ -65,13 +67,15 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   if (mode == "layouts") o.sequences = {"samba", "samba_tvm", "cesiumman", "tvm/dancer", "tvm/basketball_player"};
   if (mode == "edits") o.sequences = {"tvm/dancer", "tvm/basketball_player", "samba", "samba_tvm", "cesiumman"}, o.frames = 10;
-  if ((mode != "rd" && mode != "speed" && mode != "layouts" && mode != "residuals" && mode != "edits") ||
+  if (mode == "decode") o.sequences = {"tvm/dancer"}, o.frames = 10, o.repeats = 9;
+  if ((mode != "rd" && mode != "speed" && mode != "layouts" && mode != "residuals" && mode != "edits" && mode != "decode") ||
       !ParseOptions(argc, argv, &o))
     return std::fputs(kUsage, stderr), 1;
   std::string report = "Command: `edmc-bench";
   for (int i = 1; i < argc; ++i) report += std::string(" ") + argv[i];
   report += "`\n\n" + (mode == "rd" ? RdReport(o) : mode == "speed" ? SpeedReport(o) : mode == "layouts" ? LayoutsReport(o)
-                                            : mode == "edits" ? EditsReport(o) : ResidualsReport(o));
+                                            : mode == "edits" ? EditsReport(o) : mode == "decode" ? DecodeReport(o)
+                                            : ResidualsReport(o));
   std::fputs(report.c_str(), stdout);
   if (!o.out.empty()) {
     Status s = WriteFileAtomic(o.out, report, true);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <optional>
 
 #include "codec/frame_edits.h"
@@ -136,11 +137,12 @@ bool Carried(const ParsedStream& s, size_t g) {
   return set && set->carried_from;
 }
 
-// Decodes GoF `gof` frame by frame: `sink` (may be null) gets a copy of each frame and *last
-// becomes the GoF's last frame. Only the I-frame and the previous frame are held, so a GoF of
-// thousands of P-frames decodes in the memory of two (hardening case 4).
+// Decodes GoF `gof` frame by frame: `sink` (may be null) gets a copy of each frame in [first,
+// end) (the others are not copied) and *last becomes the GoF's last frame. Only the I-frame and
+// the previous frame are held, so a GoF of thousands of P-frames decodes in the memory of two
+// (hardening case 4).
 Status DecodeGofFrames(const ParsedStream& s, size_t gof, const ReconstructedFrame* before, const FrameSink& sink,
-                       std::optional<ReconstructedFrame>* last) {
+                       std::optional<ReconstructedFrame>* last, size_t first = 0, size_t end = SIZE_MAX) {
   const GofEntry& g = s.content.gofs[gof];
   std::optional<ReconstructedFrame> iframe, previous;
   GofState state;
@@ -158,7 +160,7 @@ Status DecodeGofFrames(const ParsedStream& s, size_t gof, const ReconstructedFra
     f->info = DescribeFrame(chunk, uint32_t(gof));
     f->seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     if (t == g.first_frame) iframe = *f;
-    if (sink) EDMC_RETURN_IF_ERROR(sink(ReconstructedFrame(*f)));
+    if (sink && f->info.index >= first && f->info.index < end) EDMC_RETURN_IF_ERROR(sink(ReconstructedFrame(*f)));
     previous = std::move(f).value();
   }
   if (last) *last = std::move(previous);
@@ -201,9 +203,6 @@ Status DecodeFrames(const ParsedStream& s, size_t first, size_t end, const Frame
     needed[g] = holds || (g + 1 < needed.size() && needed[g + 1] && Carried(s, g + 1));
   }
   std::optional<ReconstructedFrame> last;  // of the GoF decoded just before
-  const FrameSink wanted = [&](ReconstructedFrame&& f) {
-    return f.info.index >= first && f.info.index < end ? sink(std::move(f)) : Status::Ok();
-  };
   for (size_t g = 0; g < s.content.gofs.size(); ++g) {
     if (!needed[g]) {
       last.reset();
@@ -212,7 +211,7 @@ Status DecodeFrames(const ParsedStream& s, size_t first, size_t end, const Frame
     if (IsCancelled(progress)) return Cancelled();
     Report(progress, Stage::kDecoding, int(s.content.gofs[g].first_frame), int(s.content.frames.size()));
     std::optional<ReconstructedFrame> before = std::move(last);
-    EDMC_RETURN_IF_ERROR(DecodeGofFrames(s, g, before ? &*before : nullptr, wanted, &last));
+    EDMC_RETURN_IF_ERROR(DecodeGofFrames(s, g, before ? &*before : nullptr, sink, &last, first, end));
   }
   Report(progress, Stage::kDone, int(end), int(s.content.frames.size()));
   return Status::Ok();

@@ -8,6 +8,7 @@
 #include <queue>
 #include <string>
 
+#include "codec/core/parallel.h"
 #include "codec/geometry/rotation.h"
 #include "codec/geometry/topology.h"
 
@@ -301,12 +302,63 @@ Vec3 DeformVertex(size_t vertex, const std::vector<Vec3>& positions, const std::
   return x + displacement;
 }
 
+namespace {
+
+// What GT needs of one node in a frame, gathered once per frame so the vertex loop reads one
+// record per entry and tests nothing but a flag (DeformVertex tests four bounds per entry).
+struct NodeFrame {
+  Eigen::Matrix3f rotation;
+  Vec3 position, translation;
+  bool valid;
+};
+
+std::vector<NodeFrame> NodeFrames(const std::vector<Vec3>& positions, const std::vector<uint32_t>& node_vertices,
+                                  const std::vector<NodeTransform>& transforms) {
+  std::vector<NodeFrame> nodes(std::min(node_vertices.size(), transforms.size()));
+  for (size_t j = 0; j < nodes.size(); ++j) {
+    nodes[j].valid = node_vertices[j] < positions.size();
+    nodes[j].rotation = RotationFromVector(transforms[j].rotation);
+    nodes[j].position = nodes[j].valid ? positions[node_vertices[j]] : Vec3::Zero();
+    nodes[j].translation = transforms[j].translation;
+  }
+  return nodes;
+}
+
+// DeformVertex's arithmetic, term for term (the same float operations in the same order, so the
+// same bits), over vertices [begin, end) of a binding whose node indices were checked.
+void DeformRange(const std::vector<Vec3>& positions, const Binding& binding, const std::vector<NodeFrame>& nodes,
+                 size_t begin, size_t end, Vec3* out) {
+  const size_t q = size_t(binding.q);
+  const uint32_t* node = binding.node.data();
+  const float* weight = binding.weight.data();
+  for (size_t i = begin; i < end; ++i) {
+    const Vec3 x = positions[i];
+    Vec3 displacement = Vec3::Zero();
+    for (size_t k = i * q; k < (i + 1) * q; ++k) {
+      const NodeFrame& n = nodes[node[k]];
+      if (!n.valid) continue;
+      const Vec3 local = x - n.position;
+      displacement += weight[k] * Vec3(n.rotation * local - local + n.translation);
+    }
+    out[i] = x + displacement;
+  }
+}
+
+}  // namespace
+
 std::vector<Vec3> ApplyDeformation(const std::vector<Vec3>& positions, const std::vector<uint32_t>& node_vertices,
                                    const Binding& binding, const std::vector<NodeTransform>& transforms) {
-  const std::vector<Eigen::Matrix3f> rotations = NodeRotations(transforms);
-  std::vector<Vec3> out(positions.size());
-  for (size_t i = 0; i < positions.size(); ++i)
-    out[i] = DeformVertex(i, positions, node_vertices, binding, rotations, transforms);
+  std::vector<Vec3> out(positions);  // vertices beyond the binding stay where they are
+  if (binding.q <= 0 || binding.weight.size() != binding.node.size()) return out;
+  std::vector<NodeFrame> nodes = NodeFrames(positions, node_vertices, transforms);
+  // An entry naming a node without a transform moves nothing (DeformVertex's rule): such nodes
+  // get an invalid record, so the loop needs no bound.
+  uint32_t max_node = 0;
+  for (uint32_t j : binding.node) max_node = std::max(max_node, j);
+  if (!binding.node.empty() && max_node >= nodes.size()) nodes.resize(size_t(max_node) + 1, NodeFrame{Eigen::Matrix3f::Identity(), Vec3::Zero(), Vec3::Zero(), false});
+  const size_t n = std::min(positions.size(), binding.vertex_count());
+  // Vertices are independent: fixed chunks give the same floats for any thread count.
+  ForEachChunk(n, 8192, [&](size_t, size_t begin, size_t end) { DeformRange(positions, binding, nodes, begin, end, out.data()); });
   return out;
 }
 

@@ -4,8 +4,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 
+#include "codec/core/parallel.h"
 #include "codec/deform/deformation.h"
 #include "codec/deform/uniform_nodes.h"
 #include "codec/geometry/rotation.h"
@@ -262,6 +264,34 @@ TEST(Deformation, IsBitReproducibleAndMatchesTheFormula) {
     }
     EXPECT_LT((first[i].cast<double>() - expect).norm(), 1e-5) << i;
   }
+}
+
+// The whole-frame blend (issue 24's fast path: node records gathered once per frame, chunked over
+// threads) must give DeformVertex's floats bit for bit, bad entries included: the solver and
+// the node optimiser deform vertex by vertex and the decoder frame by frame.
+TEST(Deformation, FrameBlendEqualsDeformVertexBitForBit) {
+  const Mesh m = WavyGrid(120, 90);  // more vertices than one chunk of the blend
+  const auto nodes = SampleUniformNodes(m, 40);
+  Binding b = ComputeBinding(m, nodes, 4);
+  b.node[5] = 39;  // entries naming the last node, whose transform is missing below
+  b.node[4001] = 39;
+  std::vector<uint32_t> node_vertices = nodes;
+  node_vertices[7] = uint32_t(m.vertex_count() + 3);  // a node vertex out of range
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-0.3f, 0.3f);
+  std::vector<NodeTransform> t(nodes.size() - 1);
+  for (auto& x : t) x = {Vec3(u(rng), u(rng), u(rng)), Vec3(u(rng), u(rng), u(rng))};
+  const std::vector<Eigen::Matrix3f> rotations = NodeRotations(t);
+  std::vector<Vec3> out;
+  RunWithThreads(2, [&] { out = ApplyDeformation(m.positions, node_vertices, b, t); });
+  ASSERT_EQ(out.size(), m.vertex_count());
+  for (size_t i = 0; i < m.vertex_count(); ++i) {
+    const Vec3 one = DeformVertex(i, m.positions, node_vertices, b, rotations, t);
+    ASSERT_EQ(std::memcmp(one.data(), out[i].data(), sizeof(Vec3)), 0) << "vertex " << i;
+  }
+  std::vector<Vec3> single;
+  RunWithThreads(1, [&] { single = ApplyDeformation(m.positions, node_vertices, b, t); });
+  EXPECT_EQ(std::memcmp(single.data(), out.data(), out.size() * sizeof(Vec3)), 0);
 }
 
 TEST(Deformation, ValidationNamesTheBadElement) {

@@ -3,6 +3,7 @@
 //   edmc-bench rd    [--data DIR] [--seq NAME[,NAME]] [--frames N] [--out FILE]
 //   edmc-bench speed [--data DIR] [--repeats N] [--edmc PATH] [--out FILE]
 //   edmc-bench decode [--seq ...] [--frames N (default 10)] [--repeats N] [--stream FILE]
+//   edmc-bench closest [--seq NAME] [--repeats N]
 //   edmc-bench edits [--seq ...] [--frames N (default 10)] [--out FILE]
 //   edmc-bench layouts [--data DIR] [--seq ...] [--frames N] [--seeds N] [--nodes A,B] [--plots DIR]
 //                      [--sections time,ablation,fig4|none] [--ablation-seq A,B] [--slow] [--out FILE]
@@ -21,7 +22,7 @@ using namespace edmc;
 using namespace edmc::bench;
 
 const char kUsage[] =
-    "usage: edmc-bench rd|speed|layouts|residuals|edits|decode [--data DIR] [--seq A,B] [--frames N] [--repeats N] [--edmc PATH] [--out FILE]\n"
+    "usage: edmc-bench rd|speed|layouts|residuals|edits|decode|closest [--data DIR] [--seq A,B] [--frames N] [--repeats N] [--edmc PATH] [--out FILE]\n"
     "       layouts also: [--seeds N] [--nodes A,B] [--plots DIR] [--sections time,ablation,fig4|none] [--ablation-seq A,B] [--slow]\n";
 
 std::vector<std::string> Split(const std::string& list) {
@@ -68,13 +69,16 @@ int main(int argc, char** argv) {
   if (mode == "layouts") o.sequences = {"samba", "samba_tvm", "cesiumman", "tvm/dancer", "tvm/basketball_player"};
   if (mode == "edits") o.sequences = {"tvm/dancer", "tvm/basketball_player", "samba", "samba_tvm", "cesiumman"}, o.frames = 10;
   if (mode == "decode") o.sequences = {"tvm/dancer"}, o.frames = 10, o.repeats = 9;
-  if ((mode != "rd" && mode != "speed" && mode != "layouts" && mode != "residuals" && mode != "edits" && mode != "decode") ||
+  if (mode == "closest") o.sequences = {"tvm/dancer"}, o.repeats = 5;
+  if ((mode != "rd" && mode != "speed" && mode != "layouts" && mode != "residuals" && mode != "edits" && mode != "decode" &&
+       mode != "closest") ||
       !ParseOptions(argc, argv, &o))
     return std::fputs(kUsage, stderr), 1;
   std::string report = "Command: `edmc-bench";
   for (int i = 1; i < argc; ++i) report += std::string(" ") + argv[i];
   report += "`\n\n" + (mode == "rd" ? RdReport(o) : mode == "speed" ? SpeedReport(o) : mode == "layouts" ? LayoutsReport(o)
                                             : mode == "edits" ? EditsReport(o) : mode == "decode" ? DecodeReport(o)
+                                            : mode == "closest" ? ClosestReport(o)
                                             : ResidualsReport(o));
   std::fputs(report.c_str(), stdout);
   if (!o.out.empty()) {

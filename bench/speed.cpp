@@ -1,6 +1,7 @@
-// edmc-bench speed: the speed and memory figures of docs/results.md (issue 10), every one next to
-// Draco's own tools timed the same way in the same run (the machine is shared and noisy: ratios
-// are what to compare). Each command runs `repeats` times and the fastest run counts.
+// edmc-bench speed: the speed and memory figures of docs/results.md (issues 10 and 24), every one
+// next to Draco's own tools timed the same way in the same run (the machine is shared and noisy:
+// ratios are what to compare). edmc and Draco alternate (A B A B ...) `repeats` times and the
+// medians of wall and CPU time count; the stage table times the encoder in this process.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +9,7 @@
 
 #include "bench/bench.h"
 #include "bench/process.h"
+#include "bench/speed_stages.h"
 #include "codec/io/sequence.h"
 
 namespace edmc::bench {
@@ -16,20 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The fastest of `repeats` runs of a batch of commands run one after the other.
-double BestSequential(const std::vector<std::vector<std::string>>& commands, int repeats, bool* ok) {
-  double best = 1e30;
-  for (int r = 0; r < repeats; ++r) {
-    int failed = 0;
-    best = std::min(best, RunBatch(commands, 1, &failed));
-    if (failed) *ok = false;
-  }
-  return best;
-}
-
-std::string Fmt(const char* f, double a, double b = 0, double c = 0) {
+std::string Fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, f, a, b, c);
+  std::snprintf(buf, sizeof buf, f, a, b, c, d);
   return buf;
 }
 
@@ -39,46 +30,69 @@ struct Context {
   bool ok = true;
 };
 
-// Encode: edmc on the whole sequence against draco_encoder on each frame.
-std::string EncodeSpeed(Context& c, const std::string& seq, const std::vector<std::string>& frames) {
-  std::vector<std::vector<std::string>> draco;
-  for (size_t t = 0; t < frames.size(); ++t)
-    draco.push_back({"draco_encoder", "-i", frames[t], "-o", c.tmp + "/f" + std::to_string(t) + ".drc", "-qp", "10", "-cl", "7"});
-  const std::vector<std::string> base = {c.edmc, "encode", seq, "-o", c.tmp + "/s.edm", "-y", "--quiet",
-                                         "--gof", "10", "--nodes", "150", "--qp", "10"};
-  const double t_draco = BestSequential(draco, c.o.repeats, &c.ok);
-  std::string out;
-  // The paper's P-frames (--residual off: issue 10's measure), then the default (residuals and
-  // the mode decision on); each with every core and with one. The last encode (the default) is
-  // the stream the decode rows read.
-  for (const char* residual : {"off", "auto"}) {
-    std::vector<std::string> ed = base;
-    ed.insert(ed.end(), {"--residual", residual});
-    std::vector<std::string> ed1 = ed;
-    ed1.insert(ed1.end(), {"--threads", "1"});
-    const double t_ed1 = BestSequential({ed1}, c.o.repeats, &c.ok);
-    const double t_ed = BestSequential({ed}, c.o.repeats, &c.ok);
-    out += "| encode " + std::to_string(frames.size()) + " frames (GoF 10, 150 nodes, qp 10, --residual " + residual +
-           ") | " + Fmt("%.3f s | %.3f s (1 thread: %.3f s) | ", t_draco, t_ed, t_ed1) +
-           Fmt("**%.2fx** (1 thread %.2fx) |\n", t_ed / t_draco, t_ed1 / t_draco);
+using Commands = std::vector<std::vector<std::string>>;
+
+// Wall and CPU seconds of a batch run one command after the other.
+struct Timed {
+  double wall = 0, cpu = 0;
+};
+
+Timed RunSequential(const Commands& commands, bool* ok) {
+  Timed t;
+  for (const std::vector<std::string>& c : commands) {
+    const ProcessStats s = RunProcess(c);
+    if (s.exit_code != 0) *ok = false;
+    t.wall += s.wall_seconds;
+    t.cpu += s.cpu_seconds;
   }
-  return out;
+  return t;
 }
 
-// Decode: edmc decode --null against draco_decoder of the same frames (to OBJ and to PLY).
-std::string DecodeSpeed(Context& c, size_t frames) {
-  std::vector<std::vector<std::string>> obj, ply;
-  for (size_t t = 0; t < frames; ++t) {
-    const std::string drc = c.tmp + "/f" + std::to_string(t) + ".drc";
-    obj.push_back({"draco_decoder", "-i", drc, "-o", c.tmp + "/d.obj"});
-    ply.push_back({"draco_decoder", "-i", drc, "-o", c.tmp + "/d.ply"});
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// A and B alternated `repeats` times: the medians of each one's wall and CPU time.
+std::pair<Timed, Timed> Alternate(Context& c, const Commands& a, const Commands& b) {
+  std::vector<double> aw, ac, bw, bc;
+  for (int r = 0; r < c.o.repeats; ++r) {
+    const Timed ta = RunSequential(a, &c.ok), tb = RunSequential(b, &c.ok);
+    aw.push_back(ta.wall), ac.push_back(ta.cpu), bw.push_back(tb.wall), bc.push_back(tb.cpu);
   }
-  const double t_obj = BestSequential(obj, c.o.repeats, &c.ok), t_ply = BestSequential(ply, c.o.repeats, &c.ok);
-  const double t_ed = BestSequential({{c.edmc, "decode", c.tmp + "/s.edm", "--null"}}, c.o.repeats, &c.ok);
-  const double n = double(frames);
-  return "| decode " + std::to_string(frames) + " frames | " +
-         Fmt("OBJ %.1f frames/s, PLY %.1f frames/s | ", n / t_obj, n / t_ply) + Fmt("%.1f frames/s (`--null`) | ", n / t_ed) +
-         Fmt("**%.1fx** faster than to OBJ, %.1fx than to PLY |\n", t_obj / t_ed, t_ply / t_ed);
+  return {{Median(aw), Median(ac)}, {Median(bw), Median(bc)}};
+}
+
+std::string RatioRow(const std::string& what, const Timed& draco, const Timed& edmc, const char* bound) {
+  return "| " + what + " | " + Fmt("%.3f s (CPU %.3f s) | %.3f s (CPU %.3f s) | ", draco.wall, draco.cpu, edmc.wall, edmc.cpu) +
+         Fmt("**%.2fx** (CPU %.2fx) | ", edmc.wall / draco.wall, edmc.cpu / draco.cpu) + bound + " |\n";
+}
+
+// Encode (issue 24's done-when): edmc on the whole sequence, defaults and without the edits,
+// against draco_encoder -qp 11 -cl 7 (the defaults' I-frame settings) on each frame. The
+// default encode is the stream the decode row reads.
+std::string EncodeSpeed(Context& c, const std::string& seq, const std::vector<std::string>& frames) {
+  Commands draco;
+  for (size_t t = 0; t < frames.size(); ++t)
+    draco.push_back({"draco_encoder", "-i", frames[t], "-o", c.tmp + "/f" + std::to_string(t) + ".drc", "-qp", "11", "-cl", "7"});
+  const std::vector<std::string> base = {c.edmc, "encode", seq, "-y", "--quiet"};
+  std::vector<std::string> plain = base, defaults = base;
+  plain.insert(plain.end(), {"-o", c.tmp + "/plain.edm", "--patches", "off", "--refine", "off"});
+  defaults.insert(defaults.end(), {"-o", c.tmp + "/s.edm"});
+  const std::string n = std::to_string(frames.size());
+  auto [d1, e1] = Alternate(c, draco, {defaults});
+  auto [d2, e2] = Alternate(c, draco, {plain});
+  return RatioRow("encode " + n + " frames, defaults", d1, e1, "at most 2x") +
+         RatioRow("encode " + n + " frames, `--patches off --refine off`", d2, e2, "at most 1.2x");
+}
+
+// Decode: edmc decode --null of the default stream against draco_decoder of each frame to OBJ.
+std::string DecodeSpeed(Context& c, size_t frames) {
+  Commands obj;
+  for (size_t t = 0; t < frames; ++t)
+    obj.push_back({"draco_decoder", "-i", c.tmp + "/f" + std::to_string(t) + ".drc", "-o", c.tmp + "/d.obj"});
+  auto [d, e] = Alternate(c, obj, {{c.edmc, "decode", c.tmp + "/s.edm", "--null"}});
+  return RatioRow("decode " + std::to_string(frames) + " frames (`--null`; Draco to OBJ)", d, e, "at most 0.15x");
 }
 
 // Memory (issue 24): the first 60 frames of a capture (CesiumMan) listed once and 8 times (480),
@@ -107,7 +121,7 @@ std::string Memory(Context& c, const std::vector<std::string>& all) {
   return "| peak memory, encode (defaults) " + std::to_string(frames.size()) + " frames and the same listed " +
          std::to_string(kTimes) + " times | " + Fmt("%.1f MB for one frame | ", draco.peak_rss_kb / 1024.0) +
          Fmt("%.1f MB and %.1f MB | ", rss1 / 1024.0, rss8 / 1024.0) +
-         Fmt("**%.3fx** (target at most 1.15x) |\n", double(rss8) / double(rss1)) ;
+         Fmt("**%.3fx** | at most 1.15x |\n", double(rss8) / double(rss1));
 }
 
 // Shards: segments of 10 frames encoded as separate processes, one or two at a time.
@@ -134,7 +148,7 @@ std::string Shards(Context& c, const std::string& seq, const std::vector<std::st
          Fmt("%.1f and %.1f frames/s | ", double(frames.size()) / d_one, double(frames.size()) / d_two) +
          Fmt("%.2f and %.2f shards/s ", n / one, n / two) +
          Fmt("(%.1f and %.1f frames/s) | ", double(frames.size()) / one, double(frames.size()) / two) +
-         Fmt("2 processes: **%.2fx** the throughput of 1 (Draco %.2fx) |\n", one / two, d_one / d_two);
+         Fmt("2 processes: **%.2fx** the throughput of 1 (Draco %.2fx) | |\n", one / two, d_one / d_two);
 }
 
 }  // namespace
@@ -150,8 +164,8 @@ std::string SpeedReport(const Options& o) {
   if (!dancer_frames.ok() || !samba_frames.ok() || !cesium_frames.ok())
     return "speed: needs tvm/dancer, samba and cesiumman in " + o.data + "\n";
   std::ostringstream out;
-  out << "\n### Speed and memory against Draco's tools (same run, fastest of " << o.repeats << ")\n\n"
-      << "| what | Draco (`draco_encoder -qp 10 -cl 7`, `draco_decoder`) | edmc | ratio |\n|---|---|---|---|\n";
+  out << "\n### Speed and memory against Draco's tools (same run, A B alternated, medians of " << o.repeats << ")\n\n"
+      << "| what | Draco (`draco_encoder -qp 11 -cl 7`, `draco_decoder`) | edmc | ratio | issue 24 |\n|---|---|---|---|---|\n";
   std::fprintf(stderr, "bench speed: encode\n");
   out << EncodeSpeed(c, dancer, *dancer_frames);
   std::fprintf(stderr, "bench speed: decode\n");
@@ -160,6 +174,8 @@ std::string SpeedReport(const Options& o) {
   out << Memory(c, *cesium_frames);
   std::fprintf(stderr, "bench speed: shards\n");
   out << Shards(c, samba, *samba_frames);
+  std::fprintf(stderr, "bench speed: stages\n");
+  out << StageReport(o, dancer, *dancer_frames, c.tmp);
   if (!c.ok) out << "\n**A command failed during this run; the figures above are not valid.**\n";
   fs::remove_all(c.tmp);
   return out.str();

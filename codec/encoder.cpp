@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "codec/core/parallel.h"
+#include "codec/core/stopwatch.h"
 #include "codec/deform/admm_nodes.h"
 #include "codec/deform/simplify_nodes.h"
 #include "codec/deform/uniform_nodes.h"
@@ -410,6 +411,8 @@ class SequenceEncoder {
     GofCoder& gof = *gof_;
     const SurfaceIndex target(src);  // the solver's target, the residuals' surface, the estimate's
     const std::vector<NodeTransform> none;
+    StageSeconds stages;
+    Stopwatch lap;
     EDMC_RETURN_IF_ERROR(RefreshSolver(gof));
     EDMC_ASSIGN_OR_RETURN(SolveResult solved,
                           gof.solver.Solve(previous_.mesh, target, s_.warm_start ? gof.last : none,
@@ -418,15 +421,25 @@ class SequenceEncoder {
     f.model = previous_.model;  // the GoF's, with the bindings of vertices earlier frames added
     f.topology = previous_.topology;
     f.solve = solved.stats;
+    stages.solve = lap.Lap();
     f.transforms = QuantizeTransforms(solved.transforms, header_.rt());
     f.mesh = PredictFrame(previous_.mesh, *f.model, f.transforms);
+    stages.prediction = lap.Lap();
     pending->motion_bytes = MotionBytes(f.transforms, gof.last.empty() ? nullptr : &gof.last, header_.rt());
+    stages.entropy = lap.Lap();
     if (Residuals() && QualityTarget()) EDMC_RETURN_IF_ERROR(CodeResidualsForTarget(src, target, gof, &f, pending));
     else if (Residuals()) CodeResiduals(target, gof, ResidualStep(), &f, pending);
+    stages.residual = lap.Lap();
     std::optional<TriangleBvh> source_bvh;  // exact closest points on the source, built once
     auto exact_source = [&]() -> const TriangleBvh& { return source_bvh ? *source_bvh : source_bvh.emplace(src); };
-    if (s_.Edits()) EDMC_RETURN_IF_ERROR(CodeEdits(src, target, exact_source(), gof, &f, pending));
-    else if (Residuals() || DriftControl()) f.estimate = EstimateSurfaceError(TriangleBvh(f.mesh), exact_source());
+    if (s_.Edits()) {
+      const TriangleBvh& source_tree = exact_source();
+      stages.estimate = lap.Lap();
+      EDMC_RETURN_IF_ERROR(CodeEdits(src, target, source_tree, gof, &f, pending, &stages));
+    } else if (Residuals() || DriftControl()) {
+      f.estimate = EstimateSurfaceError(TriangleBvh(f.mesh), exact_source());
+      stages.estimate = lap.Lap();
+    }
     if (QualityTarget() && f.edits.any()) f.target_met = CheckedError(f.mesh, exact_source()) <= TargetError();
     if (s_.vertex_errors) f.vertex_error = VertexDistances(f.mesh, exact_source());
     gof.last_residual = f.residual;
@@ -434,6 +447,7 @@ class SequenceEncoder {
     pending->transforms = f.transforms;
     if (gof.last.empty()) pending->node_set = gof.set;
     gof.last = f.transforms;
+    f.stages = stages;
     return f;
   }
 
@@ -442,9 +456,11 @@ class SequenceEncoder {
   // mode decision's lambda; both error directions on surface samples) is lower with it than
   // without. Sets the frame's estimate.
   Status CodeEdits(const Mesh& src, const SurfaceIndex& target, const TriangleBvh& source_bvh, GofCoder& gof,
-                   EncodedFrame* f, PendingFrame* pending) {
+                   EncodedFrame* f, PendingFrame* pending, StageSeconds* stages) {
+    Stopwatch lap;
     TriangleBvh frame_bvh(f->mesh);  // the tree of f->mesh, kept in step with it
     f->estimate = EstimateSurfaceError(frame_bvh, source_bvh);
+    stages->estimate += lap.Lap();
     EditOptions o = EditOptionsFor(gof, src);
     // This frame's share of the refinement room: the frames left in the GoF split it.
     const size_t left = std::max<size_t>(GofEnd(gof.first_frame) - current_frame_, 1);
@@ -461,6 +477,7 @@ class SequenceEncoder {
       return e.estimate.rms_sym() + lambda * (8.0 * double(PFrameBytes(p)) + future_weight * std::max(added, 0.0));
     };
     for (int step = 0; step < 2; ++step) {
+      const ScopedCharge charge(step == 0 ? &stages->refinement : &stages->coverage);  // kept or not
       EncodedFrame trial = *f;
       PendingFrame trial_pending = *pending;
       EDMC_ASSIGN_OR_RETURN(const EditStats stats, step == 0 ? PlanRefinementEdit(target, o, &trial, &trial_pending.chunk)
@@ -577,6 +594,7 @@ class SequenceEncoder {
         previous = nullptr;
       } else {
         if (p.node_set) EDMC_RETURN_IF_ERROR(writer_->AddNodeSet(*p.node_set));
+        const ScopedCharge charge(&result_.frames[p.frame].stages.entropy);
         p.chunk.payload = EncodeRt(p.transforms, previous, tables.get(), header_.rt());
         previous = &p.transforms;
       }

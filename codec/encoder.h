@@ -21,11 +21,20 @@
 
 namespace edmc {
 
+// Where a P-frame's encoding time went (seconds, wall; edmc-bench speed sums them): the solver D,
+// GT with the quantised R, T and the motion's coding, residuals (measured, coded, applied), each
+// edit's trial (planned, applied, its tree and estimate) and the frame's own estimate.
+struct StageSeconds {
+  double solve = 0, prediction = 0, residual = 0, refinement = 0, coverage = 0, estimate = 0;
+  double entropy = 0;  // the R/T payload (adaptive: coded at once; Huffman: at the segment's end)
+};
+
 struct EncodedFrame : ReconstructedFrame {
   std::vector<float> vertex_error;  // distance of each vertex of M'_t to the source surface M_t
   SolveStats solve;                 // P-frames: the extractor's statistics
   FrameEstimate estimate;           // the encoder's estimate of its error (when it needed one)
   EditStats edits;                  // P-frames: what refinement, deleted faces and patch did
+  StageSeconds stages;              // P-frames: time per stage
   std::string decision;             // why a frame the GoF size made a P-frame is an I-frame ("" if not)
   bool target_met = true;           // P-frames under --max-error: a residual step met the target
   // I-frames starting a GoF with optimised nodes: the key frame they were fitted to, each node's

@@ -31,6 +31,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(draco REQUIRED)
 find_package(TBB REQUIRED)
 find_package(meshoptimizer REQUIRED)
+find_package(embree 3 REQUIRED)
 
 # Where tests and benchmarks find data; ../shared sits beside the project root.
 set(EDMC_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Research sequences (optional)")

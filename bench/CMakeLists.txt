@@ -7,12 +7,7 @@ target_include_directories(edmc-bench PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(edmc-bench PRIVATE EDMC_SHARED_DATA_DIR="${EDMC_SHARED_DATA_DIR}"
                                               EDMC_CLI_PATH="$<TARGET_FILE:edmc>")
 add_dependencies(edmc-bench edmc)
-# `edmc-bench closest` compares the own BVH with Embree when it is installed (libembree-dev).
-find_package(embree 3 QUIET)
-if(embree_FOUND)
-  target_link_libraries(edmc-bench PRIVATE embree)
-  target_compile_definitions(edmc-bench PRIVATE EDMC_HAVE_EMBREE)
-endif()
+target_link_libraries(edmc-bench PRIVATE embree)  # `edmc-bench closest` builds plain Embree scenes too
 
 # edmc-render-bench: frame time of the studio's three views with software GL (docs/studio.md).
 if(EDMC_BUILD_STUDIO)

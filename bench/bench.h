@@ -37,7 +37,7 @@ std::string LayoutsReport(const Options& o);
 // `residuals`: residual steps, node counts, mode decision and the quality target against Draco
 // all-intra qp 8..12: the bit split, drift, Hausdorff, time per frame.
 std::string ResidualsReport(const Options& o);
-// `closest`: closest points, the project's TriangleBvh against Embree (when built with it).
+// `closest`: closest points, TriangleBvh against a plain Embree scene (build and query times).
 std::string ClosestReport(const Options& o);
 // `decode`: the decoder's time per frame on one core, in memory (I-frame, P-frames).
 std::string DecodeReport(const Options& o);

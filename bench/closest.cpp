@@ -1,9 +1,10 @@
-// edmc-bench closest: the closest-point engine (issue 24, item 2). The project's TriangleBvh
-// against Embree 3 (rtcPointQuery with a closest-point callback that runs the same exact
-// point-triangle routine) on the encoder's two workloads: a frame's vertices against the previous
-// frame's surface (the solver's and the residuals' queries) and 12000 area samples (the frame
-// estimate's). One thread (Embree's device with threads=1), thread CPU time, median of --repeats.
-// Built only when CMake finds Embree (EDMC_HAVE_EMBREE); the codec does not use it.
+// edmc-bench closest: the closest-point engine (issue 24, item 2): TriangleBvh (Embree's tree with
+// the codec's float selection and tie rule) against a plain Embree scene whose callback runs the
+// exact point-triangle routine on every candidate (what TriangleBvh recomputes for the winner
+// only), on the encoder's two workloads: a frame's vertices against the previous frame's surface
+// (the residuals' and refinement's queries) and 12000 area samples (the frame estimate's). One
+// thread, thread CPU time, median of --repeats. The measurement that chose Embree over the
+// project's own binned-SAH tree is in docs/results.md (issue 24).
 #include <time.h>
 
 #include <algorithm>
@@ -13,17 +14,15 @@
 #include <string>
 
 #include "bench/bench.h"
+#include "codec/core/parallel.h"
 #include "codec/geometry/bvh.h"
 #include "codec/geometry/surface_sampling.h"
 #include "codec/io/sequence.h"
 
-#ifdef EDMC_HAVE_EMBREE
 #include <embree3/rtcore.h>
-#endif
 
 namespace edmc::bench {
 
-#ifdef EDMC_HAVE_EMBREE
 namespace {
 
 double ThreadSeconds() {
@@ -123,17 +122,15 @@ std::string Row(const char* engine, const char* workload, size_t n, const Timing
   return buf;
 }
 
-}  // namespace
-
-std::string ClosestReport(const Options& o) {
+std::string ClosestTables(const Options& o) {
   const std::string name = o.sequences.empty() ? "tvm/dancer" : o.sequences[0];
   Expected<Sequence> seq = LoadSequence(o.data + "/" + name, FrameRange{0, 2, 1});
   if (!seq.ok() || seq->frames.size() < 2) return "closest: needs two frames of " + name + "\n";
   const Mesh& surface = seq->frames[0];
   const std::vector<Vec3>& vertices = seq->frames[1].positions;
   const std::vector<Vec3> samples = SampleSurfacePoints(seq->frames[1], 12000, 1);
-  RTCDevice device = rtcNewDevice("threads=1");
-  std::string out = "\n### Closest points: TriangleBvh against Embree " RTC_VERSION_STRING " (one thread)\n\n" + name +
+  RTCDevice device = rtcNewDevice("threads=1");  // TriangleBvh's device follows RunWithThreads
+  std::string out = "\n### Closest points: TriangleBvh and a plain Embree " RTC_VERSION_STRING " scene (one thread)\n\n" + name +
                     ": frame 1's points against frame 0's surface (" + std::to_string(surface.face_count()) +
                     " faces); thread CPU time, median of " + std::to_string(o.repeats) + ".\n\n"
                     "| engine | queries | n | build ms | queries ms | M queries/s | mean distance |\n"
@@ -144,13 +141,18 @@ std::string ClosestReport(const Options& o) {
                             [](const TriangleBvh& b, const Vec3& p) { return b.Closest(p); });
     const Timing embree = Time(o.repeats, *points, [&] { return std::make_unique<EmbreeMesh>(device, surface); },
                                [](const EmbreeMesh& e, const Vec3& p) { return e.Closest(p); });
-    out += Row("TriangleBvh", label, points->size(), own) + Row("Embree", label, points->size(), embree);
+    out += Row("TriangleBvh (Embree)", label, points->size(), own) + Row("Embree, exact test per candidate", label, points->size(), embree);
   }
   rtcReleaseDevice(device);
   return out;
 }
-#else
-std::string ClosestReport(const Options&) { return "closest: edmc-bench was built without Embree (libembree-dev)\n"; }
-#endif
+
+}  // namespace
+
+std::string ClosestReport(const Options& o) {
+  std::string out;
+  RunWithThreads(1, [&] { out = ClosestTables(o); });  // the own build splits its top levels over threads
+  return out;
+}
 
 }  // namespace edmc::bench

@@ -3,7 +3,7 @@
 # python/CMakeLists.txt). A consumer writes
 #     find_package(edmc 0.1 REQUIRED)   target_link_libraries(app PRIVATE edmc::codec)
 # and gets the shared library, or the static one with -DEDMC_USE_STATIC_LIBS=ON (then the
-# package finds draco, TBB and meshoptimizer for it). tests/install/ builds such a consumer.
+# package finds draco, TBB, meshoptimizer and Embree for it). tests/install/ builds such a consumer.
 include(CMakePackageConfigHelpers)
 
 set(EDMC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/edmc)

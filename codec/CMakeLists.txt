@@ -13,7 +13,7 @@ file(GLOB_RECURSE EDMC_CODEC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 file(GLOB EDMC_API_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/api/*.cpp)
 configure_file(${CMAKE_SOURCE_DIR}/cmake/version.h.in ${CMAKE_BINARY_DIR}/include/edmc/version.h @ONLY)
 
-set(EDMC_CODEC_PRIVATE_DEPS draco::draco TBB::tbb meshoptimizer::meshoptimizer)
+set(EDMC_CODEC_PRIVATE_DEPS draco::draco TBB::tbb meshoptimizer::meshoptimizer embree)
 add_library(edmc_codec_objects OBJECT ${EDMC_CODEC_SOURCES} ${EDMC_API_SOURCES})
 set_target_properties(edmc_codec_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

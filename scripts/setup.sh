@@ -9,7 +9,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config git
   libdraco-dev draco libeigen3-dev libtinyobjloader-dev libnanoflann-dev
-  libmeshoptimizer-dev libstb-dev libglm-dev libtbb-dev
+  libmeshoptimizer-dev libstb-dev libglm-dev libtbb-dev libembree-dev
   libglfw3-dev libimgui-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev libopengl-dev libglx-dev libgl1-mesa-dri
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth fonts-dejavu-core parallel ffmpeg

@@ -6,12 +6,14 @@
 #include <array>
 #include <cmath>
 
-#include "codec/core/parallel.h"
+#include <memory>
+
+#include <embree3/rtcore.h>
+
 
 namespace edmc {
 namespace {
 
-using bvh_internal::Node;
 using bvh_internal::PackedTriangle;
 
 // ---------------------------------------------------------------------------------------------
@@ -99,219 +101,6 @@ ExactResult ExactClosest(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   return r;
 }
 
-// ---------------------------------------------------------------------------------------------
-// Tree construction: binned SAH over triangle centroids.
-
-constexpr int kBins = 12;
-constexpr uint32_t kMaxLeafSize = 8;    // a leaf never holds more (unless all centroids coincide)
-constexpr uint32_t kMinSplitSize = 3;   // ranges this small always become leaves
-constexpr int kMaxSahDepth = 40;        // deeper than this, split by count: bounds the depth
-constexpr float kTraversalCost = 1.0f;  // relative to one triangle test
-constexpr uint32_t kMidpointSplitSize = 1024;  // ranges up to this split at the middle (see ChooseSplit)
-
-struct BuildTri {
-  Aabb box;
-  Vec3 centroid;
-  uint32_t face;
-};
-
-float HalfArea(const Aabb& b) {
-  if (!b.valid()) return 0;
-  Vec3 e = b.extent();
-  return e.x() * e.y() + e.y() * e.z() + e.z() * e.x();
-}
-
-struct Split {
-  int axis = -1;
-  int bin = 0;  // triangles in bins [0, bin] go left
-  float cost = std::numeric_limits<float>::infinity();
-};
-
-int BinOf(float c, float lo, float scale) {
-  return std::clamp(static_cast<int>((c - lo) * scale), 0, kBins - 1);
-}
-
-float BinScale(const Aabb& cbox, int axis) {
-  float extent = cbox.max[axis] - cbox.min[axis];
-  return extent > 0 ? kBins * (1.0f - 1e-6f) / extent : 0.0f;
-}
-
-// The cheapest split over the three axes (ties keep the earlier axis, then the earlier bin). One
-// pass over the triangles bins all three axes: the build is a large share of the encoder's time.
-Split BestSplit(const std::vector<BuildTri>& tris, uint32_t begin, uint32_t end, const Aabb& cbox) {
-  float scale[3];
-  for (int axis = 0; axis < 3; ++axis) scale[axis] = BinScale(cbox, axis);
-  std::array<std::array<Aabb, kBins>, 3> box;
-  std::array<std::array<uint32_t, kBins>, 3> count{};
-  for (uint32_t i = begin; i < end; ++i) {
-    for (int axis = 0; axis < 3; ++axis) {
-      if (scale[axis] == 0) continue;
-      const int b = BinOf(tris[i].centroid[axis], cbox.min[axis], scale[axis]);
-      box[axis][b].extend(tris[i].box);
-      ++count[axis][b];
-    }
-  }
-  Split split;
-  for (int axis = 0; axis < 3; ++axis) {
-    if (scale[axis] == 0) continue;
-    // Sweep from the right to get the cost of every right side, then from the left.
-    std::array<float, kBins> right_cost{};
-    Aabb acc;
-    uint32_t n = 0;
-    for (int b = kBins - 1; b > 0; --b) {
-      acc.extend(box[axis][b]);
-      n += count[axis][b];
-      right_cost[b] = HalfArea(acc) * n;
-    }
-    acc = Aabb();
-    n = 0;
-    for (int b = 0; b < kBins - 1; ++b) {
-      acc.extend(box[axis][b]);
-      n += count[axis][b];
-      if (n == 0 || n == end - begin) continue;  // both sides must hold triangles
-      const float cost = HalfArea(acc) * n + right_cost[b + 1];
-      if (cost < split.cost) split = {axis, b, cost};
-    }
-  }
-  return split;
-}
-
-// In-place two-way partition written out so the order does not depend on the standard library.
-uint32_t PartitionRange(std::vector<BuildTri>& tris, uint32_t begin, uint32_t end, const Split& s,
-                        const Aabb& cbox) {
-  float scale = BinScale(cbox, s.axis);
-  auto goes_left = [&](const BuildTri& t) {
-    return BinOf(t.centroid[s.axis], cbox.min[s.axis], scale) <= s.bin;
-  };
-  uint32_t i = begin, j = end;
-  while (i < j) {
-    if (goes_left(tris[i])) {
-      ++i;
-    } else {
-      std::swap(tris[i], tris[--j]);
-    }
-  }
-  return i;
-}
-
-class Builder {
- public:
-  Builder(std::vector<BuildTri>& tris, std::vector<Node>& nodes)
-      : tris_(tris), nodes_(nodes) {}
-
-  // Sets the node's box and returns where its right half starts, or `begin` when it became a leaf.
-  uint32_t SplitNode(uint32_t node, uint32_t begin, uint32_t end, int depth) {
-    Aabb box, cbox;
-    for (uint32_t i = begin; i < end; ++i) {
-      box.extend(tris_[i].box);
-      cbox.extend(tris_[i].centroid);
-    }
-    SetBox(node, box);
-    const uint32_t mid = ChooseSplit(begin, end, depth, box, cbox);
-    if (mid == begin) MakeLeaf(node, begin, end);
-    return mid;
-  }
-
-  void Build(uint32_t node, uint32_t begin, uint32_t end, int depth) {
-    const uint32_t mid = SplitNode(node, begin, end, depth);
-    if (mid == begin) return;
-    uint32_t left = static_cast<uint32_t>(nodes_.size());
-    nodes_.emplace_back();
-    nodes_.emplace_back();
-    nodes_[node].first = left;
-    nodes_[node].count = 0;
-    Build(left, begin, mid, depth + 1);
-    Build(left + 1, mid, end, depth + 1);
-  }
-
- private:
-  // Returns where the right half starts, or `begin` for "make a leaf".
-  uint32_t ChooseSplit(uint32_t begin, uint32_t end, int depth, const Aabb& box,
-                       const Aabb& cbox) {
-    uint32_t n = end - begin;
-    if (n < kMinSplitSize) return begin;
-    bool same_centroids = !(cbox.extent().array() > 0).any();
-    if (depth >= kMaxSahDepth || same_centroids) {
-      // Rare: a long thin chain or a stack of identical triangles. Halving by count keeps the
-      // depth logarithmic from here on, so the traversal stack cannot overflow.
-      return n <= kMaxLeafSize && same_centroids ? begin : begin + n / 2;
-    }
-    if (n > kMaxLeafSize && n <= kMidpointSplitSize) {
-      // Small ranges: the middle of the centroids' longest side, no cost evaluation. The SAH
-      // pays at the top of the tree; below this its binning is most of the build's time.
-      const Vec3 e = cbox.extent();
-      const int axis = e.x() >= e.y() && e.x() >= e.z() ? 0 : e.y() >= e.z() ? 1 : 2;
-      const uint32_t mid = PartitionRange(tris_, begin, end, {axis, kBins / 2 - 1, 0}, cbox);
-      if (mid != begin && mid != end) return mid;
-    }
-    const Split split = BestSplit(tris_, begin, end, cbox);
-    float leaf_cost = HalfArea(box) * n;
-    float split_cost = kTraversalCost * HalfArea(box) + split.cost;
-    if (split.axis < 0) return begin + n / 2;
-    if (n <= kMaxLeafSize && leaf_cost <= split_cost) return begin;
-    return PartitionRange(tris_, begin, end, split, cbox);
-  }
-
-  void SetBox(uint32_t node, const Aabb& box) {
-    for (int k = 0; k < 3; ++k) {
-      nodes_[node].lo[k] = box.min[k];
-      nodes_[node].hi[k] = box.max[k];
-    }
-  }
-
-  void MakeLeaf(uint32_t node, uint32_t begin, uint32_t end) {
-    nodes_[node].first = begin;
-    nodes_[node].count = end - begin;
-  }
-
-  std::vector<BuildTri>& tris_;
-  std::vector<Node>& nodes_;
-};
-
-// The tree of tris[begin, end) as its own node array (its root first). The top levels of large
-// trees build their two halves concurrently (the halves own disjoint ranges of `tris`); where
-// they split depends on the triangles alone, so the tree is the same for any thread count. The
-// build is a quarter of a P-frame's encode time (one tree per frame and per edit tried).
-constexpr int kParallelDepth = 4;            // up to 16 subtrees built at once
-constexpr uint32_t kParallelMinSize = 8192;  // smaller ranges are not worth a task
-
-// [root, left subtree, right subtree] as one array: the children pair sits right after the root
-// (a node's children are `first` and `first + 1`), the rest of each subtree follows, re-indexed.
-std::vector<Node> Join(const Node& root, const std::vector<Node>& left, const std::vector<Node>& right) {
-  std::vector<Node> out;
-  out.reserve(1 + left.size() + right.size());
-  out.push_back(root);
-  out[0].first = 1;
-  out[0].count = 0;
-  const uint32_t left_base = 3, right_base = left_base + uint32_t(left.size()) - 1;
-  auto moved = [](Node n, uint32_t base) {  // local index i >= 1 goes to base + i - 1
-    if (n.count == 0) n.first = base + n.first - 1;
-    return n;
-  };
-  out.push_back(moved(left[0], left_base));
-  out.push_back(moved(right[0], right_base));
-  for (size_t i = 1; i < left.size(); ++i) out.push_back(moved(left[i], left_base));
-  for (size_t i = 1; i < right.size(); ++i) out.push_back(moved(right[i], right_base));
-  return out;
-}
-
-std::vector<Node> BuildTree(std::vector<BuildTri>& tris, uint32_t begin, uint32_t end, int depth) {
-  std::vector<Node> nodes(1);
-  Builder builder(tris, nodes);
-  if (depth >= kParallelDepth || end - begin < kParallelMinSize) {
-    nodes.reserve(2 * size_t(end - begin));  // a binary tree of <= n leaves has < 2n nodes
-    builder.Build(0, begin, end, depth);
-    return nodes;
-  }
-  const uint32_t mid = builder.SplitNode(0, begin, end, depth);
-  if (mid == begin) return nodes;
-  std::vector<Node> half[2];
-  ForEachChunk(2, 1, [&](size_t c, size_t, size_t) {
-    half[c] = c == 0 ? BuildTree(tris, begin, mid, depth + 1) : BuildTree(tris, mid, end, depth + 1);
-  });
-  return Join(nodes[0], half[0], half[1]);
-}
-
 bool UsableFace(const Mesh& mesh, const Face& f) {
   for (uint32_t v : f) {
     if (v >= mesh.positions.size() || !mesh.positions[v].allFinite()) return false;
@@ -319,32 +108,8 @@ bool UsableFace(const Mesh& mesh, const Face& f) {
   return true;
 }
 
-std::vector<BuildTri> CollectTriangles(const Mesh& mesh) {
-  std::vector<BuildTri> tris;
-  tris.reserve(mesh.faces.size());
-  for (uint32_t i = 0; i < mesh.faces.size(); ++i) {
-    const Face& f = mesh.faces[i];
-    if (!UsableFace(mesh, f)) continue;
-    BuildTri t;
-    for (uint32_t v : f) t.box.extend(mesh.positions[v]);
-    t.centroid = t.box.center();
-    t.face = i;
-    tris.push_back(t);
-  }
-  return tris;
-}
-
 // ---------------------------------------------------------------------------------------------
 // Query helpers.
-
-inline float BoxDistance2(const Node& n, const Vec3& q) {
-  float d2 = 0;
-  for (int k = 0; k < 3; ++k) {
-    float d = std::max(std::max(n.lo[k] - q[k], q[k] - n.hi[k]), 0.0f);
-    d2 += d * d;
-  }
-  return d2;
-}
 
 inline float TriangleDistance2(const PackedTriangle& t, const Vec3& q) {
   Vec3 ap = q - t.a;
@@ -352,8 +117,35 @@ inline float TriangleDistance2(const PackedTriangle& t, const Vec3& q) {
   return (ap - e.v * t.ab - e.w * t.ac).squaredNorm();
 }
 
-// Depth is bounded by kMaxSahDepth plus log2 of the face count; one entry per level suffices.
-constexpr int kStackSize = kMaxSahDepth + 34;
+// ---------------------------------------------------------------------------------------------
+// The tree is Embree's (issue 24: on dancer its build took half the time of the binned-SAH tree
+// this file used to build, at the same query speed; docs/results.md), searched with
+// rtcPointQuery and this file's point-triangle routine.
+
+RTCDevice Device() {
+  static RTCDevice device = rtcNewDevice(nullptr);  // process-wide; released at exit by the OS
+  return device;
+}
+
+// One query: the nearest triangle by the float distance of the tree's own routine, ties to the
+// lower index, so the answer does not depend on the tree's shape (Embree's builder may change).
+struct PointQuery {
+  const PackedTriangle* tris;
+  Vec3 q;
+  float best;  // squared, inclusive bound
+  uint32_t best_index = UINT32_MAX;
+};
+
+bool VisitTriangle(RTCPointQueryFunctionArguments* args) {
+  PointQuery& p = *static_cast<PointQuery*>(args->userPtr);
+  const float d2 = TriangleDistance2(p.tris[args->primID], p.q);
+  const bool better = p.best_index == UINT32_MAX ? d2 <= p.best : d2 < p.best || (d2 == p.best && args->primID < p.best_index);
+  if (!better) return false;
+  p.best = d2, p.best_index = args->primID;
+  // Shrunk with a margin: a triangle at the same distance (a tie) must still be visited.
+  args->query->radius = std::sqrt(d2) * 1.0001f + 1e-30f;
+  return true;
+}
 
 }  // namespace
 
@@ -364,51 +156,52 @@ Vec3 ClosestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const V
   return r.point;
 }
 
+struct TriangleBvh::Scene {
+  RTCScene scene = nullptr;
+  ~Scene() {
+    if (scene) rtcReleaseScene(scene);
+  }
+};
+
 TriangleBvh::TriangleBvh(const Mesh& mesh) : mesh_(mesh) {
-  std::vector<BuildTri> tris = CollectTriangles(mesh_);
-  if (tris.empty()) return;
-  nodes_ = BuildTree(tris, 0, static_cast<uint32_t>(tris.size()), 0);
-  nodes_.shrink_to_fit();
-  packed_.reserve(tris.size());
-  packed_face_.reserve(tris.size());
-  for (const BuildTri& t : tris) {
-    const Face& f = mesh_.faces[t.face];
+  std::vector<uint32_t> corners;
+  for (uint32_t i = 0; i < mesh_.faces.size(); ++i) {
+    const Face& f = mesh_.faces[i];
+    if (!UsableFace(mesh_, f)) continue;
     const Vec3& a = mesh_.positions[f[0]];
     packed_.push_back({a, mesh_.positions[f[1]] - a, mesh_.positions[f[2]] - a});
-    packed_face_.push_back(t.face);
+    packed_face_.push_back(i);
+    corners.insert(corners.end(), f.begin(), f.end());
   }
+  if (packed_.empty() || !Device()) return;  // no device (Embree could not start): an empty tree
+  auto scene = std::make_shared<Scene>();
+  scene->scene = rtcNewScene(Device());
+  rtcSetSceneBuildQuality(scene->scene, RTC_BUILD_QUALITY_MEDIUM);
+  RTCGeometry g = rtcNewGeometry(Device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                        3 * sizeof(float), mesh_.vertex_count()));
+  for (size_t i = 0; i < mesh_.vertex_count(); ++i) std::copy_n(mesh_.positions[i].data(), 3, v + 3 * i);
+  auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                             3 * sizeof(uint32_t), packed_.size()));
+  std::copy(corners.begin(), corners.end(), idx);
+  rtcCommitGeometry(g);
+  rtcAttachGeometry(scene->scene, g);
+  rtcReleaseGeometry(g);
+  rtcCommitScene(scene->scene);
+  scene_ = std::move(scene);
 }
 
 ClosestHit TriangleBvh::Closest(const Vec3& query, float max_distance) const {
-  if (nodes_.empty() || !query.allFinite() || !(max_distance >= 0)) return {};
-  float best = max_distance * max_distance;
-  uint32_t best_index = UINT32_MAX;
-  struct Entry {
-    uint32_t node;
-    float d2;
-  };
-  Entry stack[kStackSize];
-  int sp = 0;
-  if (BoxDistance2(nodes_[0], query) <= best) stack[sp++] = {0, 0.0f};
-  while (sp > 0) {
-    Entry e = stack[--sp];
-    if (e.d2 > best) continue;  // a closer triangle was found since this was pushed
-    const Node* n = &nodes_[e.node];
-    while (n->count == 0) {  // descend, nearer child first, pushing the farther one
-      uint32_t near = n->first, far = n->first + 1;
-      float d_near = BoxDistance2(nodes_[near], query), d_far = BoxDistance2(nodes_[far], query);
-      if (d_far < d_near) std::swap(near, far), std::swap(d_near, d_far);
-      if (d_far <= best) stack[sp++] = {far, d_far};
-      if (d_near > best) break;
-      n = &nodes_[near];
-    }
-    if (n->count == 0) continue;
-    for (uint32_t i = n->first, end = n->first + n->count; i < end; ++i) {
-      float d2 = TriangleDistance2(packed_[i], query);
-      // `<=` only for the first hit, so a triangle exactly at max_distance counts as found.
-      if (d2 < best || (d2 == best && best_index == UINT32_MAX)) best = d2, best_index = i;
-    }
-  }
+  if (!scene_ || !query.allFinite() || !(max_distance >= 0)) return {};
+  PointQuery p{packed_.data(), query, max_distance * max_distance};
+  RTCPointQuery q;
+  q.x = query.x(), q.y = query.y(), q.z = query.z();
+  q.time = 0;
+  q.radius = std::isfinite(max_distance) ? max_distance * 1.0001f + 1e-30f : max_distance;
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(scene_->scene, &q, &context, &VisitTriangle, &p);
+  const uint32_t best_index = p.best_index;
   if (best_index == UINT32_MAX) return {};
   // Recompute the winner in double from the original corners: the float residual loses
   // relative precision when the distance is far below the size of the coordinates.

@@ -1,6 +1,7 @@
 // ClosestPointOnTriangle in every Voronoi region, and TriangleBvh against brute force.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -219,6 +220,28 @@ TEST(TriangleBvh, HandlesStackedIdenticalTriangles) {
   EXPECT_EQ(h.face, m.faces.size() - 1);
   EXPECT_FLOAT_EQ(h.distance, 1.0f);
   EXPECT_NEAR(bvh.Closest({0.9f, 0.1f, -2}).distance, 2.0f, 1e-6f);
+}
+
+// Ties go to the lower face index whatever the tree's shape (Embree's builder may change it): a
+// copy of the mesh's faces stacked after shuffled ones and queried near each face's interior
+// must name the first copy, and the distance must not change.
+TEST(TriangleBvh, TiesGoToTheLowerFaceIndex) {
+  const Mesh base = NoisySphere(2, 1.0f, 0.05f);
+  Mesh m = base;
+  std::vector<Face> shuffled = base.faces;
+  std::mt19937 rng(5);
+  std::shuffle(shuffled.begin(), shuffled.end(), rng);
+  m.faces = shuffled;
+  m.faces.insert(m.faces.end(), base.faces.begin(), base.faces.end());  // each face twice
+  const TriangleBvh bvh(m), once(base);
+  for (size_t i = 0; i < base.faces.size(); i += 7) {
+    const Face& f = base.faces[i];
+    const Vec3 q = 1.2f * (base.positions[f[0]] + base.positions[f[1]] + base.positions[f[2]]) / 3.0f;
+    const ClosestHit h = bvh.Closest(q), o = once.Closest(q);
+    ASSERT_TRUE(h.found() && o.found());
+    ASSERT_LT(h.face, shuffled.size()) << "the later copy of a face won a tie";
+    EXPECT_EQ(h.distance, o.distance);
+  }
 }
 
 TEST(TriangleBvh, ConcurrentQueriesMatchSequentialOnes) {

@@ -5,8 +5,6 @@
 // (the residuals' and refinement's queries) and 12000 area samples (the frame estimate's). One
 // thread, thread CPU time, median of --repeats. The measurement that chose Embree over the
 // project's own binned-SAH tree is in docs/results.md (issue 24).
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +12,7 @@
 #include <string>
 
 #include "bench/bench.h"
+#include "bench/measure.h"
 #include "codec/core/parallel.h"
 #include "codec/geometry/bvh.h"
 #include "codec/geometry/surface_sampling.h"
@@ -24,17 +23,6 @@
 namespace edmc::bench {
 
 namespace {
-
-double ThreadSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
 
 // An Embree scene over a mesh's triangles; queries go through the exact routine of bvh.h.
 class EmbreeMesh {

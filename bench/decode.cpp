@@ -4,8 +4,6 @@
 // --repeats times on one thread; a frame's time is the thread's CPU time from the previous
 // frame's hand-over to its own (so it counts what a player pays: decoding and the hand-over), and
 // its median over the repeats is reported. The GoF's first P-frame also builds the binding.
-#include <time.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
@@ -18,18 +16,6 @@
 namespace edmc::bench {
 
 namespace {
-
-double ThreadSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 // What one frame kind costs: the median over repeats of each frame's time, averaged over frames.
 struct Kinds {

@@ -1,5 +1,8 @@
 #include "bench/measure.h"
 
+#include <time.h>
+
+#include <algorithm>
 #include <chrono>
 
 namespace edmc::bench {
@@ -27,6 +30,18 @@ double MeanMs(const std::vector<Frame>& frames) {
   return n ? 1000 * sum / n : 0;
 }
 }  // namespace
+
+double ThreadSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
 
 double MeanPFrameMs(const std::vector<EncodedFrame>& frames) { return MeanMs(frames); }
 double MeanPFrameMs(const std::vector<ReconstructedFrame>& frames) { return MeanMs(frames); }

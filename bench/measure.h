@@ -27,6 +27,11 @@ Expected<Measured> EncodeDecodeEvaluate(const std::vector<Mesh>& source, const E
 double MeanPFrameMs(const std::vector<EncodedFrame>& frames);
 double MeanPFrameMs(const std::vector<ReconstructedFrame>& frames);
 
+// The calling thread's CPU time, seconds (steadier than wall time on a shared machine).
+double ThreadSeconds();
+// The median (the mean of the middle two for an even count); 0 for none.
+double Median(std::vector<double> v);
+
 // A report over o.sequences: `intro`, then `section(name, sequence)` for the first o.frames frames
 // of each; "`what`: <error>" alone when one does not load.
 std::string PerSequence(const Options& o, const std::string& what, std::string intro,

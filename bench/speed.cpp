@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "bench/bench.h"
+#include "bench/measure.h"
 #include "bench/process.h"
 #include "bench/speed_stages.h"
 #include "codec/io/sequence.h"
@@ -46,11 +47,6 @@ Timed RunSequential(const Commands& commands, bool* ok) {
     t.cpu += s.cpu_seconds;
   }
   return t;
-}
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
 // A and B alternated `repeats` times: the medians of each one's wall and CPU time.

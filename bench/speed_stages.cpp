@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 
+#include "bench/measure.h"
 #include "bench/process.h"
 #include "codec/encoder.h"
 #include "codec/io/sequence.h"
@@ -39,11 +40,6 @@ Expected<StageMs> EncodeStages(const std::vector<Mesh>& frames, EncoderSettings 
   }
   for (double& x : ms) x /= double(std::max<size_t>(n, 1));
   return ms;
-}
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
 // Mean wall ms per frame of a per-frame Draco command over every frame.

@@ -350,13 +350,15 @@ std::vector<Vec3> ApplyDeformation(const std::vector<Vec3>& positions, const std
                                    const Binding& binding, const std::vector<NodeTransform>& transforms) {
   std::vector<Vec3> out(positions);  // vertices beyond the binding stay where they are
   if (binding.q <= 0 || binding.weight.size() != binding.node.size()) return out;
-  std::vector<NodeFrame> nodes = NodeFrames(positions, node_vertices, transforms);
-  // An entry naming a node without a transform moves nothing (DeformVertex's rule): such nodes
-  // get an invalid record, so the loop needs no bound.
+  const std::vector<NodeFrame> nodes = NodeFrames(positions, node_vertices, transforms);
+  const size_t n = std::min(positions.size(), binding.vertex_count());
   uint32_t max_node = 0;
   for (uint32_t j : binding.node) max_node = std::max(max_node, j);
-  if (!binding.node.empty() && max_node >= nodes.size()) nodes.resize(size_t(max_node) + 1, NodeFrame{Eigen::Matrix3f::Identity(), Vec3::Zero(), Vec3::Zero(), false});
-  const size_t n = std::min(positions.size(), binding.vertex_count());
+  if (max_node >= nodes.size()) {  // an entry names a node without a transform: bad input, checked path
+    const std::vector<Eigen::Matrix3f> rotations = NodeRotations(transforms);
+    for (size_t i = 0; i < n; ++i) out[i] = DeformVertex(i, positions, node_vertices, binding, rotations, transforms);
+    return out;
+  }
   // Vertices are independent: fixed chunks give the same floats for any thread count.
   ForEachChunk(n, 8192, [&](size_t, size_t begin, size_t end) { DeformRange(positions, binding, nodes, begin, end, out.data()); });
   return out;

@@ -268,30 +268,32 @@ TEST(Deformation, IsBitReproducibleAndMatchesTheFormula) {
 
 // The whole-frame blend (issue 24's fast path: node records gathered once per frame, chunked over
 // threads) must give DeformVertex's floats bit for bit, bad entries included: the solver and
-// the node optimiser deform vertex by vertex and the decoder frame by frame.
+// the node optimiser deform vertex by vertex and the decoder frame by frame. First a node vertex
+// out of range (the fast path's invalid record), then entries naming a node without a transform
+// (the checked path).
 TEST(Deformation, FrameBlendEqualsDeformVertexBitForBit) {
   const Mesh m = WavyGrid(120, 90);  // more vertices than one chunk of the blend
   const auto nodes = SampleUniformNodes(m, 40);
-  Binding b = ComputeBinding(m, nodes, 4);
-  b.node[5] = 39;  // entries naming the last node, whose transform is missing below
-  b.node[4001] = 39;
-  std::vector<uint32_t> node_vertices = nodes;
-  node_vertices[7] = uint32_t(m.vertex_count() + 3);  // a node vertex out of range
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<float> u(-0.3f, 0.3f);
-  std::vector<NodeTransform> t(nodes.size() - 1);
-  for (auto& x : t) x = {Vec3(u(rng), u(rng), u(rng)), Vec3(u(rng), u(rng), u(rng))};
-  const std::vector<Eigen::Matrix3f> rotations = NodeRotations(t);
-  std::vector<Vec3> out;
-  RunWithThreads(2, [&] { out = ApplyDeformation(m.positions, node_vertices, b, t); });
-  ASSERT_EQ(out.size(), m.vertex_count());
-  for (size_t i = 0; i < m.vertex_count(); ++i) {
-    const Vec3 one = DeformVertex(i, m.positions, node_vertices, b, rotations, t);
-    ASSERT_EQ(std::memcmp(one.data(), out[i].data(), sizeof(Vec3)), 0) << "vertex " << i;
+  for (const bool missing_transform : {false, true}) {
+    Binding b = ComputeBinding(m, nodes, 4);
+    std::vector<uint32_t> node_vertices = nodes;
+    node_vertices[7] = uint32_t(m.vertex_count() + 3);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-0.3f, 0.3f);
+    std::vector<NodeTransform> t(missing_transform ? nodes.size() - 1 : nodes.size());
+    for (auto& x : t) x = {Vec3(u(rng), u(rng), u(rng)), Vec3(u(rng), u(rng), u(rng))};
+    if (missing_transform) b.node[5] = b.node[4001] = 39;  // the last node, whose transform is missing
+    const std::vector<Eigen::Matrix3f> rotations = NodeRotations(t);
+    std::vector<Vec3> out, single;
+    RunWithThreads(2, [&] { out = ApplyDeformation(m.positions, node_vertices, b, t); });
+    RunWithThreads(1, [&] { single = ApplyDeformation(m.positions, node_vertices, b, t); });
+    ASSERT_EQ(out.size(), m.vertex_count());
+    for (size_t i = 0; i < m.vertex_count(); ++i) {
+      const Vec3 one = DeformVertex(i, m.positions, node_vertices, b, rotations, t);
+      ASSERT_EQ(std::memcmp(one.data(), out[i].data(), sizeof(Vec3)), 0) << "vertex " << i << " " << missing_transform;
+    }
+    EXPECT_EQ(std::memcmp(single.data(), out.data(), out.size() * sizeof(Vec3)), 0);
   }
-  std::vector<Vec3> single;
-  RunWithThreads(1, [&] { single = ApplyDeformation(m.positions, node_vertices, b, t); });
-  EXPECT_EQ(std::memcmp(single.data(), out.data(), out.size() * sizeof(Vec3)), 0);
 }
 
 TEST(Deformation, ValidationNamesTheBadElement) {

@@ -22,7 +22,7 @@
 #include "codec/metrics/frame_estimate.h"
 #include "codec/metrics/metro.h"
 #include "codec/residual/residual.h"
-#include "codec/residual/residual_coding.h"
+#include "codec/residual/frame_residuals.h"
 #include "codec/stream/container.h"
 #include "codec/stream/stream_writer.h"
 
@@ -427,11 +427,11 @@ class SequenceEncoder {
     stages.prediction = lap.Lap();
     pending->motion_bytes = MotionBytes(f.transforms, gof.last.empty() ? nullptr : &gof.last, header_.rt());
     stages.entropy = lap.Lap();
-    if (Residuals() && QualityTarget()) EDMC_RETURN_IF_ERROR(CodeResidualsForTarget(src, target, gof, &f, pending));
-    else if (Residuals()) CodeResiduals(target, gof, ResidualStep(), &f, pending);
-    stages.residual = lap.Lap();
     std::optional<TriangleBvh> source_bvh;  // exact closest points on the source, built once
     auto exact_source = [&]() -> const TriangleBvh& { return source_bvh ? *source_bvh : source_bvh.emplace(src); };
+    if (Residuals() && QualityTarget()) EDMC_RETURN_IF_ERROR(CodeResidualsForTarget(target, exact_source(), gof, &f, pending));
+    else if (Residuals()) CodeResiduals(target, s_.tangential ? &exact_source() : nullptr, gof, ResidualStep(), &f, pending);
+    stages.residual = lap.Lap();
     if (s_.Edits()) {
       const TriangleBvh& source_tree = exact_source();
       stages.estimate = lap.Lap();
@@ -461,10 +461,10 @@ class SequenceEncoder {
     TriangleBvh frame_bvh(f->mesh);  // the tree of f->mesh, kept in step with it
     f->estimate = EstimateSurfaceError(frame_bvh, source_bvh);
     stages->estimate += lap.Lap();
-    EditOptions o = EditOptionsFor(gof, src);
+    EditOptions o = EditOptionsFor(s_, header_.bbox, ResidualStep(), gof.level_length, src.vertex_count());
     // This frame's share of the refinement room: the frames left in the GoF split it.
     const size_t left = std::max<size_t>(GofEnd(gof.first_frame) - current_frame_, 1);
-    o.refine_share = 2.0f / float(left + 1);
+    o.refine_share = s_.RefineEverywhere() ? 1.0f : 2.0f / float(left + 1);
     const double lambda = s_.rd_slope * gof.iframe_error.rms_sym() / double(std::max<uint32_t>(pending->chunk.source_vertices, 1));
     // A vertex the edits add is coded by every later P-frame's residuals too: its cost goes on
     // for the rest of the GoF (at this frame's bits per residual value), not only this frame's.
@@ -486,7 +486,7 @@ class SequenceEncoder {
       if (!stats.any()) continue;
       TriangleBvh trial_bvh(trial.mesh);
       trial.estimate = EstimateSurfaceError(trial_bvh, source_bvh);
-      const bool always = step == 0 ? s_.refine_always : s_.patches_always;
+      const bool always = step == 0 ? s_.RefineEverywhere() : s_.patches_always;
       if (!always && cost(trial, trial_pending) >= cost(*f, *pending)) continue;
       const EditStats before = f->edits;
       *f = std::move(trial);
@@ -502,44 +502,20 @@ class SequenceEncoder {
     return Status::Ok();
   }
 
-  EditOptions EditOptionsFor(const GofCoder& gof, const Mesh& src) const {
-    EditOptions o;
-    const double diag = header_.bbox.diagonal();
-    o.refine_levels = s_.refine_levels;
-    o.refine_step = ResidualStep();
-    o.rounding = s_.residual_rounding;
-    o.split_threshold = (1 - o.rounding) * o.refine_step;
-    o.level_length = gof.level_length;
-    o.patches = s_.patches;
-    o.tau = float(s_.patch_threshold_over_diag * diag);
-    o.rule = s_.deletion_rule;
-    o.max_distance = float(0.05 * diag);
-    o.grid.qp = s_.iframe.qp;
-    o.grid.level = s_.iframe.level;
-    o.grid.origin = header_.bbox.min;
-    const Vec3 e = header_.bbox.extent();
-    o.grid.range = std::max({e.x(), e.y(), e.z()});
-    o.delete_tau = float(s_.delete_threshold_over_diag * diag);
-    o.keep_beyond = std::max(o.delete_tau, o.tau);
-    o.max_live_vertices = size_t(double(s_.max_vertex_growth) * double(src.vertex_count()));
-    o.max_vertices = MaxReconstructionVertices(src.vertex_count()) * 3 / 4;  // the decoder's bound, with a margin
-    return o;
-  }
-
   // Residuals (method.md 7): measured on the prediction, coded, and applied to it, so the
   // corrected frame is the reconstruction (and the next frame's reference).
-  void CodeResiduals(const SurfaceIndex& source, GofCoder& gof, float step, EncodedFrame* f, PendingFrame* pending) {
-    const ResidualTopology& topo = *f->topology;
-    const std::vector<Vec3> normals = WeldedNormals(f->mesh, topo);
-    ResidualOptions o;
-    o.step = step;
-    o.rounding = s_.residual_rounding;
-    o.max_distance = 0.05f * header_.bbox.diagonal();
-    ResidualFrame r{o.step, ComputeResiduals(f->mesh, normals, source, topo, o)};
-    pending->chunk.residual =
-        EncodeResidualPayload(r, gof.last_residual.empty() ? nullptr : &gof.last_residual, topo);
-    f->predicted = f->mesh.positions;
-    ApplyResiduals(&f->mesh, normals, r.q, r.step, topo);
+  void CodeResiduals(const SurfaceIndex& source, const TriangleBvh* source_bvh, GofCoder& gof, float step, EncodedFrame* f,
+                     PendingFrame* pending) const {
+    FrameResidualSettings rs;
+    rs.normal.step = step;
+    rs.normal.rounding = s_.residual_rounding;
+    rs.normal.max_distance = 0.05f * header_.bbox.diagonal();
+    rs.tangential_step_factor = s_.tangential ? s_.tangential_step_factor : 0;
+    CodedResiduals r = CodeFrameResiduals(&f->mesh, *f->topology, source, source_bvh,
+                                          gof.last_residual.empty() ? nullptr : &gof.last_residual, rs);
+    pending->chunk.residual = std::move(r.payload);
+    pending->chunk.tangential = std::move(r.tangential_payload);
+    f->predicted = std::move(r.predicted);
     f->residual = std::move(r.q);
     f->residual_step = r.step;
   }
@@ -547,15 +523,14 @@ class SequenceEncoder {
   // The quality target: the largest residual step whose frame meets it, starting from the
   // GoF's last step (steps change slowly) and moving by factors of 1.6; the frame keeps the
   // finest step tried when none does (the mode decision then makes it an I-frame).
-  Status CodeResidualsForTarget(const Mesh& src, const SurfaceIndex& source, GofCoder& gof, EncodedFrame* f,
+  Status CodeResidualsForTarget(const SurfaceIndex& source, const TriangleBvh& source_bvh, GofCoder& gof, EncodedFrame* f,
                                 PendingFrame* pending) {
-    const TriangleBvh source_bvh(src);
     const EncodedFrame predicted = *f;
     float step = gof.target_step > 0 ? gof.target_step : float(1.5 * TargetError());
     auto attempt = [&](float s, EncodedFrame* out, PendingFrame* p) {
       *out = predicted;
       *p = *pending;
-      CodeResiduals(source, gof, s, out, p);
+      CodeResiduals(source, &source_bvh, gof, s, out, p);
       return CheckedError(out->mesh, source_bvh);
     };
     EncodedFrame best;
@@ -602,7 +577,7 @@ class SequenceEncoder {
       result_.frames[p.frame].info.bits = bytes * 8;
       auto bits = [](const std::vector<uint8_t>& c) { return c.empty() ? 0 : (c.size() + kChunkOverheadBytes) * 8; };
       FrameInfo& info = result_.frames[p.frame].info;
-      info.residual_bits = bits(p.chunk.residual);
+      info.residual_bits = bits(p.chunk.residual) + bits(p.chunk.tangential);
       info.refinement_bits = bits(p.chunk.refinement);
       info.deletion_bits = bits(p.chunk.deletion);
       info.patch_bits = bits(p.chunk.patch);

@@ -115,6 +115,38 @@ size_t Room(const Mesh& m, const EditOptions& o) {
 
 }  // namespace
 
+EditOptions EditOptionsFor(const EncoderSettings& s, const Aabb& bbox, float step, float level_length,
+                           size_t source_vertices) {
+  EditOptions o;
+  const double diag = bbox.diagonal();
+  o.refine_levels = s.refine_levels;
+  o.refine_step = step;
+  o.rounding = s.residual_rounding;
+  o.split_threshold = (1 - o.rounding) * o.refine_step;
+  o.level_length = level_length;
+  o.patches = s.patches;
+  o.tau = float(s.PatchThreshold() * diag);
+  o.rule = s.deletion_rule;
+  o.max_distance = float(0.05 * diag);
+  o.grid.qp = s.iframe.qp;
+  o.grid.level = s.iframe.level;
+  o.grid.origin = bbox.min;
+  const Vec3 e = bbox.extent();
+  o.grid.range = std::max({e.x(), e.y(), e.z()});
+  o.delete_tau = float(s.DeleteThreshold() * diag);
+  o.keep_beyond = std::max(o.delete_tau, o.tau);
+  o.max_live_vertices = size_t(double(s.VertexGrowth()) * double(source_vertices));
+  o.max_vertices = MaxReconstructionVertices(source_vertices) * 3 / 4;  // the decoder's bound, with a margin
+  // --refine always: wherever found, within the vertex rule. On dancer at --qp 12 with 3x the
+  // source's vertices this puts the P-frames at 1.3-1.4e-4 of the diagonal (against 1.9-2.5e-4
+  // rationed), 11.6 bpvf at 1.07e-4 for the sequence (docs/results.md, issue 23).
+  if (s.RefineEverywhere()) {
+    o.refine_whole_room = true;
+    o.max_vertices = MaxReconstructionVertices(source_vertices);
+  }
+  return o;
+}
+
 Expected<EditStats> PlanRefinementEdit(const SurfaceIndex& source_index, const EditOptions& o, ReconstructedFrame* f,
                                        FrameChunk* chunk) {
   EditStats stats;
@@ -123,7 +155,8 @@ Expected<EditStats> PlanRefinementEdit(const SurfaceIndex& source_index, const E
   // Half the room stays for patches (new surface matters more per vertex than resolution), and
   // the frame takes its share of the rest: a GoF's first frames would otherwise spend the whole
   // bound on refinement and leave its later frames nothing to patch with.
-  const size_t budget = size_t(double(Room(f->mesh, o)) / 2 * std::clamp(o.refine_share, 0.0f, 1.0f));
+  const double room = double(Room(f->mesh, o)) * (o.refine_whole_room ? 1.0 : 0.5);
+  const size_t budget = size_t(room * std::clamp(o.refine_share, 0.0f, 1.0f));
   EDMC_ASSIGN_OR_RETURN(chunk->refinement, PlanRefinement(source_index, o, budget, *f));
   if (chunk->refinement.empty()) return stats;
   EDMC_RETURN_IF_ERROR(editor.Refine(chunk->refinement));

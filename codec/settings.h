@@ -1,6 +1,7 @@
 // One settings struct for the whole encoder, filled by CLI flags and studio widgets alike.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "codec/deform/admm_settings.h"
@@ -74,6 +75,12 @@ struct EncoderSettings {
   Residual residual = Residual::kAuto;  // kAuto: the step of the I-frames' position quantisation
   float residual_step_over_diag = 0;    // kStep: the step as a fraction of the bbox diagonal
   float residual_rounding = 1.0f / 3;   // dead zone (residual/residual.h)
+  // Tangential residuals (residual/tangential.h, issue 23): after the normal value, the offset
+  // to the closest source point in the vertex's tangent plane, at tangential_step_factor times
+  // the normal step with the same dead zone, so only vertices that slid by more than
+  // (1 - rounding) tangential steps send a value (--tangential off|on, --tangential-step F).
+  bool tangential = false;
+  float tangential_step_factor = 2.0f;
   // Mode decision (with residuals), as a video encoder's: a P-frame is kept when its error plus
   // lambda times its rate is no more than the I-frame's, D_P + lambda R_P <= D_I + lambda R_I
   // (errors from the encoder's estimate, rates in bits per vertex), else the frame becomes an
@@ -98,22 +105,48 @@ struct EncoderSettings {
   // lose faces that lie off the source (DELF) and gain a patch of the source surface it does
   // not cover (PTCH); the next frame is predicted from the result. Each is sent when the frame's
   // D + lambda R says it pays (the mode decision's lambda), and the live vertices stay at most
-  // max_vertex_growth times the source frame's.
+  // VertexGrowth() times the source frame's.
   bool patches = true;           // --patches auto|off: deleted faces and topology patches
   int refine_levels = 1;         // --refine auto|off|N: at most N levels of subdivision (0 = off)
   // --patches always, --refine always: sent wherever found, without weighing D + lambda R.
   bool patches_always = false, refine_always = false;
   // A source vertex farther than this fraction of the bbox diagonal from the reconstruction is
-  // uncovered (--patch-threshold). 1.2e-3 on dancer: at 4e-4 patches chase the decimation
-  // noise of the capture (cost 18-30 bits per vertex for little error), at 2e-3 they miss arms.
-  float patch_threshold_over_diag = 1.2e-3f;
+  // uncovered (--patch-threshold). 0 = follow the quality knob: kPatchThresholdAtQp11 at qp 11,
+  // times QualityScale() (issue 23). 1.2e-3 on dancer at qp 11: at 4e-4 patches chase the
+  // decimation noise of the capture (cost 18-30 bits per vertex for little error), at 2e-3
+  // they miss arms.
+  float patch_threshold_over_diag = 0;
   // A reconstructed face whose centroid is farther than this from the source is off it and
-  // deleted (--delete-threshold). The centroid rule at 2e-3 measured best on dancer: deleting
-  // faces with any far vertex, or at smaller distances, opens holes the patches do not close.
-  float delete_threshold_over_diag = 2e-3f;
+  // deleted (--delete-threshold; 0 = kDeleteThresholdAtQp11 times QualityScale()). The centroid
+  // rule at 2e-3 measured best on dancer at qp 11: deleting faces with any far vertex, or at
+  // smaller distances, opens holes the patches do not close.
+  float delete_threshold_over_diag = 0;
+  static constexpr float kPatchThresholdAtQp11 = 1.2e-3f, kDeleteThresholdAtQp11 = 2e-3f;
   OffSurfaceRule deletion_rule = OffSurfaceRule::kCentroid;
-  float max_vertex_growth = 2.0f;
+  float max_vertex_growth = 0;  // --vertex-growth; 0 = auto (VertexGrowth(): 2)
   bool Edits() const { return patches || refine_levels > 0; }
+
+  // The one quality knob (issue 23): --qp sets the I-frames' step, and with it every P-frame
+  // step (residuals and refinement take the I-frames' step, `auto`) and threshold. The edit
+  // thresholds scale by sqrt(2) per qp, half as fast as the step: measured on dancer at qp 12,
+  // thresholds halved (the step's rate) gave 6.75 bpvf at 1.85e-4 and sqrt(2) 6.44 at 1.90e-4,
+  // against 7.29 at 1.82e-4 with one I-frame more when they stay at their qp-11 values.
+  float QualityScale() const { return std::pow(2.0f, 0.5f * float(11 - iframe.qp)); }
+  float PatchThreshold() const {
+    return patch_threshold_over_diag > 0 ? patch_threshold_over_diag : kPatchThresholdAtQp11 * QualityScale();
+  }
+  float DeleteThreshold() const {
+    return delete_threshold_over_diag > 0 ? delete_threshold_over_diag : kDeleteThresholdAtQp11 * QualityScale();
+  }
+  // The vertex rule and the refinement's reach do NOT follow the knob: from qp 12 up, refinement
+  // wherever found within 3x the source's vertices lifts the captures (dancer, basketball: METRO
+  // BD-rate against Draco qp 8..12 -62.3% / -65.6% over 63% / 65% of Draco's quality interval,
+  // against -70.1% / -70.6% over 45% / 51%), but on the fixed topologies it only costs: samba
+  // (20 frames) 3.72 bpvf at 7.8e-5 against 3.05 at 5.8e-5, cesiumman 16.7 at 7.4e-5 (most
+  // frames I) against 6.0 at 1.5e-4 (docs/results.md, issue 23). It stays an explicit choice:
+  // --refine always --vertex-growth 3.
+  float VertexGrowth() const { return max_vertex_growth > 0 ? max_vertex_growth : 2.0f; }
+  bool RefineEverywhere() const { return refine_levels > 0 && refine_always; }
 };
 
 Status ValidateSettings(const EncoderSettings& s);

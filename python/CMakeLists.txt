@@ -2,8 +2,9 @@
 # interpreter python3-dev and python3-numpy belong to (the first python3 on PATH may be another:
 # docs/platform-facts). In the build tree the package is build/python/edmc, so
 #     PYTHONPATH=build/python /usr/bin/python3 -c "import edmc"
-# works; `cmake --install` puts it in PREFIX/lib/python3/dist-packages/edmc (Debian's layout:
-# with --prefix /usr that is where /usr/bin/python3 looks).
+# works; `cmake --install --component Python` puts it in PREFIX/lib/python3/dist-packages/edmc
+# (Debian's layout: with --prefix /usr that is where /usr/bin/python3 looks). For a venv, pip
+# installs it (pyproject.toml, setup.py: setuptools builds this target and copies the module).
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
 endif()
@@ -21,9 +22,9 @@ set_target_properties(edmc_python PROPERTIES OUTPUT_NAME _edmc LIBRARY_OUTPUT_DI
 # The static library's objects are position-independent with hidden symbols: the module carries
 # the codec inside and exports nothing else.
 target_link_libraries(edmc_python PRIVATE edmc_codec edmc_warnings)
-add_custom_command(TARGET edmc_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/edmc/__init__.py ${EDMC_PYTHON_DIR}/__init__.py)
+# Copied at configure time; an edit of __init__.py re-runs the configure step on the next build.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/edmc/__init__.py ${EDMC_PYTHON_DIR}/__init__.py COPYONLY)
 set(EDMC_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
 
-install(TARGETS edmc_python LIBRARY DESTINATION lib/python3/dist-packages/edmc)
-install(FILES edmc/__init__.py DESTINATION lib/python3/dist-packages/edmc)
+install(TARGETS edmc_python LIBRARY DESTINATION lib/python3/dist-packages/edmc COMPONENT Python)
+install(FILES edmc/__init__.py DESTINATION lib/python3/dist-packages/edmc COMPONENT Python)

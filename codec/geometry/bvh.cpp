@@ -122,8 +122,21 @@ inline float TriangleDistance2(const PackedTriangle& t, const Vec3& q) {
 // this file used to build, at the same query speed; docs/results.md), searched with
 // rtcPointQuery and this file's point-triangle routine.
 
+// Under ThreadSanitizer the codec runs plain threads (core/parallel.cpp) and Embree builds on the
+// calling thread only: its TBB workers would be invisible to the sanitizer.
+#if defined(__SANITIZE_THREAD__)
+#define EDMC_EMBREE_CONFIG "threads=1"
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define EDMC_EMBREE_CONFIG "threads=1"
+#endif
+#endif
+#ifndef EDMC_EMBREE_CONFIG
+#define EDMC_EMBREE_CONFIG nullptr
+#endif
+
 RTCDevice Device() {
-  static RTCDevice device = rtcNewDevice(nullptr);  // process-wide; released at exit by the OS
+  static RTCDevice device = rtcNewDevice(EDMC_EMBREE_CONFIG);  // process-wide; released at exit by the OS
   return device;
 }
 

@@ -18,7 +18,7 @@ configure_file(${CMAKE_SOURCE_DIR}/cmake/version.h.in ${CMAKE_BINARY_DIR}/includ
 find_package(nlohmann_json 3.10 REQUIRED)
 find_path(EDMC_TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED DOC "tinygltf's header (Debian: libtinygltf-dev)")
 
-set(EDMC_CODEC_PRIVATE_DEPS draco::draco TBB::tbb meshoptimizer::meshoptimizer)
+set(EDMC_CODEC_PRIVATE_DEPS draco::draco TBB::tbb meshoptimizer::meshoptimizer embree)
 add_library(edmc_codec_objects OBJECT ${EDMC_CODEC_SOURCES} ${EDMC_API_SOURCES})
 set_target_properties(edmc_codec_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -4,8 +4,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 
+#include "codec/core/parallel.h"
 #include "codec/deform/deformation.h"
 #include "codec/deform/uniform_nodes.h"
 #include "codec/geometry/rotation.h"
@@ -261,6 +263,36 @@ TEST(Deformation, IsBitReproducibleAndMatchesTheFormula) {
       expect += double(b.weight[i * 4 + k]) * (r * (x - n) + n + t[j].translation.cast<double>());
     }
     EXPECT_LT((first[i].cast<double>() - expect).norm(), 1e-5) << i;
+  }
+}
+
+// The whole-frame blend (issue 24's fast path: node records gathered once per frame, chunked over
+// threads) must give DeformVertex's floats bit for bit, bad entries included: the solver and
+// the node optimiser deform vertex by vertex and the decoder frame by frame. First a node vertex
+// out of range (the fast path's invalid record), then entries naming a node without a transform
+// (the checked path).
+TEST(Deformation, FrameBlendEqualsDeformVertexBitForBit) {
+  const Mesh m = WavyGrid(120, 90);  // more vertices than one chunk of the blend
+  const auto nodes = SampleUniformNodes(m, 40);
+  for (const bool missing_transform : {false, true}) {
+    Binding b = ComputeBinding(m, nodes, 4);
+    std::vector<uint32_t> node_vertices = nodes;
+    node_vertices[7] = uint32_t(m.vertex_count() + 3);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-0.3f, 0.3f);
+    std::vector<NodeTransform> t(missing_transform ? nodes.size() - 1 : nodes.size());
+    for (auto& x : t) x = {Vec3(u(rng), u(rng), u(rng)), Vec3(u(rng), u(rng), u(rng))};
+    if (missing_transform) b.node[5] = b.node[4001] = 39;  // the last node, whose transform is missing
+    const std::vector<Eigen::Matrix3f> rotations = NodeRotations(t);
+    std::vector<Vec3> out, single;
+    RunWithThreads(2, [&] { out = ApplyDeformation(m.positions, node_vertices, b, t); });
+    RunWithThreads(1, [&] { single = ApplyDeformation(m.positions, node_vertices, b, t); });
+    ASSERT_EQ(out.size(), m.vertex_count());
+    for (size_t i = 0; i < m.vertex_count(); ++i) {
+      const Vec3 one = DeformVertex(i, m.positions, node_vertices, b, rotations, t);
+      ASSERT_EQ(std::memcmp(one.data(), out[i].data(), sizeof(Vec3)), 0) << "vertex " << i << " " << missing_transform;
+    }
+    EXPECT_EQ(std::memcmp(single.data(), out.data(), out.size() * sizeof(Vec3)), 0);
   }
 }
 

@@ -33,24 +33,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double SecondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-SequenceHeader MakeHeader(const EncoderSettings& s, const Aabb& bbox, size_t frames) {
-  SequenceHeader h;
-  h.frame_count = uint32_t(frames);
-  h.gof_size = uint32_t(s.intra_only ? 1 : s.gof_size);
-  h.qp = uint8_t(s.iframe.qp);
-  h.level = uint8_t(s.iframe.level);
-  h.binding_q = uint8_t(s.binding_q);
-  h.rt_coding = s.rt_coding;
-  h.bbox = bbox;
-  h.first_frame = s.first_frame;
-  h.segment_frames = uint32_t(s.segment_frames);
-  if (s.rt_coding == format::RtCoding::kQuantizedAdaptive) {
-    h.rotation_step = s.rotation_step;
-    h.translation_step = s.translation_step_over_diag * h.bbox.diagonal();
-  }
-  return h;
-}
-
 // What the P-frames of one GoF share on the encoder side: the model both sides build, and the
 // solver with its per-GoF pattern (the symbolic factorisation is done once per GoF).
 struct GofCoder {
@@ -68,14 +50,6 @@ struct GofCoder {
   FrameEstimate iframe_error;                // of the GoF's I-frame (mode decision)
   uint64_t iframe_bytes = 0, iframe_vertices = 1;
 };
-
-// Bytes a P-frame's R/T payload will take: exact in the adaptive mode (coded now), estimated for
-// the paper's Huffman mode (its tables come at the end of the segment; 27 bits a value measured).
-uint64_t MotionBytes(const std::vector<NodeTransform>& t, const std::vector<NodeTransform>* previous,
-                     const RtParams& rt) {
-  if (rt.rt_coding == format::RtCoding::kQuantizedAdaptive) return EncodeRt(t, previous, nullptr, rt).size();
-  return t.size() * 6 * 27 / 8;
-}
 
 // A frame coded but not yet written: the paper's Huffman tables need every P-frame of the
 // segment first (method.md 6); the adaptive coder writes each GoF as soon as it ends.
@@ -111,7 +85,7 @@ class SequenceEncoder {
       EDMC_RETURN_IF_ERROR(ValidateSettingsFor(s_, extent));
       bbox = extent.bbox;
     }
-    header_ = MakeHeader(s_, bbox, source_.size());
+    header_ = SequenceHeaderFor(s_, bbox, source_.size());
     EDMC_ASSIGN_OR_RETURN(writer_, StreamWriter::Create(/*temp_file=*/!target.path.empty()));
     for (size_t t = 0; t < source_.size(); ++t) {
       if (IsCancelled(progress_)) return Cancelled();
@@ -425,7 +399,7 @@ class SequenceEncoder {
     f.transforms = QuantizeTransforms(solved.transforms, header_.rt());
     f.mesh = PredictFrame(previous_.mesh, *f.model, f.transforms);
     stages.prediction = lap.Lap();
-    pending->motion_bytes = MotionBytes(f.transforms, gof.last.empty() ? nullptr : &gof.last, header_.rt());
+    pending->motion_bytes = RtPayloadBytes(f.transforms, gof.last.empty() ? nullptr : &gof.last, header_.rt());
     stages.entropy = lap.Lap();
     std::optional<TriangleBvh> source_bvh;  // exact closest points on the source, built once
     auto exact_source = [&]() -> const TriangleBvh& { return source_bvh ? *source_bvh : source_bvh.emplace(src); };

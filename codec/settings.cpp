@@ -55,4 +55,22 @@ Status ValidateSettingsFor(const EncoderSettings& s, const SequenceExtent& exten
                     " key nodes (a quarter of them; each node sends 6 values, each vertex has 3 coordinates)");
 }
 
+SequenceHeader SequenceHeaderFor(const EncoderSettings& s, const Aabb& bbox, size_t frames) {
+  SequenceHeader h;
+  h.frame_count = uint32_t(frames);
+  h.gof_size = uint32_t(s.intra_only ? 1 : s.gof_size);
+  h.qp = uint8_t(s.iframe.qp);
+  h.level = uint8_t(s.iframe.level);
+  h.binding_q = uint8_t(s.binding_q);
+  h.rt_coding = s.rt_coding;
+  h.bbox = bbox;
+  h.first_frame = s.first_frame;
+  h.segment_frames = uint32_t(s.segment_frames);
+  if (s.rt_coding == format::RtCoding::kQuantizedAdaptive) {
+    h.rotation_step = s.rotation_step;
+    h.translation_step = s.translation_step_over_diag * h.bbox.diagonal();
+  }
+  return h;
+}
+
 }  // namespace edmc

@@ -12,6 +12,7 @@
 #include "codec/core/status.h"
 #include "codec/io/frame_source.h"
 #include "codec/patch/face_mask.h"
+#include "codec/stream/stream.h"
 
 namespace edmc {
 
@@ -157,6 +158,10 @@ inline const char* NodeLayoutName(EncoderSettings::NodeLayout l) { return format
 // The settings against the measured sequence: kUsage when --nodes passes max_node_share of the
 // smallest frame's vertex count.
 Status ValidateSettingsFor(const EncoderSettings& s, const SequenceExtent& extent);
+
+// The sequence header an encode with these settings writes, for a sequence of `frames` frames in
+// `bbox` (the R/T steps only in the quantised mode; the translation step relative to the diagonal).
+SequenceHeader SequenceHeaderFor(const EncoderSettings& s, const Aabb& bbox, size_t frames);
 
 // The paper's codec: no residuals, fixed GoFs (no drift control, safety net or mode decision),
 // the I-frame's connectivity for the whole GoF (no refinement, patches or deleted faces), R/T as

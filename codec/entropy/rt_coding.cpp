@@ -183,4 +183,10 @@ Expected<std::vector<NodeTransform>> DecodeRt(const std::vector<uint8_t>& payloa
   return t;
 }
 
+uint64_t RtPayloadBytes(const std::vector<NodeTransform>& t, const std::vector<NodeTransform>* previous,
+                        const RtParams& rt) {
+  if (rt.rt_coding == format::RtCoding::kQuantizedAdaptive) return EncodeRt(t, previous, nullptr, rt).size();
+  return t.size() * 6 * 27 / 8;
+}
+
 }  // namespace edmc

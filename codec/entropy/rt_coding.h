@@ -41,6 +41,10 @@ Expected<RtTablesPtr> ReadRtTables(const std::vector<uint8_t>& payload, const Rt
 // first P-frame (prediction then starts from zero motion).
 std::vector<uint8_t> EncodeRt(const std::vector<NodeTransform>& t, const std::vector<NodeTransform>* previous,
                               const RtTables* tables, const RtParams& h);
+// Bytes a P-frame's R/T payload will take: exact in the adaptive mode (coded now), estimated for
+// the paper's Huffman mode (its tables come at the end of the segment; 27 bits a value measured).
+uint64_t RtPayloadBytes(const std::vector<NodeTransform>& t, const std::vector<NodeTransform>* previous,
+                        const RtParams& rt);
 Expected<std::vector<NodeTransform>> DecodeRt(const std::vector<uint8_t>& payload, size_t node_count,
                                               const std::vector<NodeTransform>* previous,
                                               const RtTables* tables, const RtParams& h);

@@ -69,7 +69,9 @@ if(TARGET edmc_python)
   add_test(NAME Python.Pytest
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_installed.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                    /tmp/edmc-python-test-${EDMC_BUILD_ID} ${EDMC_PYTHON_EXECUTABLE})
-  set_tests_properties(Python.Pytest PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT
+  # RESOURCE_LOCK: it runs `cmake --build` on this tree, the install tests `cmake --install` from
+  # it; side by side under ctest -j the install once read a file the build was rewriting.
+  set_tests_properties(Python.Pytest PROPERTIES LABELS python TIMEOUT 900 RESOURCE_LOCK edmc_build_tree ENVIRONMENT
     "PYTHONDONTWRITEBYTECODE=1;EDMC_CLI=$<TARGET_FILE:edmc>;EDMC_ASSETS=${EDMC_ASSETS_DIR};EDMC_SHARED_DATA=${EDMC_SHARED_DATA_DIR}")
 endif()
 
@@ -89,5 +91,5 @@ foreach(kind Shared Static)
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                    -DWORK=/tmp/edmc-install-test-${EDMC_BUILD_ID}-${lower} -DINPUT=${EDMC_INSTALL_TEST_INPUT}
                    -DSTATIC=$<STREQUAL:${kind},Static> -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
-  set_tests_properties(Install.Consumer${kind} PROPERTIES LABELS install TIMEOUT 900)
+  set_tests_properties(Install.Consumer${kind} PROPERTIES LABELS install TIMEOUT 900 RESOURCE_LOCK edmc_build_tree)
 endforeach()

@@ -55,7 +55,8 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, OldStream,
                                            Case{"v1.1_cesiumman_residual.edm", 1, 8, 0xd0843a27u},
                                            Case{"v1.1_cesiumman_segments_reuse.edm", 1, 12, 0x2fa96fc0u},
                                            Case{"v1.1_cesiumman_huffman_residual.edm", 1, 6, 0xe4f92e53u},
-                                           Case{"v1.2_cesiumman_edits.edm", 2, 6, 0x13474000u}),
+                                           Case{"v1.2_cesiumman_edits.edm", 2, 6, 0x13474000u},
+                                           Case{"v1.3_cesiumman_tangential.edm", 3, 6, 0x3c0c0f0bu}),
                          [](const auto& info) {
                            std::string name = info.param.file;
                            for (char& c : name)

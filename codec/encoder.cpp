@@ -438,7 +438,7 @@ class SequenceEncoder {
     EditOptions o = EditOptionsFor(s_, header_.bbox, ResidualStep(), gof.level_length, src.vertex_count());
     // This frame's share of the refinement room: the frames left in the GoF split it.
     const size_t left = std::max<size_t>(GofEnd(gof.first_frame) - current_frame_, 1);
-    o.refine_share = s_.RefineEverywhere() ? 1.0f : 2.0f / float(left + 1);
+    o.refine_share = 2.0f / float(left + 1);
     const double lambda = s_.rd_slope * gof.iframe_error.rms_sym() / double(std::max<uint32_t>(pending->chunk.source_vertices, 1));
     // A vertex the edits add is coded by every later P-frame's residuals too: its cost goes on
     // for the rest of the GoF (at this frame's bits per residual value), not only this frame's.

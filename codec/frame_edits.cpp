@@ -155,8 +155,9 @@ Expected<EditStats> PlanRefinementEdit(const SurfaceIndex& source_index, const E
   // Half the room stays for patches (new surface matters more per vertex than resolution), and
   // the frame takes its share of the rest: a GoF's first frames would otherwise spend the whole
   // bound on refinement and leave its later frames nothing to patch with.
-  const double room = double(Room(f->mesh, o)) * (o.refine_whole_room ? 1.0 : 0.5);
-  const size_t budget = size_t(room * std::clamp(o.refine_share, 0.0f, 1.0f));
+  // --refine always (refine_whole_room): the whole room, whatever this frame's share.
+  const double share = o.refine_whole_room ? 1.0 : 0.5 * double(std::clamp(o.refine_share, 0.0f, 1.0f));
+  const size_t budget = size_t(double(Room(f->mesh, o)) * share);
   EDMC_ASSIGN_OR_RETURN(chunk->refinement, PlanRefinement(source_index, o, budget, *f));
   if (chunk->refinement.empty()) return stats;
   EDMC_RETURN_IF_ERROR(editor.Refine(chunk->refinement));
